@@ -1,0 +1,32 @@
+"""tetherwing: simulate 2D tethered wings for airborne wind energy.
+
+Quick use::
+
+    import tetherwing as tw
+    sc = tw.load_preset("rrs").with_updates({"beta1_deg": 60})
+    res = tw.run(sc)                    # Result
+    res.average_power_W, res.completed, res.loyd_ratio()
+    res.to_pandas(); res.plot("figures/")
+"""
+
+__version__ = "0.1.0"
+
+from .control import (BridleGrid, FixedBridle, LengthReaches, Phase, Schedule, StrokePhase, ThetaDotReaches,
+                      ThetaReaches, TorqueMaxBridle, boom_cycles, half_cycle, reeling_sets)
+from .engines import ENGINES, SolverOptions
+from .errors import InputError
+from .io import builtin_polar, read_polar_csv
+from .models import InitialState, Polar, RigidBoom, TetheredWing, Wind, Wing
+from .results import Failure, PhaseRecord, Result, SegmentRecord
+from .scenario import Scenario, load, load_preset, load_scenario, preset_names
+from .simulation import run_scenario, simulate
+
+run = run_scenario
+
+__all__ = [
+    "BridleGrid", "ENGINES", "Failure", "FixedBridle", "InitialState", "InputError", "LengthReaches", "Phase",
+    "PhaseRecord", "Polar", "Result", "RigidBoom", "Scenario", "Schedule", "SegmentRecord", "SolverOptions",
+    "StrokePhase", "TetheredWing", "ThetaDotReaches", "ThetaReaches", "TorqueMaxBridle", "Wind", "Wing",
+    "boom_cycles", "builtin_polar", "half_cycle", "load", "load_preset", "load_scenario", "preset_names",
+    "read_polar_csv", "reeling_sets", "run", "run_scenario", "simulate", "__version__",
+]

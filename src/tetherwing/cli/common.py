@@ -1,0 +1,38 @@
+"""Shared pieces of the commands: loading scenarios with --set, and error handling."""
+
+from __future__ import annotations
+
+import sys
+
+from ..errors import InputError
+from ..io import parse_scalar
+from ..scenario import load
+
+EXIT_OK = 0
+EXIT_INCOMPLETE = 1
+EXIT_BAD_INPUT = 2
+
+
+def parse_assignments(items, flag="--set"):
+    """['key=value', ...] -> {key: typed value}."""
+    out = {}
+    for item in items or ():
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise InputError(f"{flag} {item!r}: expected KEY=VALUE, e.g. {flag} schedule.beta1_deg=60")
+        out[key.strip()] = parse_scalar(value.strip())
+    return out
+
+
+def load_with_overrides(spec, assignments, engine=None):
+    """Scenario from a preset or file, with ``--set`` values and ``--engine`` applied."""
+    scenario = load(spec)
+    updates = parse_assignments(assignments)
+    if engine is not None:
+        updates["solver.engine"] = engine
+    return scenario.with_updates(updates) if updates else scenario
+
+
+def fail(message):
+    print(f"tetherwing: error: {message}", file=sys.stderr)
+    return EXIT_BAD_INPUT

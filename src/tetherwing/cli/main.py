@@ -1,0 +1,48 @@
+"""Entry point of the ``tetherwing`` command."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from .. import __version__
+from ..errors import InputError
+from . import catalog, run
+from .common import EXIT_BAD_INPUT, fail
+
+COMMANDS = (run.add_parser, catalog.add_parsers)
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        self.print_usage(sys.stderr)
+        raise SystemExit(fail(message))
+
+
+def build_parser():
+    parser = _Parser(prog="tetherwing", description="Simulate 2D tethered wings for airborne wind energy "
+                     "(rigid boom and reeled tether), after Ramesh (2014).")
+    parser.add_argument("--version", action="version", version=f"tetherwing {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+    for add in COMMANDS:
+        add(sub)
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except InputError as exc:
+        return fail(str(exc))
+    except KeyboardInterrupt:
+        print("tetherwing: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,72 @@
+"""The human-readable summary of a run."""
+
+from __future__ import annotations
+
+
+def _w(x):
+    if x is None:
+        return "-"
+    a = abs(x)
+    if a >= 1e4:
+        return f"{x / 1e3:.3f} kW"
+    return f"{x:.4g} W"
+
+
+def _num(x, fmt="{:.4g}"):
+    return "-" if x is None else fmt.format(x)
+
+
+def summary(result, scenario=None, max_phase_rows=13):
+    """Short table: power per cycle or set, energy and duration per phase, tension, Loyd ratio, verdict."""
+    lines = []
+    title = result.name or "(scenario)"
+    desc = scenario.data.get("description") if scenario is not None else ""
+    lines.append(f"{title}: {result.system}, {result.schedule} schedule" + (f" - {desc}" if desc else ""))
+    verdict = "completed" if result.completed else f"DID NOT COMPLETE - {result.failure.message}"
+    lines.append(f"verdict: {verdict}")
+    if result.failure is not None:
+        f = result.failure
+        lines.append(f"  failure at t = {f.t_s:.6g} s: theta = {f.theta_deg:.6g} deg, theta' = {f.theta_dot_rad_s:.6g} "
+                     f"rad/s, l = {f.length_m:.6g} m (reason: {f.reason}{'/' + f.stall if f.stall else ''})")
+    other = "thesis" if result.metric == "accurate" else "accurate"
+    seg = result.last_complete_segment()
+    kind = result.segment_kind
+    if seg is not None:
+        lines.append(f"average power ({kind} {seg.index}, metric {result.metric}): {_w(result.average_power())}"
+                     f"   [metric {other}: {_w(result.average_power(other))}]")
+        lines.append(f"Loyd ratio: {result.loyd_ratio():.4f}  (Loyd limit {_w(result.loyd_limit_W)} at alpha = "
+                     f"{result.loyd_alpha_deg:.3g} deg, C_L = {result.loyd_lift_coefficient:.4g}, "
+                     f"C_D = {result.loyd_drag_coefficient:.4g})")
+    else:
+        lines.append(f"average power: no complete {kind} (Loyd limit {_w(result.loyd_limit_W)})")
+    lines.append("")
+    lines.append(f"{kind:>10} {'duration [s]':>13} {'energy [J]':>13} {'P accurate [W]':>15} {'P thesis [W]':>13}")
+    for s in result.segments:
+        mark = "" if s.completed else "  (incomplete)"
+        lines.append(f"{s.index:>10} {s.duration_s:>13.6g} {s.energy_J:>13.6g} "
+                     f"{_num(s.average_power_accurate_W, '{:.6g}'):>15} {_num(s.average_power_thesis_W, '{:.6g}'):>13}"
+                     f"{mark}")
+    rows = result.phases
+    shown = rows[-max_phase_rows:]
+    lines.append("")
+    which = "all phases" if len(shown) == len(rows) else f"last {len(shown)} of {len(rows)} phases"
+    lines.append(f"{which} (energy by metric accurate; thesis in brackets):")
+    ldot = "l' [m/s]"
+    lines.append(f"{'#':>4} {'phase':<22} {'beta [deg]':>11} {ldot:>9} {'t_start [s]':>12} "
+                 f"{'duration [s]':>13} {'energy [J]':>12} {'[thesis]':>12}  outcome")
+    for p in shown:
+        beta = "law" if p.beta_deg is None else f"{p.beta_deg:.4g}"
+        lines.append(f"{p.index:>4} {p.name:<22} {beta:>11} {p.reel_speed_m_s:>9.4g} {p.t_start_s:>12.6g} "
+                     f"{p.duration_s:>13.6g} {p.energy_J:>12.6g} {p.energy_thesis_J:>12.6g}  {p.outcome}")
+    if result.tension is not None:
+        t = result.tension
+        lines.append("")
+        lines.append(f"tension: {t.min_N:.6g} N to {t.max_N:.6g} N")
+        if t.goes_negative:
+            lines.append(f"  the tether pushes (T < 0) for {t.negative_duration_s:.4g} s in total, down to "
+                         f"{t.most_negative_N:.6g} N; the thesis model allows this, a real tether would go slack")
+    s = result.solver
+    lines.append("")
+    lines.append(f"engine {s['engine']}, rtol {s['rtol']:g}, atol {s['atol']:g}: {s['steps']} steps, "
+                 f"{s['rhs_evaluations']} right-hand-side evaluations")
+    return "\n".join(lines)

@@ -1,0 +1,38 @@
+"""Solver options shared by every engine."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """Tolerances, failure detectors and sampling.
+
+    Parameters
+    ----------
+    rtol, atol : float
+        Relative and absolute error tolerances of the integrator.
+    rest_theta_dot_rad_s, rest_theta_ddot_rad_s2 : float
+        The wing is *at rest* (a stroke that stalled into an equilibrium) when
+        |theta'| and |theta''| both fall below these [rad s⁻¹, rad s⁻²].
+    thesis_samples : int or None
+        N of the thesis metric's ``linspace(t_phase_start, thesis_t_final_s, N)``;
+        None: 9000 for the rigid boom and 7000 for the tethered wing (Appendix A).
+    thesis_t_final_s : float
+        End of that linspace [s] (``tfinal = 2000`` in Appendix A).
+    dense_points : int
+        Interpolated samples recorded inside each step for the time series.
+    tension_points : int
+        Samples per step at which tension extremes are taken.
+    """
+
+    rtol: float = 1e-10
+    atol: float = 1e-10
+    rest_theta_dot_rad_s: float = 1e-6
+    rest_theta_ddot_rad_s2: float = 1e-6
+    thesis_samples: Optional[int] = None
+    thesis_t_final_s: float = 2000.0
+    dense_points: int = 4
+    tension_points: int = 8

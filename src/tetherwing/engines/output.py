@@ -1,0 +1,48 @@
+"""What an engine returns: per-phase arrays plus an optional time series."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from ..physics.layout import N_STATE, OUTCOME_NOT_RUN
+
+
+@dataclass
+class EngineOutput:
+    """Raw result of one plan, indexed by phase.
+
+    ``energy`` is the exact integral of power (the energy state); ``energy_thesis`` the
+    trapezoidal rule on the Appendix A sample times. Tension extremes are taken at
+    ``tension_points`` samples per step; ``negative_tension_s`` comes from located
+    zero crossings of the tension.
+    """
+
+    outcome: np.ndarray
+    t_start: np.ndarray
+    t_end: np.ndarray
+    y_end: np.ndarray
+    energy: np.ndarray
+    energy_thesis: np.ndarray
+    tension_min: np.ndarray
+    tension_max: np.ndarray
+    negative_tension_s: np.ndarray
+    n_steps: np.ndarray
+    n_rhs: np.ndarray
+    message: str = ""
+    samples_t: Optional[np.ndarray] = None
+    samples_y: Optional[np.ndarray] = None
+    samples_phase: Optional[np.ndarray] = None
+
+    @classmethod
+    def empty(cls, n_phases):
+        nan = np.full(n_phases, np.nan)
+        return cls(
+            outcome=np.full(n_phases, OUTCOME_NOT_RUN, dtype=np.int64),
+            t_start=nan.copy(), t_end=nan.copy(), y_end=np.full((n_phases, N_STATE), np.nan),
+            energy=nan.copy(), energy_thesis=nan.copy(), tension_min=nan.copy(), tension_max=nan.copy(),
+            negative_tension_s=np.zeros(n_phases),
+            n_steps=np.zeros(n_phases, dtype=np.int64), n_rhs=np.zeros(n_phases, dtype=np.int64),
+        )

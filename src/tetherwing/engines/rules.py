@@ -1,0 +1,105 @@
+"""The rules every engine applies to a phase, compiled so both engines share them.
+
+- the end condition residual (theta, theta' or l minus its target);
+- the stall detectors: *reversed* (theta' turned against the stroke of a theta
+  phase) and *at rest* (|theta'| and |theta''| below their thresholds);
+- the tether floor (l reaching ``min_length``);
+- the checks at the start of a phase (already there, unreachable, at rest);
+- the thesis metric's sampling grid and the trapezoidal rule.
+"""
+
+import math
+
+import numpy as np
+from numba import njit
+
+from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, OUTCOME_AT_REST, OUTCOME_COMPLETED,
+                              OUTCOME_NOT_RUN, OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, SYSTEM_TETHER)
+
+
+@njit(cache=True)
+def end_residual(end_kind, end_value, theta, theta_dot, length):
+    """Signed distance to the end condition; the phase ends where it crosses zero."""
+    if end_kind == END_THETA:
+        return theta - end_value
+    if end_kind == END_THETA_DOT:
+        return theta_dot - end_value
+    return length - end_value
+
+
+@njit(cache=True)
+def rest_residual(theta_dot, theta_ddot, rest_theta_dot, rest_theta_ddot):
+    """Negative when the wing is at rest: max(|theta'|/w_r, |theta''|/a_r) - 1."""
+    return max(abs(theta_dot) / rest_theta_dot, abs(theta_ddot) / rest_theta_ddot) - 1.0
+
+
+@njit(cache=True)
+def watches_rest(end_kind):
+    """Length phases end at a known time whatever the wing does, so only theta and theta' phases stall."""
+    return end_kind != END_LENGTH
+
+
+@njit(cache=True)
+def watches_length(system, reel_speed):
+    """The tether floor matters only while reeling in."""
+    return system == SYSTEM_TETHER and reel_speed < 0.0
+
+
+@njit(cache=True)
+def start_check(system, end_kind, end_value, reel_speed, theta, theta_dot, length, theta_ddot,
+                min_length, rest_theta_dot, rest_theta_ddot):
+    """Verdict at the start of a phase, before integrating.
+
+    Returns
+    -------
+    (int, float)
+        ``OUTCOME_NOT_RUN`` to integrate (else the outcome reached at once), and the
+        stroke sign of a theta phase (+1 towards larger theta, -1 otherwise, 0 for others).
+    """
+    r = end_residual(end_kind, end_value, theta, theta_dot, length)
+    if r == 0.0:
+        return OUTCOME_COMPLETED, 0.0
+    sign = 0.0
+    if end_kind == END_THETA:
+        sign = 1.0 if end_value > theta else -1.0
+    if end_kind == END_LENGTH:
+        if reel_speed == 0.0 or (reel_speed > 0.0) != (end_value > length):
+            return OUTCOME_UNREACHABLE, sign
+    if system == SYSTEM_TETHER and length <= min_length:
+        return OUTCOME_TETHER_LENGTH, sign
+    if watches_rest(end_kind) and rest_residual(theta_dot, theta_ddot, rest_theta_dot, rest_theta_ddot) <= 0.0:
+        return OUTCOME_AT_REST, sign
+    return OUTCOME_NOT_RUN, sign
+
+
+@njit(cache=True)
+def thesis_grid(t_start, t_end, t_final, n):
+    """Appendix A's output times of one phase: linspace(t_start, t_final, n) before t_end, then t_end."""
+    if t_start < t_final and n >= 2:
+        h = (t_final - t_start) / (n - 1)
+        k = int(math.floor((t_end - t_start) / h)) + 1
+        if k > n:
+            k = n
+        # linspace(t_start, t_final, n)[:k] keeps the points strictly before t_end
+        while k > 0 and t_start + (k - 1) * h >= t_end:
+            k -= 1
+        if k < 1:
+            k = 1
+        out = np.empty(k + 1)
+        for i in range(k):
+            out[i] = t_start + i * h
+        out[k] = t_end
+        return out
+    out = np.empty(2)
+    out[0] = t_start
+    out[1] = t_end
+    return out
+
+
+@njit(cache=True)
+def trapezoid(t, y):
+    """Trapezoidal rule (MATLAB trapz)."""
+    s = 0.0
+    for i in range(t.shape[0] - 1):
+        s += 0.5 * (t[i + 1] - t[i]) * (y[i] + y[i + 1])
+    return s

@@ -1,0 +1,74 @@
+"""Reading polars from CSV (``alpha_deg`` plus a lift and a drag column)."""
+
+from __future__ import annotations
+
+import csv
+import math
+from importlib import resources
+from pathlib import Path
+
+from ..errors import InputError
+from ..models import Polar
+
+BUILTIN_POLARS = {
+    "naca0015_table_b1": (
+        "naca0015_table_b1.csv",
+        "Ramesh (2014), Table B.1: NACA 0015 section coefficients through 360 deg, "
+        "from Sheldahl and Klimas (1981), SAND80-2114",
+    ),
+}
+
+
+def read_polar_csv(path, lift_column="cl", drag_column="cd", name=None, source=""):
+    """Load a polar from a CSV file with ``alpha_deg`` and the named lift and drag columns.
+
+    Parameters
+    ----------
+    path : str or Path
+        CSV file with a header row.
+    lift_column, drag_column : str
+        Column names of the section lift and drag coefficients [-].
+    """
+    path = Path(path)
+    label = name or path.stem
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(f"polar.table: cannot read {str(path)!r}: {exc.strerror or exc}") from None
+    return parse_polar_csv(text, lift_column, drag_column, label, source or str(path))
+
+
+def parse_polar_csv(text, lift_column, drag_column, name, source):
+    """Parse CSV text into a Polar; every problem is one InputError line."""
+    rows = list(csv.reader(line for line in text.splitlines() if line.strip() and not line.lstrip().startswith("#")))
+    if not rows:
+        raise InputError(f"polar {name!r}: the file is empty")
+    header = [h.strip() for h in rows[0]]
+    for col in ("alpha_deg", lift_column, drag_column):
+        if col not in header:
+            raise InputError(f"polar {name!r}: no column {col!r}; the header has {', '.join(header)}")
+    ia, il, idr = header.index("alpha_deg"), header.index(lift_column), header.index(drag_column)
+    alpha, cl, cd = [], [], []
+    for n, row in enumerate(rows[1:], start=2):
+        try:
+            alpha.append(float(row[ia]))
+            cl.append(float(row[il]))
+            cd.append(float(row[idr]))
+        except (ValueError, IndexError):
+            raise InputError(f"polar {name!r}: line {n} is not numeric in alpha_deg, {lift_column}, {drag_column}") \
+                from None
+    for n, a in enumerate(alpha, start=2):
+        if not math.isfinite(a):
+            raise InputError(f"polar {name!r}: line {n} has a non-finite alpha_deg")
+    return Polar.from_degrees(alpha, cl, cd, name=name, source=source)
+
+
+def builtin_polar(name="naca0015_table_b1", lift_column="cl", drag_column="cd"):
+    """A polar shipped with the package (see ``BUILTIN_POLARS``)."""
+    try:
+        filename, source = BUILTIN_POLARS[name]
+    except KeyError:
+        raise InputError(f"polar.table: unknown built-in polar {name!r}; built-in: {', '.join(BUILTIN_POLARS)}, "
+                         "or give a path to a CSV file") from None
+    text = resources.files("tetherwing.data").joinpath(filename).read_text(encoding="utf-8")
+    return parse_polar_csv(text, lift_column, drag_column, name, source)

@@ -1,0 +1,163 @@
+"""The two physical systems as thin containers of SI parameters."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..physics import boom_inertia, loyd_power
+from ..physics.layout import (N_PARAMS, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH, P_DENSITY, P_GENERATOR_CONSTANT,
+                              P_INERTIA, P_LIFT_FACTOR, P_SPAN_EFFICIENCY, P_WIND_SPEED, P_WING_MASS,
+                              SYSTEM_BOOM, SYSTEM_TETHER)
+from .polar import Polar
+
+
+@dataclass(frozen=True)
+class Wind:
+    """Uniform free stream.
+
+    Parameters
+    ----------
+    speed_m_s : float
+        V_inf [m s⁻¹].
+    density_kg_m3 : float
+        rho [kg m⁻³]; 1.23 for air (Appendix A), about 1000 for water.
+    """
+
+    speed_m_s: float
+    density_kg_m3: float = 1.23
+
+
+@dataclass(frozen=True)
+class Wing:
+    """Rectangular wing with a section polar and the 3D correction of Eq. 2.8.
+
+    Parameters
+    ----------
+    mass_kg : float
+        Wing (kite) mass m [kg].
+    span_m, chord_m : float
+        Span b and chord c [m]; S = b c, AR = b / c.
+    polar : Polar
+        Section coefficients.
+    span_efficiency : float
+        e [-] of the induced drag c_l^2 / (pi e AR); 0.9 in the thesis.
+    lift_slope_correction : bool
+        Scale c_l by a/a0 of Eq. 2.9 (off in Appendix A, and by default).
+    lift_slope_efficiency : float
+        e1 [-] of Eq. 2.9.
+    """
+
+    mass_kg: float
+    span_m: float
+    chord_m: float
+    polar: Polar
+    span_efficiency: float = 0.9
+    lift_slope_correction: bool = False
+    lift_slope_efficiency: float = 0.9
+
+    @property
+    def area_m2(self):
+        """S = span x chord [m²]."""
+        return self.span_m * self.chord_m
+
+    @property
+    def aspect_ratio(self):
+        """AR = span / chord [-]."""
+        return self.span_m / self.chord_m
+
+    @property
+    def lift_factor(self):
+        """Multiplier on c_l: a/a0 of Eq. 2.9 when the correction is on, else 1 [-]."""
+        if not self.lift_slope_correction:
+            return 1.0
+        return Polar.finite_wing_lift_factor(self.polar.lift_slope_2d(), self.aspect_ratio,
+                                             self.lift_slope_efficiency)
+
+    def loyd_point(self):
+        """(alpha [rad], C_L, C_D) maximising C_L^3/C_D^2."""
+        return self.polar.loyd_point(self.aspect_ratio, self.span_efficiency, self.lift_factor)
+
+
+class _System:
+    kind: int
+    wing: Wing
+    wind: Wind
+
+    def _common(self):
+        p = np.zeros(N_PARAMS)
+        p[P_WIND_SPEED] = self.wind.speed_m_s
+        p[P_DENSITY] = self.wind.density_kg_m3
+        p[P_AREA] = self.wing.area_m2
+        p[P_ASPECT_RATIO] = self.wing.aspect_ratio
+        p[P_SPAN_EFFICIENCY] = self.wing.span_efficiency
+        p[P_LIFT_FACTOR] = self.wing.lift_factor
+        p[P_WING_MASS] = self.wing.mass_kg
+        return p
+
+    def loyd_limit_W(self):
+        """Loyd's crosswind limit (2/27) rho S V^3 C_L (C_L/C_D)^2 at the best polar point [W]."""
+        _, c_l, c_d = self.wing.loyd_point()
+        return loyd_power(self.wind.density_kg_m3, self.wing.area_m2, self.wind.speed_m_s, c_l, c_d)
+
+
+@dataclass(frozen=True)
+class RigidBoom(_System):
+    """Wing on a rigid boom of length l_b pivoting at a generator (chapter 2).
+
+    Parameters
+    ----------
+    wing : Wing
+    wind : Wind
+    boom_length_m : float
+        l_b [m].
+    boom_mass_kg : float
+        m_b [kg]; I_boom = m_b l_b^2 / 3.
+    generator_constant_N_m_s : float
+        k_gen [N m s]; generator torque -k_gen theta'.
+    """
+
+    wing: Wing
+    wind: Wind
+    boom_length_m: float
+    boom_mass_kg: float
+    generator_constant_N_m_s: float
+    kind = SYSTEM_BOOM
+    label = "rigid-boom"
+
+    @property
+    def inertia_kg_m2(self):
+        """I_boom + I_kite [kg m²]."""
+        return boom_inertia(self.boom_mass_kg, self.boom_length_m, self.wing.mass_kg)
+
+    def parameter_vector(self):
+        """Float64 parameter vector for the compiled physics."""
+        p = self._common()
+        p[P_BOOM_LENGTH] = self.boom_length_m
+        p[P_INERTIA] = self.inertia_kg_m2
+        p[P_GENERATOR_CONSTANT] = self.generator_constant_N_m_s
+        return p
+
+
+@dataclass(frozen=True)
+class TetheredWing(_System):
+    """Point-mass wing on a massless straight tether reeled by a drum (chapters 3-4).
+
+    Parameters
+    ----------
+    wing : Wing
+    wind : Wind
+    min_length_m : float
+        The run fails when the tether gets this short [m] (the model is singular at l = 0).
+    """
+
+    wing: Wing
+    wind: Wind
+    min_length_m: float = 0.01
+    kind = SYSTEM_TETHER
+    label = "tethered-wing"
+
+    def parameter_vector(self):
+        """Float64 parameter vector for the compiled physics."""
+        return self._common()

@@ -1,0 +1,53 @@
+"""Loyd's crosswind power limit, the yardstick every result is divided by."""
+
+import math
+
+from numba import njit
+
+from .polar import wing_coefficients
+
+GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)
+
+
+@njit(cache=True)
+def loyd_power(density, area, wind_speed, c_lift, c_drag):
+    """P_Loyd = (2/27) rho S V_inf^3 C_L (C_L/C_D)^2 [W] (Loyd 1980)."""
+    return 2.0 / 27.0 * density * area * wind_speed ** 3 * c_lift * (c_lift / c_drag) ** 2
+
+
+@njit(cache=True)
+def _merit(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
+    c_l, c_d = wing_coefficients(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor)
+    return c_l ** 3 / (c_d * c_d)
+
+
+@njit(cache=True)
+def best_loyd_alpha(nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
+    """Angle of attack [rad] that maximises C_L^3 / C_D^2 of the 3D-corrected polar.
+
+    A 0.01 deg scan over the whole turn, then golden-section refinement.
+    """
+    n = 36000
+    period = nodes[nodes.shape[0] - 1] - nodes[0]
+    step = period / n
+    best = 0
+    best_val = -1e300
+    for j in range(n):
+        v = _merit(nodes[0] + j * step, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor)
+        if v > best_val:
+            best_val = v
+            best = j
+    a = nodes[0] + (best - 1) * step
+    b = nodes[0] + (best + 1) * step
+    for _ in range(80):
+        c = b - GOLDEN * (b - a)
+        d = a + GOLDEN * (b - a)
+        if _merit(c, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor) > \
+                _merit(d, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
+            b = d
+        else:
+            a = c
+    alpha = 0.5 * (a + b)
+    if _merit(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor) < best_val:
+        alpha = nodes[0] + best * step
+    return alpha

@@ -1,0 +1,78 @@
+"""Aerofoil polar lookup: periodic linear interpolation and the 3D correction.
+
+All angles are in radians. The polar is given as node arrays covering exactly
+one turn (last node = first node + 2 pi, with equal values at both ends), so
+the lookup is periodic in the angle of attack.
+"""
+
+import math
+
+import numpy as np
+from numba import njit
+
+TWO_PI = 2.0 * math.pi
+
+
+@njit(cache=True)
+def fold_angle(angle):
+    """Fold an angle into (-pi, pi] [rad].
+
+    Mathematically the same as the Appendix A fold (A.1.2 lines 38-46), which
+    leaves exactly -pi unchanged; the polar is periodic so the two agree.
+    """
+    return angle - TWO_PI * math.ceil((angle - math.pi) / TWO_PI)
+
+
+@njit(cache=True)
+def interp_periodic(x, nodes, values):
+    """Linear interpolation of ``values`` at ``x``, periodic over the node span.
+
+    Parameters
+    ----------
+    x : float
+        Abscissa [rad], any real value.
+    nodes : ndarray
+        Strictly increasing abscissae [rad]; ``nodes[-1] - nodes[0]`` is the period.
+    values : ndarray
+        Ordinates at the nodes; ``values[-1] == values[0]``.
+    """
+    n = nodes.shape[0]
+    period = nodes[n - 1] - nodes[0]
+    u = (x - nodes[0]) % period
+    xx = nodes[0] + u
+    i = np.searchsorted(nodes, xx, side="right") - 1
+    if i < 0:
+        i = 0
+    elif i > n - 2:
+        i = n - 2
+    x0 = nodes[i]
+    t = (xx - x0) / (nodes[i + 1] - x0)
+    return values[i] + t * (values[i + 1] - values[i])
+
+
+@njit(cache=True)
+def wing_coefficients(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
+    """3D lift and drag coefficients at angle of attack ``alpha`` [rad].
+
+    C_L = f c_l(alpha) and C_D = c_d(alpha) + C_L^2 / (pi e AR) (Eq. 2.8 and
+    A.1.2 line 52), where f is 1 by default or the lift-slope ratio a/a0 of
+    Eq. 2.9 when that option is on.
+
+    Returns
+    -------
+    (float, float)
+        C_L [-], C_D [-].
+    """
+    c_l = lift_factor * interp_periodic(alpha, nodes, cl_nodes)
+    c_d = interp_periodic(alpha, nodes, cd_nodes) + c_l * c_l / (math.pi * span_efficiency * aspect_ratio)
+    return c_l, c_d
+
+
+@njit(cache=True)
+def lift_slope_factor(lift_slope_2d_per_rad, aspect_ratio, lift_efficiency):
+    """Finite-wing lift-slope ratio a/a0 of Eq. 2.9 [-].
+
+    Eq. 2.9 writes a = a0 / (1 + 180 a0 / (pi^2 e1 AR)) with a0 per degree;
+    with a0 per radian this is a = a0 / (1 + a0 / (pi e1 AR)).
+    """
+    return 1.0 / (1.0 + lift_slope_2d_per_rad / (math.pi * lift_efficiency * aspect_ratio))

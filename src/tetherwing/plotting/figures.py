@@ -1,0 +1,86 @@
+"""The figures the thesis shows, from a Result's time series.
+
+Time histories of theta, theta', l, beta, P, T and V_r, and the phase planes
+(Figs. 2.7-2.8, 2.12-2.14, 4.5-4.13, 4.20-4.25). Axes carry units.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+# name -> (x column, y column, x label, y label, tethered wing only, thesis figures)
+FIGURES = {
+    "theta": ("t_s", "theta_deg", "Time [s]", "Theta [deg]", False, "2.7a, 2.12a"),
+    "theta_dot": ("t_s", "theta_dot_rad_s", "Time [s]", "Theta dot [rad/s]", False, "2.7b, 2.12b"),
+    "beta": ("t_s", "beta_deg", "Time [s]", "Beta [deg]", False, "2.13, 4.5, 4.20"),
+    "power": ("t_s", "power_W", "Time [s]", "Power [W]", False, "4.9-4.11, 4.23-4.24"),
+    "apparent_wind": ("t_s", "apparent_wind_m_s", "Time [s]", "Relative velocity V_r [m/s]", False, "4.12"),
+    "phase_plane": ("theta_deg", "theta_dot_rad_s", "Theta [deg]", "Theta dot [rad/s]", False, "2.8, 2.14, 4.22, 4.25"),
+    "length": ("t_s", "length_m", "Time [s]", "Tether length [m]", True, "4.6, 4.21"),
+    "tension": ("t_s", "tension_N", "Time [s]", "Tension [N]", True, "3.6"),
+    "theta_dot_vs_length": ("length_m", "theta_dot_rad_s", "Tether length [m]", "Theta dot [rad/s]", True, "4.7"),
+    "apparent_wind_vs_theta": ("theta_deg", "apparent_wind_m_s", "Theta [deg]", "Relative velocity V_r [m/s]", True,
+                               "4.8, 4.13"),
+}
+
+
+def _series(result):
+    if result.timeseries is None:
+        raise ValueError("the result has no time series; run it with record=True")
+    return result.timeseries
+
+
+def _draw(ax, ts, name):
+    x, y, xl, yl, _, fig = FIGURES[name]
+    ax.plot(ts[x], ts[y], lw=0.9)
+    ax.set_xlabel(xl)
+    ax.set_ylabel(yl)
+    ax.grid(True, alpha=0.3)
+    return fig
+
+
+def _wanted(result, kinds):
+    tether = result.system == "tethered-wing"
+    names = [n for n, spec in FIGURES.items() if tether or not spec[4]]
+    return [n for n in names if kinds is None or n in kinds]
+
+
+def write_result_figures(result, directory, kinds=None, dpi=110):
+    """Write one PNG per figure kind into ``directory``; returns the paths."""
+    ts = _series(result)
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for name in _wanted(result, kinds):
+        fig = Figure(figsize=(6.4, 4.0))
+        FigureCanvasAgg(fig)
+        ax = fig.add_subplot()
+        thesis = _draw(ax, ts, name)
+        ax.set_title(f"{result.name or result.system}: {name.replace('_', ' ')} (cf. thesis Fig. {thesis})",
+                     fontsize=9)
+        fig.tight_layout()
+        path = directory / f"{result.name or 'result'}_{name}.png"
+        tmp = path.with_name(f".{path.name}.tmp")
+        fig.savefig(tmp, dpi=dpi, format="png")
+        tmp.replace(path)
+        paths.append(path)
+    return paths
+
+
+def overview(result, kinds=None):
+    """One Figure with every panel."""
+    ts = _series(result)
+    names = _wanted(result, kinds)
+    cols = 2
+    rows = int(np.ceil(len(names) / cols))
+    fig = Figure(figsize=(11, 2.6 * rows))
+    FigureCanvasAgg(fig)
+    for k, name in enumerate(names, start=1):
+        _draw(fig.add_subplot(rows, cols, k), ts, name)
+    fig.suptitle(result.name or result.system)
+    fig.tight_layout()
+    return fig

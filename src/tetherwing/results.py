@@ -1,0 +1,260 @@
+"""Result objects: verdict, failure record, phases, cycles or sets, average power, Loyd ratio.
+
+Numbers carry their unit in their name. Every average power says which metric
+produced it: ``accurate`` (the energy state, exact up to the integrator's
+tolerance) or ``thesis`` (the trapezoidal rule on Appendix A's output times).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Dict, List, Optional
+
+import numpy as np
+
+METRICS = ("accurate", "thesis")
+
+REASONS = {
+    # outcome code -> (reason, stall detail)
+    1: ("time_limit", None),
+    2: ("stalled", "reversed"),
+    3: ("stalled", "at_rest"),
+    4: ("tether_length", None),
+    5: ("non_finite", None),
+    6: ("solver_failed", None),
+    7: ("unreachable", None),
+}
+
+
+@dataclass(frozen=True)
+class Failure:
+    """Why and where a run stopped short.
+
+    ``reason`` is one of time_limit, stalled, tether_length, non_finite, solver_failed,
+    unreachable; for ``stalled``, ``stall`` says whether theta' reversed against the
+    stroke or the wing came to rest.
+    """
+
+    phase_index: int
+    phase_name: str
+    reason: str
+    message: str
+    t_s: float
+    theta_deg: float
+    theta_dot_rad_s: float
+    length_m: float
+    stall: Optional[str] = None
+    cycle: Optional[int] = None
+    set: Optional[int] = None
+
+    def to_dict(self):
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class PhaseRecord:
+    """One phase as run. Energies in J (positive: harvested), times in s."""
+
+    index: int
+    name: str
+    cycle: Optional[int]
+    set: Optional[int]
+    bridle: str
+    beta_deg: Optional[float]
+    reel_speed_m_s: float
+    end_condition: str
+    outcome: str
+    t_start_s: float
+    t_end_s: float
+    duration_s: float
+    energy_J: float
+    energy_thesis_J: float
+    tension_min_N: Optional[float]
+    tension_max_N: Optional[float]
+    negative_tension_s: float
+    theta_end_deg: float
+    theta_dot_end_rad_s: float
+    length_end_m: float
+    steps: int
+    rhs_evaluations: int
+
+    def to_dict(self):
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class SegmentRecord:
+    """A cycle or set: its energy and average power by both metrics."""
+
+    kind: str
+    index: int
+    completed: bool
+    t_start_s: float
+    t_end_s: float
+    duration_s: float
+    energy_J: float
+    energy_thesis_J: float
+    average_power_accurate_W: Optional[float]
+    average_power_thesis_W: Optional[float]
+
+    def average_power(self, metric):
+        return self.average_power_accurate_W if metric == "accurate" else self.average_power_thesis_W
+
+    def energy(self, metric):
+        return self.energy_J if metric == "accurate" else self.energy_thesis_J
+
+    def to_dict(self, metric):
+        return {"index": self.index, "completed": self.completed, "average_power_W": self.average_power(metric),
+                "energy_J": self.energy(metric), "duration_s": self.duration_s, "t_start_s": self.t_start_s,
+                "t_end_s": self.t_end_s, "average_power_accurate_W": self.average_power_accurate_W,
+                "average_power_thesis_W": self.average_power_thesis_W}
+
+
+@dataclass(frozen=True)
+class TensionSummary:
+    """Tether tension over the run. The thesis model lets the tether push (T < 0)."""
+
+    min_N: float
+    max_N: float
+    negative_duration_s: float
+    most_negative_N: Optional[float]
+
+    @property
+    def goes_negative(self):
+        return self.most_negative_N is not None
+
+    def to_dict(self):
+        d = asdict(self)
+        d["goes_negative"] = self.goes_negative
+        return d
+
+
+@dataclass
+class Result:
+    """Outcome of one simulation (see ``tetherwing.simulate``).
+
+    Attributes
+    ----------
+    completed : bool
+        True when every phase reached its end condition.
+    failure : Failure or None
+    phases : list of PhaseRecord
+    segments : list of SegmentRecord
+        Cycles (rigid boom, half cycle) or sets (CLRS/RRS).
+    metric : str
+        Metric of ``average_power_W``: ``accurate`` or ``thesis``.
+    loyd_limit_W : float
+        Loyd's crosswind limit for this wing and wind [W].
+    timeseries : dict of ndarray or None
+        Named signals (see ``to_pandas``).
+    """
+
+    name: str
+    system: str
+    schedule: str
+    engine: str
+    metric: str
+    completed: bool
+    failure: Optional[Failure]
+    phases: List[PhaseRecord]
+    segments: List[SegmentRecord]
+    loyd_limit_W: float
+    loyd_alpha_deg: float
+    loyd_lift_coefficient: float
+    loyd_drag_coefficient: float
+    tension: Optional[TensionSummary]
+    solver: Dict[str, float] = field(default_factory=dict)
+    timeseries: Optional[Dict[str, np.ndarray]] = None
+
+    # -- headline numbers ----------------------------------------------------
+    @property
+    def segment_kind(self):
+        return self.segments[0].kind if self.segments else "cycle"
+
+    def last_complete_segment(self):
+        done = [s for s in self.segments if s.completed]
+        return done[-1] if done else None
+
+    def average_power(self, metric=None):
+        """Average power of the last complete cycle or set [W] by ``metric``; None if none completed."""
+        seg = self.last_complete_segment()
+        return None if seg is None else seg.average_power(metric or self.metric)
+
+    @property
+    def average_power_W(self):
+        """Average power of the last complete cycle or set by this result's metric [W]."""
+        return self.average_power()
+
+    def loyd_ratio(self, metric=None):
+        """Average power divided by Loyd's limit [-]; None if no cycle or set completed."""
+        p = self.average_power(metric)
+        return None if p is None else p / self.loyd_limit_W
+
+    # -- conversions ---------------------------------------------------------
+    def to_dict(self):
+        """JSON-ready summary (the ``--json`` output)."""
+        key = "sets" if self.segment_kind == "set" else "cycles"
+        return {
+            "name": self.name,
+            "system": self.system,
+            "schedule": self.schedule,
+            "engine": self.engine,
+            "completed": self.completed,
+            "failure": None if self.failure is None else self.failure.to_dict(),
+            "metric": self.metric,
+            "average_power_W": self.average_power(),
+            "average_power_accurate_W": self.average_power("accurate"),
+            "average_power_thesis_W": self.average_power("thesis"),
+            "loyd_ratio": self.loyd_ratio(),
+            "loyd_limit_W": self.loyd_limit_W,
+            "loyd_point": {"alpha_deg": self.loyd_alpha_deg, "lift_coefficient": self.loyd_lift_coefficient,
+                           "drag_coefficient": self.loyd_drag_coefficient},
+            "segment_kind": self.segment_kind,
+            key: [s.to_dict(self.metric) for s in self.segments],
+            "phases": [p.to_dict() for p in self.phases],
+            "tension": None if self.tension is None else self.tension.to_dict(),
+            "solver": self.solver,
+        }
+
+    def to_json(self, **kw):
+        return json.dumps(_finite(self.to_dict()), **kw)
+
+    def to_pandas(self):
+        """Time series as a DataFrame, one row per sample, columns with units in their names."""
+        import pandas as pd
+        if self.timeseries is None:
+            raise ValueError("this result was run with record=False and has no time series")
+        return pd.DataFrame(self.timeseries)
+
+    def phases_frame(self):
+        """Phase records as a DataFrame."""
+        import pandas as pd
+        return pd.DataFrame([p.to_dict() for p in self.phases])
+
+    def plot(self, directory=None, **kw):
+        """Figures of the time series (hands off to ``tetherwing.plotting``).
+
+        With ``directory``, writes the PNG set and returns the paths; otherwise
+        returns one overview Figure.
+        """
+        from . import plotting
+        if directory is not None:
+            return plotting.write_result_figures(self, directory, **kw)
+        return plotting.overview(self, **kw)
+
+
+def _finite(obj):
+    """Replace NaN/inf by None so the JSON is standard."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_finite(v) for v in obj]
+    if isinstance(obj, (np.floating,)):
+        return _finite(float(obj))
+    if isinstance(obj, (np.integer,)):
+        return int(obj)
+    return obj

@@ -1,0 +1,88 @@
+"""Scenario -> model objects (system, schedule, initial state, solver options)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..control import BridleGrid, FixedBridle, StrokePhase, TorqueMaxBridle, boom_cycles, half_cycle, reeling_sets
+from ..engines import SolverOptions
+from ..io import BUILTIN_POLARS, builtin_polar, read_polar_csv
+from ..models import InitialState, RigidBoom, TetheredWing, Wind, Wing
+
+rad = math.radians
+
+
+@dataclass(frozen=True)
+class Built:
+    """Everything ``simulate`` needs, built from a scenario."""
+
+    system: object
+    schedule: object
+    initial: InitialState
+    solver: SolverOptions
+    engine: str
+
+
+def _polar(d, base_dir):
+    p = d["polar"]
+    if p["table"] in BUILTIN_POLARS:
+        return builtin_polar(p["table"], p["lift_column"], p["drag_column"])
+    path = Path(p["table"])
+    if not path.is_absolute() and base_dir is not None:
+        path = base_dir / path
+    return read_polar_csv(path, p["lift_column"], p["drag_column"])
+
+
+def build(scenario) -> Built:
+    d = scenario.data
+    polar = _polar(d, scenario.base_dir)
+    w = d["wing"]
+    wing = Wing(mass_kg=w["mass_kg"], span_m=w["span_m"], chord_m=w["chord_m"], polar=polar,
+                span_efficiency=w["span_efficiency"], lift_slope_correction=d["polar"]["lift_slope_correction"],
+                lift_slope_efficiency=d["polar"]["lift_slope_efficiency"])
+    wind = Wind(d["wind"]["speed_m_s"], d["wind"]["density_kg_m3"])
+    s = d["solver"]
+    solver = SolverOptions(rtol=s["rtol"], atol=s["atol"], rest_theta_dot_rad_s=s["rest_theta_dot_rad_s"],
+                           rest_theta_ddot_rad_s2=s["rest_theta_ddot_rad_s2"], thesis_samples=s["thesis_samples"],
+                           thesis_t_final_s=s["thesis_t_final_s"])
+    tmax = s["max_phase_duration_s"]
+    sch = d["schedule"]
+    if d["system"] == "rigid-boom":
+        b = d["boom"]
+        system = RigidBoom(wing, wind, b["length_m"], b["mass_kg"], b["generator_constant_N_m_s"])
+        br = d["bridle"]
+        if br["law"] == "fixed":
+            ret = -br["beta_deg"] if br["return_beta_deg"] is None else br["return_beta_deg"]
+            deploy, back = FixedBridle(rad(br["beta_deg"])), FixedBridle(rad(ret))
+        else:
+            grid = BridleGrid(rad(br["table_theta_min_deg"]), rad(br["table_theta_max_deg"]), br["table_theta_points"],
+                              br["table_theta_dot_min_rad_s"], br["table_theta_dot_max_rad_s"],
+                              br["table_theta_dot_points"])
+            deploy, back = TorqueMaxBridle(+1, grid), TorqueMaxBridle(-1, grid)
+        schedule = boom_cycles(rad(sch["theta_end_deg"]), deploy, back, sch["cycles"], tmax)
+        th0 = -sch["theta_end_deg"] if d["start"]["theta_deg"] is None else d["start"]["theta_deg"]
+        initial = InitialState(rad(th0), d["start"]["theta_dot_rad_s"], b["length_m"])
+    else:
+        t = d["tether"]
+        system = TetheredWing(wing, wind, t["min_length_m"])
+        initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], t["initial_length_m"])
+        if sch["kind"] == "half-cycle":
+            schedule = half_cycle(rad(sch["beta1_deg"]), sch["reel_speed1_m_s"], sch["theta_dot_target_rad_s"],
+                                  rad(sch["beta2_deg"]), sch["reel_speed2_m_s"], sch["theta_dot_final_rad_s"], tmax)
+        else:
+            def pick(key, default):
+                return default if sch[key] is None else sch[key]
+            strokes = [
+                StrokePhase(rad(sch["beta1_deg"]), sch["reel_speed1_m_s"], rad(sch["theta_switch_deg"])),
+                StrokePhase(rad(sch["beta2_deg"]), sch["reel_speed2_m_s"], rad(sch["theta_end_deg"])),
+                StrokePhase(rad(pick("beta3_deg", -sch["beta1_deg"])), pick("reel_speed3_m_s", sch["reel_speed1_m_s"]),
+                            rad(pick("theta_switch2_deg", -sch["theta_switch_deg"]))),
+                StrokePhase(rad(pick("beta4_deg", -sch["beta2_deg"])), pick("reel_speed4_m_s", sch["reel_speed2_m_s"]),
+                            rad(pick("theta_end2_deg", -sch["theta_end_deg"]))),
+            ]
+            schedule = reeling_sets(strokes, rad(sch["beta5_deg"]), sch["reel_speed5_m_s"],
+                                    pick("retraction_length_m", t["initial_length_m"]), sch["cycles_per_set"],
+                                    sch["sets"], tmax)
+    return Built(system, schedule, initial, solver, s["engine"])

@@ -1,0 +1,229 @@
+"""Scenario: a validated, complete scenario file (strict: unknown keys are errors)."""
+
+from __future__ import annotations
+
+import copy
+import difflib
+from pathlib import Path
+from typing import Any, Mapping
+
+from ..errors import InputError
+from ..io import format_scalar, load_yaml
+from .schema import REQUIRED, SCHEDULES, SYSTEM_SECTIONS, TOP, Field, is_finite_number, sections_for
+
+TOP_KEYS = {f.key: f for f in TOP}
+
+
+def _suggest(word, options):
+    close = difflib.get_close_matches(word, list(options), n=1, cutoff=0.6)
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
+def _check_value(path, f: Field, value):
+    """Type and range check of one value; returns it normalised (ints to floats for float keys)."""
+    if value is None:
+        if f.nullable:
+            return None
+        raise InputError(f"{path}: must be set ({f.range_text()}), got null")
+    if f.type == "float":
+        if not is_finite_number(value):
+            raise InputError(f"{path}: expected {f.range_text()} [{f.unit}], got {value!r}")
+        value = float(value)
+    elif f.type == "int":
+        if isinstance(value, float) and value.is_integer():
+            value = int(value)
+        if not isinstance(value, int) or isinstance(value, bool):
+            raise InputError(f"{path}: expected {f.range_text()}, got {value!r}")
+    elif f.type == "bool":
+        if not isinstance(value, bool):
+            raise InputError(f"{path}: expected true or false, got {value!r}")
+        return value
+    elif f.type == "str":
+        if not isinstance(value, str):
+            raise InputError(f"{path}: expected text, got {value!r}")
+        return value
+    elif f.type == "choice":
+        if value not in f.choices:
+            raise InputError(f"{path}: expected {f.range_text()}, got {value!r}{_suggest(str(value), f.choices)}")
+        return value
+    lo_bad = f.low is not None and (value <= f.low if f.open_low else value < f.low)
+    hi_bad = f.high is not None and (value >= f.high if f.open_high else value > f.high)
+    if lo_bad or hi_bad:
+        unit = f" [{f.unit}]" if f.unit != "-" else ""
+        raise InputError(f"{path}: {value!r} is out of range; expected {f.range_text()}{unit}")
+    return value
+
+
+class Scenario:
+    """A complete scenario: every key present (defaults filled in), validated.
+
+    Use ``load_scenario``/``load_preset`` to make one, ``with_updates`` to change
+    parameters, ``build`` to get the model objects, and ``to_yaml`` to write it.
+    """
+
+    def __init__(self, raw: Mapping, base_dir=None, origin="<scenario>"):
+        self.origin = origin
+        self.base_dir = Path(base_dir) if base_dir is not None else None
+        self.data = self._validate(raw)
+        from .build import build  # a full build catches what only the model can check (the polar file)
+        self._built = build(self)
+
+    # -- validation --------------------------------------------------------
+    @staticmethod
+    def _validate(raw):
+        if not isinstance(raw, Mapping):
+            raise InputError("the scenario must be a mapping of sections (wind:, wing:, ...)")
+        system = raw.get("system")
+        if system not in SYSTEM_SECTIONS:
+            raise InputError(f"system: expected one of {', '.join(SYSTEM_SECTIONS)}, got {system!r}")
+        sched = raw.get("schedule")
+        if not isinstance(sched, Mapping):
+            raise InputError("schedule: required section with a 'kind' key "
+                             f"({', '.join(SCHEDULES[system])})")
+        kind = sched.get("kind")
+        if kind not in SCHEDULES[system]:
+            raise InputError(f"schedule.kind: expected one of {', '.join(SCHEDULES[system])} for system {system}, "
+                             f"got {kind!r}")
+        sections = sections_for(system, kind)
+        for key in raw:
+            if key not in TOP_KEYS and key not in sections:
+                raise InputError(f"{key}: unknown section or key for a {system} scenario"
+                                 f"{_suggest(str(key), list(TOP_KEYS) + list(sections))}")
+        data = {}
+        for f in TOP:
+            value = raw.get(f.key, f.default)
+            if value is REQUIRED:
+                raise InputError(f"{f.key}: required")
+            data[f.key] = _check_value(f.key, f, value)
+        for name, fields in sections.items():
+            section = raw.get(name, {})
+            if section is None:
+                section = {}
+            if not isinstance(section, Mapping):
+                raise InputError(f"{name}: must be a section of keys, got {section!r}")
+            known = {f.key: f for f in fields}
+            for key in section:
+                if key not in known:
+                    raise InputError(f"{name}.{key}: unknown key{_suggest(str(key), known)}; "
+                                     f"{name} takes {', '.join(known)}")
+            out = {}
+            for f in fields:
+                value = section.get(f.key, f.default)
+                if value is REQUIRED:
+                    raise InputError(f"{name}.{f.key}: required ({f.range_text()}"
+                                     f"{'' if f.unit == '-' else ' [' + f.unit + ']'})")
+                out[f.key] = _check_value(f"{name}.{f.key}", f, value)
+            data[name] = out
+        from .checks import check_consistency
+        check_consistency(data)
+        return data
+
+    # -- access -------------------------------------------------------------
+    @property
+    def name(self):
+        return self.data["name"]
+
+    @property
+    def system(self):
+        return self.data["system"]
+
+    @property
+    def schedule_kind(self):
+        return self.data["schedule"]["kind"]
+
+    def sections(self):
+        return sections_for(self.system, self.schedule_kind)
+
+    def resolve_key(self, key):
+        """Full ``section.key`` of a dotted key or a key name unique across sections."""
+        sections = self.sections()
+        if key in TOP_KEYS:
+            return key
+        if "." in key:
+            sec, _, leaf = key.partition(".")
+            if sec not in sections:
+                raise InputError(f"{key}: unknown section {sec!r}{_suggest(sec, sections)}")
+            names = [f.key for f in sections[sec]]
+            if leaf not in names:
+                raise InputError(f"{key}: unknown key{_suggest(leaf, names)}; {sec} takes {', '.join(names)}")
+            return key
+        hits = [f"{sec}.{f.key}" for sec, fields in sections.items() for f in fields if f.key == key]
+        if len(hits) == 1:
+            return hits[0]
+        if len(hits) > 1:
+            raise InputError(f"{key}: ambiguous; write one of {', '.join(hits)}")
+        every = [f"{sec}.{f.key}" for sec, fields in sections.items() for f in fields]
+        leaves = [f.key for fields in sections.values() for f in fields]
+        raise InputError(f"{key}: unknown key for a {self.system} scenario{_suggest(key, leaves + every)}")
+
+    def field(self, key):
+        full = self.resolve_key(key)
+        if full in TOP_KEYS:
+            return TOP_KEYS[full]
+        sec, _, leaf = full.partition(".")
+        return next(f for f in self.sections()[sec] if f.key == leaf)
+
+    def get(self, key):
+        full = self.resolve_key(key)
+        if full in TOP_KEYS:
+            return self.data[full]
+        sec, _, leaf = full.partition(".")
+        return self.data[sec][leaf]
+
+    def with_updates(self, updates: Mapping[str, Any]) -> "Scenario":
+        """A new Scenario with ``{key: value}`` applied (keys dotted or unique names) and re-validated."""
+        raw = copy.deepcopy(self.data)
+        order = sorted(updates.items(), key=lambda kv: 0 if kv[0] in ("system", "schedule.kind") else 1)
+        for key, value in order:
+            full = self.resolve_key(key)
+            if full in TOP_KEYS:
+                raw[full] = value
+            else:
+                sec, _, leaf = full.partition(".")
+                raw[sec][leaf] = value
+        return Scenario(raw, base_dir=self.base_dir, origin=self.origin)
+
+    def build(self):
+        """(system, schedule, initial state, solver options, engine name) for ``simulate``."""
+        return self._built
+
+    # -- output -------------------------------------------------------------
+    def to_yaml(self):
+        """The complete scenario as commented YAML that ``tetherwing run`` accepts."""
+        lines = [f"# tetherwing scenario: {self.name or '(unnamed)'}",
+                 "# Every key with its unit and meaning; null means derived, as its comment says.",
+                 "# SI units inside; degrees only in keys ending _deg."]
+        for f in TOP:
+            lines.append(f"{f.key}: {format_scalar(self.data[f.key])}")
+        for sec, fields in self.sections().items():
+            lines.append("")
+            lines.append(f"{sec}:")
+            width = max(len(f.key) + len(format_scalar(self.data[sec][f.key])) for f in fields) + 4
+            for f in fields:
+                value = format_scalar(self.data[sec][f.key])
+                entry = f"  {f.key}: {value}"
+                unit = "" if f.unit == "-" else f"[{f.unit}] "
+                extra = f" null = {f.derived}." if f.derived else ""
+                lines.append(f"{entry:<{width + 2}} # {unit}{f.doc}{extra}")
+        return "\n".join(lines) + "\n"
+
+    def __repr__(self):
+        return f"Scenario({self.name!r}, system={self.system!r}, schedule={self.schedule_kind!r})"
+
+
+def scenario_from_text(text, origin="<scenario>", base_dir=None):
+    """Parse and validate YAML text; every problem is a one-line InputError naming the key."""
+    raw = load_yaml(text, origin)
+    if raw is None:
+        raise InputError(f"{origin}: the file is empty")
+    return Scenario(raw, base_dir=base_dir, origin=origin)
+
+
+def load_scenario(path):
+    """Load and validate a scenario file."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    return scenario_from_text(text, origin=str(path), base_dir=path.parent)

@@ -1,0 +1,220 @@
+"""The scenario file format: every key, its unit, its range and its default.
+
+This table is the single source of truth: validation, ``tetherwing show`` and
+the generated parameter reference (docs/parameters.md) all read it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Optional, Tuple
+
+from ..engines import DEFAULT_ENGINE, ENGINES
+
+REQUIRED = object()
+
+
+@dataclass(frozen=True)
+class Field:
+    """One scenario key.
+
+    ``low``/``high`` bound numbers; ``open_low``/``open_high`` make the bound strict.
+    ``nullable`` keys accept null, meaning "derived" (``derived`` says from what).
+    """
+
+    key: str
+    type: str                 # float | int | bool | str | choice
+    unit: str
+    doc: str
+    default: Any = REQUIRED
+    low: Optional[float] = None
+    high: Optional[float] = None
+    open_low: bool = False
+    open_high: bool = False
+    choices: Tuple[str, ...] = ()
+    nullable: bool = False
+    derived: str = ""
+
+    def range_text(self):
+        if self.type == "choice":
+            return "one of " + ", ".join(self.choices)
+        if self.type == "bool":
+            return "true or false"
+        if self.type == "str":
+            return "text"
+        lo = "-inf" if self.low is None else f"{self.low:g}"
+        hi = "inf" if self.high is None else f"{self.high:g}"
+        left = "(" if (self.open_low or self.low is None) else "["
+        right = ")" if (self.open_high or self.high is None) else "]"
+        kind = "an integer" if self.type == "int" else "a finite number"
+        return f"{kind} in {left}{lo}, {hi}{right}"
+
+
+def _f(key, unit, doc, default=REQUIRED, low=None, high=None, open_low=False, open_high=False, nullable=False,
+       derived=""):
+    return Field(key, "float", unit, doc, default, low, high, open_low, open_high, (), nullable, derived)
+
+
+def _i(key, doc, default=REQUIRED, low=None, high=None, nullable=False, derived=""):
+    return Field(key, "int", "-", doc, default, low, high, nullable=nullable, derived=derived)
+
+
+ANGLE = dict(low=-360.0, high=360.0)
+REEL = dict(low=-1000.0, high=1000.0)
+
+# --- sections common to every system ------------------------------------------------
+TOP = (
+    Field("name", "str", "-", "Short name of the scenario.", ""),
+    Field("system", "choice", "-", "Which physical system.", REQUIRED, choices=("rigid-boom", "tethered-wing")),
+    Field("description", "str", "-", "One line on what this scenario is.", ""),
+    Field("source", "str", "-", "Where the numbers come from (thesis tables, searches).", ""),
+    Field("notes", "str", "-", "Anything a user should know before trusting the numbers.", ""),
+)
+
+WIND = (
+    _f("speed_m_s", "m s⁻¹", "Free-stream speed V_inf.", REQUIRED, 0.0, 200.0, open_low=True),
+    _f("density_kg_m3", "kg m⁻³", "Fluid density rho: 1.23 for air (Appendix A), about 1000 for water.", 1.23,
+       0.0, 2000.0, open_low=True),
+)
+
+WING = (
+    _f("mass_kg", "kg", "Wing (kite) mass m.", REQUIRED, 0.0, 1e6, open_low=True),
+    _f("span_m", "m", "Span b; area S = b c, aspect ratio AR = b / c.", REQUIRED, 0.0, 1e4, open_low=True),
+    _f("chord_m", "m", "Chord c.", REQUIRED, 0.0, 1e4, open_low=True),
+    _f("span_efficiency", "-", "Span efficiency e of the induced drag c_l^2/(pi e AR) (Eq. 2.8).", 0.9,
+       0.0, 1.0, open_low=True),
+)
+
+POLAR = (
+    Field("table", "str", "-", "Built-in polar name, or a CSV path (relative to the scenario file) with columns "
+          "alpha_deg and the lift and drag columns below, covering one full turn.", "naca0015_table_b1"),
+    Field("lift_column", "str", "-", "CSV column of the 2D lift coefficient c_l. Table B.1's `CL` column is `cl` "
+          "shifted by one row, not a 3D correction, so the model takes `cl` and adds induced drag itself, as the "
+          "Appendix A code does.", "cl"),
+    Field("drag_column", "str", "-", "CSV column of the 2D drag coefficient c_d.", "cd"),
+    Field("lift_slope_correction", "bool", "-", "Scale c_l by the finite-wing slope ratio a/a0 of Eq. 2.9 "
+          "(Appendix A does not).", False),
+    _f("lift_slope_efficiency", "-", "e1 of Eq. 2.9.", 0.9, 0.0, 1.0, open_low=True),
+)
+
+SOLVER = (
+    Field("engine", "choice", "-", "Integration engine.", DEFAULT_ENGINE, choices=tuple(ENGINES)),
+    _f("rtol", "-", "Relative tolerance.", 1e-10, 0.0, 1e-2, open_low=True),
+    _f("atol", "-", "Absolute tolerance (on theta [rad], theta' [rad s⁻¹], l [m], energy [J]).", 1e-10,
+       0.0, 1.0, open_low=True),
+    _f("max_phase_duration_s", "s", "A phase that has not ended after this long fails with time_limit "
+       "(2000 s is the ode45 horizon of Appendix A).", 2000.0, 0.0, 1e7, open_low=True),
+    _f("rest_theta_dot_rad_s", "rad s⁻¹", "Stall detector: the wing is at rest when |theta'| is below this ...",
+       1e-6, 0.0, 1.0, open_low=True),
+    _f("rest_theta_ddot_rad_s2", "rad s⁻²", "... and |theta''| is below this.", 1e-6, 0.0, 1.0, open_low=True),
+    _i("thesis_samples", "N of the thesis metric's linspace(t_phase_start, thesis_t_final_s, N).", None, 2, 10**7,
+       nullable=True, derived="9000 for the rigid boom, 7000 for the tethered wing (Appendix A)"),
+    _f("thesis_t_final_s", "s", "End of that linspace (tfinal in Appendix A).", 2000.0, 0.0, 1e9, open_low=True),
+)
+
+# --- rigid boom -----------------------------------------------------------------------
+BOOM = (
+    _f("length_m", "m", "Boom length l_b.", REQUIRED, 0.0, 1e5, open_low=True),
+    _f("mass_kg", "kg", "Boom mass m_b; I_boom = m_b l_b^2 / 3.", REQUIRED, 0.0, 1e7),
+    _f("generator_constant_N_m_s", "N m s", "Generator constant k_gen; torque -k_gen theta', power k_gen theta'^2.",
+       REQUIRED, 0.0, 1e9),
+)
+
+BOOM_START = (
+    _f("theta_deg", "deg", "Initial boom angle.", None, -180.0, 180.0, nullable=True,
+       derived="-schedule.theta_end_deg (the thesis starts at theta_start = -theta_end)"),
+    _f("theta_dot_rad_s", "rad s⁻¹", "Initial angular velocity.", 0.0, -100.0, 100.0),
+)
+
+BOOM_SCHEDULE = (
+    Field("kind", "choice", "-", "Schedule template.", REQUIRED, choices=("boom-cycle",)),
+    _f("theta_end_deg", "deg", "Stroke end theta_end; one cycle is 0 -> theta_end -> -theta_end -> 0.", REQUIRED,
+       0.0, 180.0, open_low=True, open_high=True),
+    _i("cycles", "Complete cycles after the lead-in from the start angle to 0.", 4, 1, 100000),
+)
+
+BRIDLE = (
+    Field("law", "choice", "-", "fixed: beta on the deploy stroke, its mirror on the return; torque-max: the "
+          "quasi-static law of section 2.4.", REQUIRED, choices=("fixed", "torque-max")),
+    _f("beta_deg", "deg", "Deploy-stroke bridle angle (fixed law).", None, **ANGLE, nullable=True,
+       derived="required for the fixed law"),
+    _f("return_beta_deg", "deg", "Return-stroke bridle angle (fixed law).", None, **ANGLE, nullable=True,
+       derived="-beta_deg"),
+    _f("table_theta_min_deg", "deg", "Torque-max table: smallest theta.", -90.0, -180.0, 180.0),
+    _f("table_theta_max_deg", "deg", "Torque-max table: largest theta.", 90.0, -180.0, 180.0),
+    _i("table_theta_points", "Torque-max table: theta nodes.", 181, 2, 100000),
+    _f("table_theta_dot_min_rad_s", "rad s⁻¹", "Torque-max table: smallest theta'.", -0.1, -1e3, 1e3),
+    _f("table_theta_dot_max_rad_s", "rad s⁻¹", "Torque-max table: largest theta'.", 0.1, -1e3, 1e3),
+    _i("table_theta_dot_points", "Torque-max table: theta' nodes.", 201, 2, 100000),
+)
+
+# --- tethered wing ----------------------------------------------------------------------
+TETHER = (
+    _f("initial_length_m", "m", "Initial tether length l_0.", REQUIRED, 0.0, 1e6, open_low=True),
+    _f("min_length_m", "m", "The run fails (tether_length) if the tether gets this short; the model is singular "
+       "at l = 0.", 0.01, 0.0, 1e6, open_low=True),
+)
+
+TETHER_START = (
+    _f("theta_deg", "deg", "Initial tether angle from downwind.", REQUIRED, -180.0, 180.0),
+    _f("theta_dot_rad_s", "rad s⁻¹", "Initial angular velocity.", 0.0, -100.0, 100.0),
+)
+
+SET_SCHEDULE = (
+    Field("kind", "choice", "-", "Schedule template.", REQUIRED, choices=("set",)),
+    _i("sets", "Number of sets.", 3, 1, 100000),
+    _i("cycles_per_set", "Cycles (phases 1-4) before each retraction.", 3, 1, 100000),
+    _f("theta_switch_deg", "deg", "End of phase 1 (theta_switch).", REQUIRED, **ANGLE),
+    _f("theta_end_deg", "deg", "End of phase 2 (theta_end).", REQUIRED, **ANGLE),
+    _f("theta_switch2_deg", "deg", "End of phase 3.", None, **ANGLE, nullable=True, derived="-theta_switch_deg"),
+    _f("theta_end2_deg", "deg", "End of phase 4.", None, **ANGLE, nullable=True, derived="-theta_end_deg"),
+    _f("beta1_deg", "deg", "Phase 1 bridle angle.", REQUIRED, **ANGLE),
+    _f("beta2_deg", "deg", "Phase 2 bridle angle.", REQUIRED, **ANGLE),
+    _f("beta3_deg", "deg", "Phase 3 bridle angle.", None, **ANGLE, nullable=True, derived="-beta1_deg"),
+    _f("beta4_deg", "deg", "Phase 4 bridle angle.", None, **ANGLE, nullable=True, derived="-beta2_deg"),
+    _f("beta5_deg", "deg", "Phase 5 (retraction) bridle angle.", 0.0, **ANGLE),
+    _f("reel_speed1_m_s", "m s⁻¹", "Phase 1 reel speed l' (negative: reel in; 0: constant length).", REQUIRED, **REEL),
+    _f("reel_speed2_m_s", "m s⁻¹", "Phase 2 reel speed.", REQUIRED, **REEL),
+    _f("reel_speed3_m_s", "m s⁻¹", "Phase 3 reel speed.", None, **REEL, nullable=True, derived="reel_speed1_m_s"),
+    _f("reel_speed4_m_s", "m s⁻¹", "Phase 4 reel speed.", None, **REEL, nullable=True, derived="reel_speed2_m_s"),
+    _f("reel_speed5_m_s", "m s⁻¹", "Phase 5 (retraction) reel speed.", REQUIRED, **REEL),
+    _f("retraction_length_m", "m", "Phase 5 ends at this tether length.", None, 0.0, 1e6, open_low=True,
+       nullable=True, derived="tether.initial_length_m"),
+)
+
+HALF_SCHEDULE = (
+    Field("kind", "choice", "-", "Schedule template.", REQUIRED, choices=("half-cycle",)),
+    _f("beta1_deg", "deg", "Reel-in phase bridle angle.", REQUIRED, **ANGLE),
+    _f("reel_speed1_m_s", "m s⁻¹", "Reel-in phase reel speed (negative).", REQUIRED, **REEL),
+    _f("theta_dot_target_rad_s", "rad s⁻¹", "The reel-in phase ends when theta' reaches this.", REQUIRED,
+       -100.0, 100.0),
+    _f("beta2_deg", "deg", "Reel-out phase bridle angle.", REQUIRED, **ANGLE),
+    _f("reel_speed2_m_s", "m s⁻¹", "Reel-out phase reel speed (positive).", REQUIRED, **REEL),
+    _f("theta_dot_final_rad_s", "rad s⁻¹", "The reel-out phase ends when theta' reaches this.", 0.0, -100.0, 100.0),
+)
+
+COMMON_SECTIONS = {"wind": WIND, "wing": WING, "polar": POLAR, "solver": SOLVER}
+SYSTEM_SECTIONS = {
+    "rigid-boom": {"boom": BOOM, "start": BOOM_START, "bridle": BRIDLE},
+    "tethered-wing": {"tether": TETHER, "start": TETHER_START},
+}
+SCHEDULES = {
+    "rigid-boom": {"boom-cycle": BOOM_SCHEDULE},
+    "tethered-wing": {"set": SET_SCHEDULE, "half-cycle": HALF_SCHEDULE},
+}
+SECTION_ORDER = ("wind", "wing", "polar", "boom", "tether", "start", "bridle", "schedule", "solver")
+
+
+def sections_for(system, schedule_kind):
+    """Ordered {section: fields} for a system and schedule kind."""
+    out = {}
+    table = {**COMMON_SECTIONS, **SYSTEM_SECTIONS[system], "schedule": SCHEDULES[system][schedule_kind]}
+    for name in SECTION_ORDER:
+        if name in table:
+            out[name] = table[name]
+    return out
+
+
+def is_finite_number(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(float(x))

@@ -1,0 +1,179 @@
+"""The one orchestrator: run a schedule on an engine and return a Result."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .control import TorqueMaxBridle
+from .engines import DEFAULT_ENGINE, SolverOptions, build_plan, get_engine
+from .errors import InputError
+from .physics import phase_derivatives
+from .physics.layout import OUTCOME_COMPLETED, OUTCOME_NOT_RUN, SYSTEM_TETHER
+from .results import METRICS, REASONS, Failure, PhaseRecord, Result, SegmentRecord, TensionSummary
+
+OUTCOME_NAMES = {OUTCOME_NOT_RUN: "not_run", OUTCOME_COMPLETED: "completed",
+                 **{k: (v[0] if v[1] is None else f"{v[0]}:{v[1]}") for k, v in REASONS.items()}}
+
+
+def simulate(system, schedule, initial, *, engine=None, metric="accurate", solver=None, record=True, name=""):
+    """Run ``schedule`` on ``system`` from ``initial``.
+
+    Parameters
+    ----------
+    system : RigidBoom or TetheredWing
+    schedule : Schedule
+    initial : InitialState
+    engine : str
+        Registry name of the engine (``scipy``; see ``tetherwing.engines.ENGINES``).
+    metric : {'accurate', 'thesis'}
+        Metric of the headline ``average_power_W``; both are always computed.
+    solver : SolverOptions
+    record : bool
+        Keep the time series (needed for plots, CSV and ``to_pandas``).
+
+    Returns
+    -------
+    Result
+    """
+    if metric not in METRICS:
+        raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {metric!r}")
+    solver = solver or SolverOptions()
+    eng = get_engine(engine or DEFAULT_ENGINE)
+    plan = build_plan(system, schedule, initial, solver)
+    out = eng.run(plan, record=record)
+    return assemble(system, schedule, plan, out, engine=eng.name, metric=metric, name=name, record=record)
+
+
+def run_scenario(scenario, *, engine=None, metric="accurate", record=True):
+    """Simulate a Scenario (see ``tetherwing.load``); ``engine`` overrides ``solver.engine``."""
+    built = scenario.build()
+    return simulate(built.system, built.schedule, built.initial, engine=engine or built.engine, metric=metric,
+                    solver=built.solver, record=record, name=scenario.name)
+
+
+def assemble(system, schedule, plan, out, *, engine, metric, name="", record=True):
+    """Turn an engine's per-phase arrays into a Result."""
+    phases = []
+    failure = None
+    for i, ph in enumerate(schedule.phases):
+        code = int(out.outcome[i])
+        if code == OUTCOME_NOT_RUN:
+            break
+        rec = _phase_record(i, ph, code, out, system.kind)
+        phases.append(rec)
+        if code != OUTCOME_COMPLETED:
+            failure = _failure(i, ph, code, out, plan)
+            break
+    segments = []
+    for seg in schedule.segments:
+        if seg.first >= len(phases):
+            break
+        done = seg.last < len(phases) and all(p.outcome == "completed" for p in phases[seg.first:seg.last + 1])
+        part = phases[seg.first:seg.last + 1]
+        t0, t1 = part[0].t_start_s, part[-1].t_end_s
+        e = float(sum(p.energy_J for p in part))
+        e_th = float(sum(p.energy_thesis_J for p in part))
+        dur = t1 - t0
+        segments.append(SegmentRecord(seg.kind, seg.index, done, t0, t1, dur, e, e_th,
+                                      e / dur if done and dur > 0 else None,
+                                      e_th / dur if done and dur > 0 else None))
+    alpha, c_l, c_d = system.wing.loyd_point()
+    tension = None
+    if system.kind == SYSTEM_TETHER and phases:
+        tmin = float(np.nanmin([p.tension_min_N for p in phases]))
+        tmax = float(np.nanmax([p.tension_max_N for p in phases]))
+        neg = float(sum(p.negative_tension_s for p in phases))
+        tension = TensionSummary(tmin, tmax, neg, tmin if tmin < 0 else None)
+    solver = {"engine": engine, "rtol": plan.rtol, "atol": plan.atol,
+              "steps": int(out.n_steps.sum()), "rhs_evaluations": int(out.n_rhs.sum()),
+              "thesis_samples": plan.thesis_samples, "thesis_t_final_s": plan.thesis_t_final}
+    result = Result(
+        name=name, system=system.label, schedule=schedule.name, engine=engine, metric=metric,
+        completed=failure is None and len(phases) == len(schedule.phases), failure=failure,
+        phases=phases, segments=segments, loyd_limit_W=float(system.loyd_limit_W()),
+        loyd_alpha_deg=math.degrees(alpha), loyd_lift_coefficient=float(c_l), loyd_drag_coefficient=float(c_d),
+        tension=tension, solver=solver,
+    )
+    if record and out.samples_t is not None:
+        result.timeseries = timeseries(plan, out)
+    return result
+
+
+def _phase_record(i, ph, code, out, system_kind):
+    fixed = not isinstance(ph.bridle, TorqueMaxBridle)
+    y = out.y_end[i]
+    tether = system_kind == SYSTEM_TETHER
+    return PhaseRecord(
+        index=i, name=ph.name, cycle=ph.cycle, set=ph.set, bridle=ph.bridle.describe(),
+        beta_deg=math.degrees(ph.bridle.beta_rad) if fixed else None, reel_speed_m_s=float(ph.reel_speed_m_s),
+        end_condition=ph.end.describe(), outcome=OUTCOME_NAMES[code],
+        t_start_s=float(out.t_start[i]), t_end_s=float(out.t_end[i]), duration_s=float(out.t_end[i] - out.t_start[i]),
+        energy_J=float(out.energy[i]), energy_thesis_J=float(out.energy_thesis[i]),
+        tension_min_N=float(out.tension_min[i]) if tether else None,
+        tension_max_N=float(out.tension_max[i]) if tether else None,
+        negative_tension_s=float(out.negative_tension_s[i]),
+        theta_end_deg=math.degrees(y[0]), theta_dot_end_rad_s=float(y[1]), length_end_m=float(y[2]),
+        steps=int(out.n_steps[i]), rhs_evaluations=int(out.n_rhs[i]),
+    )
+
+
+def _failure(i, ph, code, out, plan):
+    reason, stall = REASONS[code]
+    y = out.y_end[i]
+    t = float(out.t_end[i])
+    tags = [f"set {ph.set}"] if ph.set else []
+    tags += [f"cycle {ph.cycle}"] if ph.cycle else []
+    where = f"phase {i} '{ph.name}'" + (f" ({', '.join(tags)})" if tags else "")
+    goal = ph.end.describe()
+    messages = {
+        "time_limit": f"{where} did not reach {goal} within {ph.max_duration_s:g} s",
+        "stalled": (f"{where} stalled: theta' reversed against the stroke before {goal}" if stall == "reversed" else
+                    f"{where} stalled: the wing came to rest (|theta'| < {plan.rest_theta_dot:g} rad/s and "
+                    f"|theta''| < {plan.rest_theta_ddot:g} rad/s^2) before {goal}"),
+        "tether_length": f"{where}: the tether shortened to {plan.min_length:g} m (length <= 0 in the limit) "
+                         f"before {goal}",
+        "non_finite": f"{where}: the state became non-finite before {goal}",
+        "solver_failed": f"{where}: the integrator failed before {goal}: {out.message}",
+        "unreachable": f"{where}: {goal} cannot be reached from l = {y[2]:.6g} m at l' = {ph.reel_speed_m_s:g} m/s",
+    }
+    return Failure(phase_index=i, phase_name=ph.name, reason=reason, message=messages[reason], t_s=t,
+                   theta_deg=math.degrees(y[0]), theta_dot_rad_s=float(y[1]), length_m=float(y[2]), stall=stall,
+                   cycle=ph.cycle, set=ph.set)
+
+
+def timeseries(plan, out):
+    """Named signals at the recorded samples, evaluated with the physics functions."""
+    t = out.samples_t
+    y = out.samples_y
+    ph = out.samples_phase.astype(np.int64)
+    n = t.size
+    beta = np.empty(n)
+    alpha = np.empty(n)
+    speed = np.empty(n)
+    tension = np.empty(n)
+    power = np.empty(n)
+    ldot = plan.reel_speed[ph] if n else np.zeros(0)
+    for k in range(n):
+        i = ph[k]
+        acc, p, tn, a, s, b = phase_derivatives(plan.system, int(plan.law[i]), float(plan.beta[i]),
+                                                int(plan.table_index[i]), y[k, 0], y[k, 1], y[k, 2], float(ldot[k]),
+                                                plan.params, plan.nodes, plan.cl, plan.cd, plan.grid_spec,
+                                                plan.cos_tables, plan.sin_tables)
+        beta[k], alpha[k], speed[k], tension[k], power[k] = b, a, s, tn, p
+    return {
+        "t_s": t,
+        "phase": ph,
+        "theta_rad": y[:, 0],
+        "theta_deg": np.degrees(y[:, 0]),
+        "theta_dot_rad_s": y[:, 1],
+        "length_m": y[:, 2],
+        "reel_speed_m_s": np.asarray(ldot, dtype=float),
+        "beta_deg": np.degrees(beta),
+        "alpha_deg": np.degrees(alpha),
+        "apparent_wind_m_s": speed,
+        "tension_N": tension,
+        "power_W": power,
+        "energy_J": y[:, 3],
+    }
