@@ -190,7 +190,9 @@ class Result:
     def loyd_ratio(self, metric=None):
         """Average power divided by Loyd's limit [-]; None if no cycle or set completed."""
         p = self.average_power(metric)
-        return None if p is None else p / self.loyd_limit_W
+        if p is None or not self.loyd_limit_W > 0:
+            return None
+        return p / self.loyd_limit_W
 
     # -- conversions ---------------------------------------------------------
     def to_dict(self):

@@ -81,9 +81,10 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
                                       e_th / dur if done and dur > 0 else None))
     alpha, c_l, c_d = system.wing.loyd_point()
     tension = None
-    if system.kind == SYSTEM_TETHER and phases:
-        tmin = float(np.nanmin([p.tension_min_N for p in phases]))
-        tmax = float(np.nanmax([p.tension_max_N for p in phases]))
+    lows = [p.tension_min_N for p in phases if p.tension_min_N is not None and np.isfinite(p.tension_min_N)]
+    highs = [p.tension_max_N for p in phases if p.tension_max_N is not None and np.isfinite(p.tension_max_N)]
+    if system.kind == SYSTEM_TETHER and lows:
+        tmin, tmax = float(min(lows)), float(max(highs))
         neg = float(sum(p.negative_tension_s for p in phases))
         tension = TensionSummary(tmin, tmax, neg, tmin if tmin < 0 else None)
     solver = {"engine": engine, "rtol": plan.rtol, "atol": plan.atol,

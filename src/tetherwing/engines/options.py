@@ -26,6 +26,9 @@ class SolverOptions:
         Interpolated samples recorded inside each step for the time series.
     tension_points : int
         Samples per step at which tension extremes are taken.
+    split_kinks : bool
+        Stop and restart the integration at every kink of the right-hand side
+        (polar nodes, bridle-table grid lines), so that the integrator keeps its order.
     """
 
     rtol: float = 1e-10
@@ -36,3 +39,4 @@ class SolverOptions:
     thesis_t_final_s: float = 2000.0
     dense_points: int = 4
     tension_points: int = 8
+    split_kinks: bool = False

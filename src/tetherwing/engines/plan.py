@@ -46,6 +46,7 @@ class Plan:
     thesis_samples: int
     dense_points: int
     tension_points: int
+    split_kinks: bool
 
     @property
     def n_phases(self):
@@ -102,4 +103,5 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
         rest_theta_dot=float(options.rest_theta_dot_rad_s), rest_theta_ddot=float(options.rest_theta_ddot_rad_s2),
         thesis_t_final=float(options.thesis_t_final_s), thesis_samples=int(n_thesis),
         dense_points=int(options.dense_points), tension_points=int(options.tension_points),
+        split_kinks=bool(options.split_kinks),
     )

@@ -13,8 +13,10 @@ import math
 import numpy as np
 from numba import njit
 
-from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, OUTCOME_AT_REST, OUTCOME_COMPLETED,
-                              OUTCOME_NOT_RUN, OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, SYSTEM_TETHER)
+from ..physics import angle_of_attack, apparent_wind, bridle_angle
+from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, LAW_TABLE, OUTCOME_AT_REST, OUTCOME_COMPLETED,
+                              OUTCOME_NOT_RUN, OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, P_BOOM_LENGTH,
+                              P_WIND_SPEED, SYSTEM_BOOM, SYSTEM_TETHER)
 
 
 @njit(cache=True)
@@ -103,3 +105,129 @@ def trapezoid(t, y):
     for i in range(t.shape[0] - 1):
         s += 0.5 * (t[i + 1] - t[i]) * (y[i] + y[i + 1])
     return s
+
+
+# --- kinks of the right-hand side ---------------------------------------------------------
+# The polar is piecewise linear in alpha and the bridle table bilinear per cell, so the
+# right-hand side is only continuous across polar nodes and table grid lines. Integrating
+# across such a kink costs a high-order method its order; both engines therefore stop at
+# every kink (located like an end condition) and restart on the next smooth piece.
+
+@njit(cache=True)
+def polar_segment(alpha, nodes):
+    """Index i of the polar segment [nodes[i], nodes[i+1]) holding alpha (periodic)."""
+    n = nodes.shape[0]
+    u = nodes[0] + (alpha - nodes[0]) % (nodes[n - 1] - nodes[0])
+    i = np.searchsorted(nodes, u, side="right") - 1
+    if i < 0:
+        return 0
+    if i > n - 2:
+        return n - 2
+    return i
+
+
+@njit(cache=True)
+def grid_cell(x, x0, dx, n):
+    """Cell of a uniform grid: -1 below the first node, n-1 above the last, else floor((x-x0)/dx)."""
+    if x < x0:
+        return -1
+    j = int(math.floor((x - x0) / dx))
+    if j > n - 1:
+        return n - 1
+    return j
+
+
+@njit(cache=True)
+def angle_gap(a, b):
+    """Signed a - b folded into (-pi, pi] (continuous near 0)."""
+    d = a - b
+    return d - 2.0 * math.pi * math.ceil((d - math.pi) / (2.0 * math.pi))
+
+
+@njit(cache=True)
+def kink_residuals(alpha, theta, theta_dot, seg, cell_t, cell_w, law, table_index, nodes, grid_spec):
+    """Distances to the edges of the current smooth piece; a piece ends where one reaches 0.
+
+    Returns six values (decreasing to 0 at an exit): alpha above the lower polar node,
+    below the upper one; theta above/below its table cell; theta' above/below its table
+    cell. Edges that do not exist (fixed law, outside the table) are +1.
+    """
+    lo = angle_gap(alpha, nodes[seg])
+    hi = angle_gap(nodes[seg + 1], alpha)
+    t_lo = 1.0
+    t_hi = 1.0
+    w_lo = 1.0
+    w_hi = 1.0
+    if law == LAW_TABLE:
+        t0 = grid_spec[table_index, 0]
+        dt = grid_spec[table_index, 1]
+        nt = int(grid_spec[table_index, 2])
+        w0 = grid_spec[table_index, 3]
+        dw = grid_spec[table_index, 4]
+        nw = int(grid_spec[table_index, 5])
+        if cell_t >= 0:
+            t_lo = theta - (t0 + cell_t * dt)
+        if cell_t <= nt - 2:
+            t_hi = (t0 + (cell_t + 1) * dt) - theta
+        if cell_w >= 0:
+            w_lo = theta_dot - (w0 + cell_w * dw)
+        if cell_w <= nw - 2:
+            w_hi = (w0 + (cell_w + 1) * dw) - theta_dot
+    return lo, hi, t_lo, t_hi, w_lo, w_hi
+
+
+@njit(cache=True)
+def step_piece(seg, cell_t, cell_w, edge, n_segments):
+    """(seg, cell_t, cell_w) after leaving the current piece through ``edge`` (polar wraps round)."""
+    if edge == 0:
+        seg = (seg - 1) % n_segments
+    elif edge == 1:
+        seg = (seg + 1) % n_segments
+    elif edge == 2:
+        cell_t -= 1
+    elif edge == 3:
+        cell_t += 1
+    elif edge == 4:
+        cell_w -= 1
+    else:
+        cell_w += 1
+    return seg, cell_t, cell_w
+
+
+@njit(cache=True)
+def current_piece(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p, nodes,
+                  grid_spec, cos_tables, sin_tables):
+    """(polar segment, theta cell, theta' cell) of the smooth piece holding this state."""
+    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
+    alpha = _alpha(system, theta, theta_dot, length, length_rate, beta, p)
+    seg = polar_segment(alpha, nodes)
+    cell_t = 0
+    cell_w = 0
+    if law == LAW_TABLE:
+        cell_t = grid_cell(theta, grid_spec[table_index, 0], grid_spec[table_index, 1], int(grid_spec[table_index, 2]))
+        cell_w = grid_cell(theta_dot, grid_spec[table_index, 3], grid_spec[table_index, 4],
+                           int(grid_spec[table_index, 5]))
+    return seg, cell_t, cell_w
+
+
+@njit(cache=True)
+def _alpha(system, theta, theta_dot, length, length_rate, beta, p):
+    if system == SYSTEM_BOOM:
+        vax, vay = apparent_wind(theta, theta_dot, p[P_BOOM_LENGTH], 0.0, p[P_WIND_SPEED])
+    else:
+        vax, vay = apparent_wind(theta, theta_dot, length, length_rate, p[P_WIND_SPEED])
+    return angle_of_attack(beta, theta, vax, vay)
+
+
+@njit(cache=True)
+def piece_margin(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p, nodes,
+                 grid_spec, cos_tables, sin_tables, seg, cell_t, cell_w):
+    """(smallest distance to an edge of the current piece, index of that edge); the piece ends at 0."""
+    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
+    alpha = _alpha(system, theta, theta_dot, length, length_rate, beta, p)
+    r = kink_residuals(alpha, theta, theta_dot, seg, cell_t, cell_w, law, table_index, nodes, grid_spec)
+    best = 0
+    for k in range(1, 6):
+        if r[k] < r[best]:
+            best = k
+    return r[best], best

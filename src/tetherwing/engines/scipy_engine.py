@@ -1,8 +1,10 @@
 """Reference engine: scipy.integrate.solve_ivp (DOP853 by default) with terminal events.
 
-One ``solve_ivp`` call per phase. The end condition and the failure detectors
-are events located by scipy's root finder on the dense output; the energy is
-the fourth state, so phase energies do not depend on output sampling.
+Each phase is integrated as a chain of ``solve_ivp`` calls, one per smooth piece
+of the right-hand side (see ``rules``: the polar and the bridle table have kinks).
+The end condition, the stall detectors and the piece edges are events located by
+scipy's root finder on the dense output; energy is the fourth state, so phase
+energies do not depend on output sampling.
 """
 
 from __future__ import annotations
@@ -15,7 +17,30 @@ from ..physics.layout import (END_THETA, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUT
                               OUTCOME_REVERSED, OUTCOME_SOLVER_FAILED, OUTCOME_TETHER_LENGTH, OUTCOME_TIME_LIMIT,
                               SYSTEM_TETHER)
 from .output import EngineOutput
-from .rules import end_residual, rest_residual, start_check, thesis_grid, trapezoid, watches_length, watches_rest
+from .rules import (current_piece, end_residual, piece_margin, rest_residual, start_check, step_piece, thesis_grid,
+                    trapezoid, watches_length, watches_rest)
+
+class _Pieces:
+    """Dense output of a phase made of consecutive solve_ivp solutions."""
+
+    def __init__(self, sols):
+        self.sols = sols
+        self.starts = np.array([s.t[0] for s in sols])
+
+    def __call__(self, t):
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        k = np.clip(np.searchsorted(self.starts, t, side="right") - 1, 0, len(self.sols) - 1)
+        out = np.empty((4, t.size))
+        for j in np.unique(k):
+            m = k == j
+            out[:, m] = self.sols[j].sol(t[m])
+        return out
+
+    @property
+    def steps(self):
+        """Step boundaries of every piece, in order (piece joints appear once)."""
+        parts = [self.sols[0].t] + [s.t[1:] for s in self.sols[1:]]
+        return np.concatenate(parts)
 
 
 class ScipyEngine:
@@ -42,11 +67,9 @@ class ScipyEngine:
             if not ok:
                 break
         if record:
-            ts = np.concatenate([s[0] for s in samples]) if samples else np.zeros(0)
-            out.samples_t = ts
-            out.samples_y = np.concatenate([s[1] for s in samples], axis=1).T if samples else np.zeros((0, 4))
-            out.samples_phase = np.concatenate([np.full(s[0].size, s[2]) for s in samples]) if samples else \
-                np.zeros(0, dtype=np.int64)
+            out.samples_t = np.concatenate([s[0] for s in samples])
+            out.samples_y = np.concatenate([s[1] for s in samples], axis=1).T
+            out.samples_phase = np.concatenate([np.full(s[0].size, s[2], dtype=np.int64) for s in samples])
         return out
 
     # -- one phase ---------------------------------------------------------
@@ -55,24 +78,24 @@ class ScipyEngine:
         law, beta, tidx = int(plan.law[i]), float(plan.beta[i]), int(plan.table_index[i])
         ldot = float(plan.reel_speed[i])
         kind, target = int(plan.end_kind[i]), float(plan.end_value[i])
-        args = (plan.params, plan.nodes, plan.cl, plan.cd, plan.grid_spec, plan.cos_tables, plan.sin_tables)
-        state = {"non_finite": False}
+        tables = (plan.grid_spec, plan.cos_tables, plan.sin_tables)
+        flags = {"non_finite": False}
 
         def derivs(y):
-            return phase_derivatives(sysk, law, beta, tidx, y[0], y[1], y[2], ldot, *args)
+            return phase_derivatives(sysk, law, beta, tidx, y[0], y[1], y[2], ldot, plan.params, plan.nodes,
+                                     plan.cl, plan.cd, *tables)
 
         def fun(_t, y):
             acc, power, _, _, _, _ = derivs(y)
             if not (np.isfinite(acc) and np.isfinite(power)):
-                state["non_finite"] = True
+                flags["non_finite"] = True
             return np.array([y[1], acc, ldot, power])
 
         out.t_start[i] = t0
-        acc0 = derivs(y0)[0]
-        verdict, sign = start_check(sysk, kind, target, ldot, y0[0], y0[1], y0[2], acc0, plan.min_length,
+        verdict, sign = start_check(sysk, kind, target, ldot, y0[0], y0[1], y0[2], derivs(y0)[0], plan.min_length,
                                     plan.rest_theta_dot, plan.rest_theta_ddot)
         if verdict != OUTCOME_NOT_RUN:
-            self._close(plan, i, t0, y0, y0, verdict, out, None, [], 0, 0)
+            self._close(plan, i, t0, y0, y0, verdict, out, None, [], 0, 0, derivs)
             if samples is not None:
                 samples.append((np.array([t0]), y0.reshape(4, 1).copy(), i))
             return y0, t0, verdict == OUTCOME_COMPLETED
@@ -80,100 +103,135 @@ class ScipyEngine:
         def ev_end(_t, y):
             return end_residual(kind, target, y[0], y[1], y[2])
         ev_end.terminal = True
-        events = [ev_end]
-        codes = [OUTCOME_COMPLETED]
+        events, codes = [ev_end], [OUTCOME_COMPLETED]
         if kind == END_THETA:
             def ev_reverse(_t, y):
                 return sign * y[1]
-            ev_reverse.terminal = True
-            ev_reverse.direction = -1
+            ev_reverse.terminal, ev_reverse.direction = True, -1
             events.append(ev_reverse)
             codes.append(OUTCOME_REVERSED)
         if watches_rest(kind):
             def ev_rest(_t, y):
                 return rest_residual(y[1], derivs(y)[0], plan.rest_theta_dot, plan.rest_theta_ddot)
-            ev_rest.terminal = True
-            ev_rest.direction = -1
+            ev_rest.terminal, ev_rest.direction = True, -1
             events.append(ev_rest)
             codes.append(OUTCOME_AT_REST)
         if watches_length(sysk, ldot):
             def ev_floor(_t, y):
                 return y[2] - plan.min_length
-            ev_floor.terminal = True
-            ev_floor.direction = -1
+            ev_floor.terminal, ev_floor.direction = True, -1
             events.append(ev_floor)
             codes.append(OUTCOME_TETHER_LENGTH)
-        n_terminal = len(events)
-        if sysk == SYSTEM_TETHER:
-            def ev_tension(_t, y):
-                return derivs(y)[2]
-            events.append(ev_tension)
+        n_rules = len(events)
 
-        sol = solve_ivp(fun, (t0, t0 + float(plan.max_duration[i])), y0, method=self.method, rtol=plan.rtol,
-                        atol=plan.atol, events=events, dense_output=True)
-        if sol.status == 1:
-            hits = [(sol.t_events[k][0], k) for k in range(n_terminal) if sol.t_events[k].size]
-            verdict = codes[min(hits)[1]]
-        elif sol.status == 0:
-            verdict = OUTCOME_TIME_LIMIT
-        else:
-            verdict = OUTCOME_NON_FINITE if state["non_finite"] else OUTCOME_SOLVER_FAILED
-            out.message = f"phase {i}: {sol.message}"
-        t1 = float(sol.t[-1])
-        y1 = sol.y[:, -1].copy()
+        def ev_tension(_t, y):
+            return derivs(y)[2]
+        watch_tension = sysk == SYSTEM_TETHER
+        piece_args = (sysk, law, beta, tidx)
+        rest_args = (ldot, plan.params, plan.nodes, *tables)
+        piece = current_piece(*piece_args, y0[0], y0[1], y0[2], *rest_args)
+
+        t_limit = t0 + float(plan.max_duration[i])
+        t, y = t0, y0
+        sols, crossings = [], []
+        bounces = n_steps = n_rhs = 0
+        last_step = 1e-3
+        verdict = None
+        while verdict is None:
+            evs = list(events)
+            t_stop = t_limit
+            if bounces >= 2:
+                # the state sits on a kink that the dynamics push it back onto from both sides:
+                # step across it without splitting, then resume
+                t_stop = min(t_limit, t + 4.0 * last_step)
+            elif plan.split_kinks:
+                def ev_piece(_t, yy, pc=piece):
+                    return piece_margin(*piece_args, yy[0], yy[1], yy[2], *rest_args, *pc)[0]
+                ev_piece.terminal, ev_piece.direction = True, -1
+                evs.append(ev_piece)
+            if watch_tension:
+                evs.append(ev_tension)
+            sol = solve_ivp(fun, (t, t_stop), y, method=self.method, rtol=plan.rtol, atol=plan.atol, events=evs,
+                            dense_output=True)
+            sols.append(sol)
+            if len(sol.t) > 1:
+                last_step = float(sol.t[-1] - sol.t[-2]) or last_step
+            n_steps += len(sol.t) - 1
+            n_rhs += sol.nfev
+            if watch_tension:
+                crossings.extend(sol.t_events[-1])
+            if sol.status == 1:
+                hits = [(sol.t_events[k][0], k) for k in range(len(evs) - watch_tension) if sol.t_events[k].size]
+                k = min(hits)[1]
+                if k < n_rules:
+                    verdict = codes[k]
+                else:  # left the smooth piece: continue on the next one
+                    bounces = bounces + 1 if sol.t[-1] - t <= 1e-12 * max(1.0, abs(t)) else 0
+                    t, y = float(sol.t[-1]), sol.y[:, -1].copy()
+                    edge = piece_margin(*piece_args, y[0], y[1], y[2], *rest_args, *piece)[1]
+                    piece = step_piece(*piece, edge, plan.nodes.shape[0] - 1)
+            elif sol.status == 0 and t_stop < t_limit:
+                bounces = 0
+                t, y = float(sol.t[-1]), sol.y[:, -1].copy()
+                piece = current_piece(*piece_args, y[0], y[1], y[2], *rest_args)
+            elif sol.status == 0:
+                verdict = OUTCOME_TIME_LIMIT
+            else:
+                verdict = OUTCOME_NON_FINITE if flags["non_finite"] else OUTCOME_SOLVER_FAILED
+                out.message = f"phase {i}: {sol.message}"
+        dense = _Pieces(sols)
+        y1 = sols[-1].y[:, -1].copy()
         if not np.all(np.isfinite(y1)):
             verdict = OUTCOME_NON_FINITE
-        crossings = list(sol.t_events[n_terminal]) if sysk == SYSTEM_TETHER else []
-        self._close(plan, i, t0, y0, y1, verdict, out, sol, crossings, len(sol.t) - 1, sol.nfev, derivs)
+        t1 = float(sols[-1].t[-1])
+        self._close(plan, i, t0, y0, y1, verdict, out, dense, crossings, n_steps, n_rhs, derivs, t1)
         if samples is not None:
-            samples.append(self._record(plan, sol))
-            samples[-1] = (samples[-1][0], samples[-1][1], i)
+            samples.append(self._record(plan, dense, y0, y1, i))
         return y1, t1, verdict == OUTCOME_COMPLETED
 
-    # -- bookkeeping shared by both branches above ----------------------------
-    def _close(self, plan, i, t0, y0, y1, verdict, out, sol, crossings, n_steps, n_rhs, derivs=None):
+    # -- bookkeeping -----------------------------------------------------------
+    @staticmethod
+    def _close(plan, i, t0, y0, y1, verdict, out, dense, crossings, n_steps, n_rhs, derivs, t1=None):
         out.outcome[i] = verdict
-        t1 = float(sol.t[-1]) if sol is not None else t0
+        t1 = t0 if t1 is None else t1
         out.t_end[i] = t1
         out.y_end[i] = y1
         out.energy[i] = y1[3] - y0[3]
         out.n_steps[i] = n_steps
         out.n_rhs[i] = n_rhs
-        if sol is None:
+        if dense is None:
             out.energy_thesis[i] = 0.0
-            out.tension_min[i] = out.tension_max[i] = np.nan
+            t = derivs(y0)[2]
+            out.tension_min[i] = out.tension_max[i] = t
             return
         grid = thesis_grid(t0, t1, plan.thesis_t_final, plan.thesis_samples)
-        ys = sol.sol(grid)
-        ys[:, -1] = y1
-        ys[:, 0] = y0
+        ys = dense(grid)
+        ys[:, 0], ys[:, -1] = y0, y1
         power = np.array([derivs(ys[:, k])[1] for k in range(grid.size)])
         out.energy_thesis[i] = trapezoid(grid, power)
-        # tension extremes on tension_points samples per step (step ends included)
-        steps = sol.t
+        # tension extremes on tension_points samples per step, step ends included
+        steps = dense.steps
         frac = np.linspace(0.0, 1.0, plan.tension_points + 1)
         tt = (steps[:-1, None] + np.diff(steps)[:, None] * frac[None, :]).ravel()
-        yy = sol.sol(tt)
-        tension = np.array([derivs(yy[:, k])[2] for k in range(tt.size)])
-        tension = np.append(tension, [derivs(y0)[2], derivs(y1)[2]])
+        yy = dense(tt)
+        tension = [derivs(yy[:, k])[2] for k in range(tt.size)] + [derivs(y0)[2], derivs(y1)[2]]
         out.tension_min[i] = float(np.min(tension))
         out.tension_max[i] = float(np.max(tension))
         # time with T < 0: intervals between located zero crossings, signed at their midpoints
         marks = np.concatenate([[t0], np.sort(np.asarray(crossings, dtype=float)), [t1]])
         neg = 0.0
         for a, b in zip(marks[:-1], marks[1:]):
-            if b > a and derivs(sol.sol(0.5 * (a + b)))[2] < 0.0:
+            if b > a and derivs(dense(0.5 * (a + b))[:, 0])[2] < 0.0:
                 neg += b - a
         out.negative_tension_s[i] = neg
 
     @staticmethod
-    def _record(plan, sol):
-        steps = sol.t
+    def _record(plan, dense, y0, y1, i):
+        steps = dense.steps
         k = max(int(plan.dense_points), 0)
         frac = np.arange(1, k + 2) / (k + 1)
         inner = (steps[:-1, None] + np.diff(steps)[:, None] * frac[None, :]).ravel()
         tt = np.concatenate([[steps[0]], inner])
-        yy = sol.sol(tt)
-        yy[:, 0] = sol.y[:, 0]
-        yy[:, -1] = sol.y[:, -1]
-        return tt, yy, -1
+        yy = dense(tt)
+        yy[:, 0], yy[:, -1] = y0, y1
+        return tt, yy, i

@@ -13,7 +13,8 @@ def _rows(section, fields):
         if f.default is None and f.derived:
             default = f"null ({f.derived})"
         key = f.key if section is None else f"{section}.{f.key}"
-        out.append(f"| `{key}` | {f.unit} | {default} | {f.range_text()} | {f.doc} |")
+        cells = [f"`{key}`", f.unit, default, f.range_text(), f.doc]
+        out.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     return out
 
 

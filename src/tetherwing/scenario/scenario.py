@@ -89,6 +89,15 @@ class Scenario:
             if key not in TOP_KEYS and key not in sections:
                 raise InputError(f"{key}: unknown section or key for a {system} scenario"
                                  f"{_suggest(str(key), list(TOP_KEYS) + list(sections))}")
+        for name, fields in sections.items():  # strict first: any unknown key anywhere is the error
+            section = raw.get(name) or {}
+            if not isinstance(section, Mapping):
+                raise InputError(f"{name}: must be a section of keys, got {section!r}")
+            known = [f.key for f in fields]
+            for key in section:
+                if key not in known:
+                    raise InputError(f"{name}.{key}: unknown key{_suggest(str(key), known)}; "
+                                     f"{name} takes {', '.join(known)}")
         data = {}
         for f in TOP:
             value = raw.get(f.key, f.default)
@@ -96,16 +105,7 @@ class Scenario:
                 raise InputError(f"{f.key}: required")
             data[f.key] = _check_value(f.key, f, value)
         for name, fields in sections.items():
-            section = raw.get(name, {})
-            if section is None:
-                section = {}
-            if not isinstance(section, Mapping):
-                raise InputError(f"{name}: must be a section of keys, got {section!r}")
-            known = {f.key: f for f in fields}
-            for key in section:
-                if key not in known:
-                    raise InputError(f"{name}.{key}: unknown key{_suggest(str(key), known)}; "
-                                     f"{name} takes {', '.join(known)}")
+            section = raw.get(name) or {}
             out = {}
             for f in fields:
                 value = section.get(f.key, f.default)

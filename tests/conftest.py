@@ -1,0 +1,25 @@
+import math
+
+import pytest
+from hypothesis import settings
+
+import tetherwing as tw
+
+# reproducible property tests: the same examples on every run, no timing-based failures
+settings.register_profile("tetherwing", deadline=None, derandomize=True, database=None)
+settings.load_profile("tetherwing")
+
+
+@pytest.fixture(scope="session")
+def polar():
+    return tw.builtin_polar()
+
+
+@pytest.fixture(scope="session")
+def rrs_one_set():
+    """RRS of Tables 4.3/4.4, one set, default tolerances."""
+    return tw.run(tw.load_preset("rrs").with_updates({"sets": 1}))
+
+
+def rad(x):
+    return math.radians(x)

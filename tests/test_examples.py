@@ -1,0 +1,21 @@
+"""The examples in examples/ run and say what they should."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+
+@pytest.mark.parametrize("name,needle", [
+    ("quick_api.py", "completed: True"),
+    ("custom_schedule.py", "completed: True"),
+    ("bridle_table.py", "beta* at theta = 0, theta' = 0: 45.00 deg"),
+])
+def test_example_runs(name, needle, tmp_path):
+    r = subprocess.run([sys.executable, str(EXAMPLES / name), str(tmp_path)], capture_output=True, text=True,
+                       timeout=600, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert needle in r.stdout

@@ -1,0 +1,109 @@
+"""Polar: Table B.1 as transcribed, node reproduction, periodicity, refusal of bad tables.
+
+Truth: the thesis text (Table B.1) and the definition of periodic linear interpolation.
+"""
+
+import csv
+import math
+from importlib import resources
+
+import numpy as np
+import pytest
+
+import tetherwing as tw
+from tetherwing.io import parse_polar_csv
+from tetherwing.physics import interp_periodic, wing_coefficients
+
+# rows read off Table B.1 of the thesis text (alpha, Cl, Cd, CL, CD), typed by hand
+THESIS_ROWS = [
+    (0, 0.0000, 0.0091, 0.1100, 0.0092),
+    (10, 0.9440, 0.0191, 0.9572, 0.0211),
+    (16, 0.5384, 0.1240, 0.4851, 0.2170),
+    (45, 1.0500, 1.0750, 1.0200, 1.2150),
+    (90, 0.0900, 1.8000, -0.0500, 1.7800),
+    (175, -0.6600, 0.0550, 0.0000, 0.0250),
+    (270, -0.0900, 1.8000, -0.2300, 1.8000),
+    (333, -0.8788, 0.4600, -0.8055, 0.4320),
+    (359, -0.1100, 0.0092, 0.0000, 0.0091),
+]
+
+
+def _table():
+    text = resources.files("tetherwing.data").joinpath("naca0015_table_b1.csv").read_text()
+    return list(csv.DictReader(text.splitlines()))
+
+
+def test_shipped_table_matches_thesis_rows():
+    rows = {int(float(r["alpha_deg"])): r for r in _table()}
+    assert len(rows) == 117
+    for a, cl, cd, CL, CD in THESIS_ROWS:
+        r = rows[a]
+        assert (float(r["cl"]), float(r["cd"]), float(r["CL"]), float(r["CD"])) == (cl, cd, CL, CD)
+
+
+def test_3d_columns_are_2d_columns_shifted_by_one_row():
+    """Why the model uses cl/cd plus induced drag: Table B.1's CL/CD are cl/cd one row later."""
+    rows = _table()
+    for a, b in zip(rows[:-1], rows[1:]):
+        assert float(a["CL"]) == float(b["cl"])
+        assert float(a["CD"]) == float(b["cd"])
+
+
+def test_nodes_reproduced_exactly(polar):
+    deg = np.degrees(polar.alpha_rad)
+    for a, cl, cd, _, _ in THESIS_ROWS:
+        i = int(np.argmin(abs(deg - a)))
+        assert interp_periodic(polar.alpha_rad[i], polar.alpha_rad, polar.cl) == cl
+        assert interp_periodic(polar.alpha_rad[i], polar.alpha_rad, polar.cd) == cd
+
+
+def test_linear_between_nodes(polar):
+    # halfway between 30 and 35 deg: (0.8550 + 0.9800) / 2
+    cl, cd = polar.section(math.radians(32.5))
+    assert cl == pytest.approx(0.5 * (0.8550 + 0.9800), abs=1e-12)
+    assert cd == pytest.approx(0.5 * (0.5700 + 0.7450), abs=1e-12)
+
+
+def test_periodic_over_a_turn(polar):
+    for a in np.linspace(-7, 7, 57):
+        c0 = polar.section(a)
+        for k in (-2, -1, 1, 3):
+            ck = polar.section(a + 2 * math.pi * k)
+            assert ck[0] == pytest.approx(c0[0], abs=1e-12)
+            assert ck[1] == pytest.approx(c0[1], abs=1e-12)
+
+
+def test_induced_drag_correction(polar):
+    # C_D = c_d + c_l^2 / (pi e AR) at alpha = 10 deg, AR = 6, e = 0.9
+    c_l, c_d = wing_coefficients(math.radians(10), polar.alpha_rad, polar.cl, polar.cd, 6.0, 0.9, 1.0)
+    assert c_l == 0.944
+    assert c_d == pytest.approx(0.0191 + 0.944 ** 2 / (math.pi * 0.9 * 6.0), rel=1e-14)
+
+
+def test_symmetric_section(polar):
+    """NACA 0015 is symmetric: c_l odd and c_d even in alpha (used by the mirror tests)."""
+    for a in np.linspace(0, math.pi, 181):
+        assert polar.section(-a)[0] == pytest.approx(-polar.section(a)[0], abs=1e-12)
+        assert polar.section(-a)[1] == pytest.approx(polar.section(a)[1], abs=1e-12)
+
+
+@pytest.mark.parametrize("text,needle", [
+    ("alpha_deg,cl,cd\n0,0,0.01\n20,1,0.1\n10,0.5,0.05\n360,0,0.01\n", "sorted"),
+    ("alpha_deg,cl,cd\n0,0,0.01\n10,0.5,0.05\n10,0.6,0.05\n360,0,0.01\n", "duplicate"),
+    ("alpha_deg,cl,cd\n0,0,0.01\n10,nan,0.05\n360,0,0.01\n", "non-finite"),
+    ("alpha_deg,cl,cd\n0,0,0.01\n10,0.5,0.05\n180,0,0.01\n", "full turn"),
+    ("alpha_deg,cl,cd\n0,0,0.01\n10,0.5,0.05\n360,0.2,0.01\n", "equal cl and cd"),
+    ("alpha_deg,cl\n0,0\n360,0\n", "no column 'cd'"),
+    ("alpha_deg,cl,cd\n0,0,0.01\n10,x,0.05\n360,0,0.01\n", "not numeric"),
+])
+def test_bad_polars_refused(text, needle):
+    with pytest.raises(tw.InputError, match=needle):
+        parse_polar_csv(text, "cl", "cd", "test", "")
+
+
+def test_custom_polar_csv(tmp_path):
+    p = tmp_path / "flat.csv"
+    p.write_text("alpha_deg,cl,cd\n-180,0,0.02\n0,0,0.02\n90,1,1\n180,0,0.02\n")
+    pol = tw.read_polar_csv(p)
+    assert pol.section(math.radians(45))[0] == pytest.approx(0.5)
+    assert pol.section(math.radians(45 + 360))[0] == pytest.approx(0.5)
