@@ -1,7 +1,7 @@
 """The thesis's own qualitative facts, and regression values of this implementation.
 
 Truth: statements in the thesis text (quoted), and for the regression values,
-this implementation itself (scipy DOP853, rtol = atol = 1e-10, 2026-12-13) so
+this implementation itself (scipy DOP853, rtol = atol = 1e-10, split at kinks, 2026-12-13) so
 that a change in the numbers is noticed and explained, not slipped in.
 """
 
@@ -56,11 +56,11 @@ def test_retraction_uses_energy_but_the_thesis_sampling_counts_a_gain(rrs_one_se
     assert rrs_one_set.tension.goes_negative
 
 
-# --- regression values (origin: this implementation, scipy DOP853, rtol = atol = 1e-10) -------------
+# --- regression values (origin: this implementation, scipy DOP853, rtol = atol = 1e-10, split_kinks) -------
 
 @pytest.mark.parametrize("preset,accurate,thesis", [
-    ("rrs", 717.6897731566891, 923.8754201044685),
-    ("boom-fixed", 5.382946765485691, 5.382981098297138),
+    ("rrs", 717.689657587408, 923.8754210905169),
+    ("boom-fixed", 5.382946743106229, 5.3829810776179245),
 ])
 def test_regression_average_power(preset, accurate, thesis):
     res = tw.run(tw.load_preset(preset), record=False)

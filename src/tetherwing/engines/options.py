@@ -39,4 +39,4 @@ class SolverOptions:
     thesis_t_final_s: float = 2000.0
     dense_points: int = 4
     tension_points: int = 8
-    split_kinks: bool = False
+    split_kinks: bool = True

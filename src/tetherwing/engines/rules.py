@@ -109,9 +109,12 @@ def trapezoid(t, y):
 
 # --- kinks of the right-hand side ---------------------------------------------------------
 # The polar is piecewise linear in alpha and the bridle table bilinear per cell, so the
-# right-hand side is only continuous across polar nodes and table grid lines. Integrating
-# across such a kink costs a high-order method its order; both engines therefore stop at
-# every kink (located like an end condition) and restart on the next smooth piece.
+# right-hand side is only continuous across polar nodes and table grid lines. A step across
+# such a kink costs a high-order method its order. With ``split_kinks`` the engines integrate
+# each smooth piece with that piece's formula (extended smoothly past its edges, see
+# physics.polar.interp_segment), stop where the state leaves the piece (located like an end
+# condition on the dense output, which is exact for the smooth extension) and continue on the
+# next piece.
 
 @njit(cache=True)
 def polar_segment(alpha, nodes):
@@ -220,14 +223,14 @@ def _alpha(system, theta, theta_dot, length, length_rate, beta, p):
 
 
 @njit(cache=True)
-def piece_margin(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p, nodes,
-                 grid_spec, cos_tables, sin_tables, seg, cell_t, cell_w):
-    """(smallest distance to an edge of the current piece, index of that edge); the piece ends at 0."""
-    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
+def piece_edges(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p, nodes,
+                grid_spec, cos_tables, sin_tables, seg, cell_t, cell_w):
+    """The six edge distances of ``kink_residuals`` at a state; the piece ends where one falls to 0.
+
+    Each edge is watched on its own: the edge just crossed starts at 0 and grows, the others
+    start positive, so a piece crossed within a single step is still seen.
+    """
+    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables,
+                        cell_t, cell_w)
     alpha = _alpha(system, theta, theta_dot, length, length_rate, beta, p)
-    r = kink_residuals(alpha, theta, theta_dot, seg, cell_t, cell_w, law, table_index, nodes, grid_spec)
-    best = 0
-    for k in range(1, 6):
-        if r[k] < r[best]:
-            best = k
-    return r[best], best
+    return kink_residuals(alpha, theta, theta_dot, seg, cell_t, cell_w, law, table_index, nodes, grid_spec)

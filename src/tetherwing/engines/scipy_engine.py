@@ -13,11 +13,11 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from ..physics import phase_derivatives
-from ..physics.layout import (END_THETA, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
+from ..physics.layout import (END_THETA, LAW_FIXED, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
                               OUTCOME_REVERSED, OUTCOME_SOLVER_FAILED, OUTCOME_TETHER_LENGTH, OUTCOME_TIME_LIMIT,
                               SYSTEM_TETHER)
 from .output import EngineOutput
-from .rules import (current_piece, end_residual, piece_margin, rest_residual, start_check, step_piece, thesis_grid,
+from .rules import (current_piece, end_residual, piece_edges, rest_residual, start_check, step_piece, thesis_grid,
                     trapezoid, watches_length, watches_rest)
 
 class _Pieces:
@@ -81,12 +81,18 @@ class ScipyEngine:
         tables = (plan.grid_spec, plan.cos_tables, plan.sin_tables)
         flags = {"non_finite": False}
 
+        pin = [-1, -2, -2]  # smooth piece the right-hand side is evaluated on (-1/-2: look up)
+
         def derivs(y):
             return phase_derivatives(sysk, law, beta, tidx, y[0], y[1], y[2], ldot, plan.params, plan.nodes,
                                      plan.cl, plan.cd, *tables)
 
+        def piece_derivs(y):
+            return phase_derivatives(sysk, law, beta, tidx, y[0], y[1], y[2], ldot, plan.params, plan.nodes,
+                                     plan.cl, plan.cd, *tables, pin[0], pin[1], pin[2])
+
         def fun(_t, y):
-            acc, power, _, _, _, _ = derivs(y)
+            acc, power, _, _, _, _ = piece_derivs(y)
             if not (np.isfinite(acc) and np.isfinite(power)):
                 flags["non_finite"] = True
             return np.array([y[1], acc, ldot, power])
@@ -112,7 +118,7 @@ class ScipyEngine:
             codes.append(OUTCOME_REVERSED)
         if watches_rest(kind):
             def ev_rest(_t, y):
-                return rest_residual(y[1], derivs(y)[0], plan.rest_theta_dot, plan.rest_theta_ddot)
+                return rest_residual(y[1], piece_derivs(y)[0], plan.rest_theta_dot, plan.rest_theta_ddot)
             ev_rest.terminal, ev_rest.direction = True, -1
             events.append(ev_rest)
             codes.append(OUTCOME_AT_REST)
@@ -139,16 +145,21 @@ class ScipyEngine:
         verdict = None
         while verdict is None:
             evs = list(events)
+            edges = []
             t_stop = t_limit
+            pin[:] = [-1, -2, -2]
             if bounces >= 2:
                 # the state sits on a kink that the dynamics push it back onto from both sides:
                 # step across it without splitting, then resume
                 t_stop = min(t_limit, t + 4.0 * last_step)
             elif plan.split_kinks:
-                def ev_piece(_t, yy, pc=piece):
-                    return piece_margin(*piece_args, yy[0], yy[1], yy[2], *rest_args, *pc)[0]
-                ev_piece.terminal, ev_piece.direction = True, -1
-                evs.append(ev_piece)
+                pin[:] = list(piece)
+                for edge in range(2 if law == LAW_FIXED else 6):
+                    def ev_edge(_t, yy, pc=piece, k=edge):
+                        return piece_edges(*piece_args, yy[0], yy[1], yy[2], *rest_args, *pc)[k]
+                    ev_edge.terminal, ev_edge.direction = True, -1
+                    evs.append(ev_edge)
+                    edges.append(edge)
             if watch_tension:
                 evs.append(ev_tension)
             sol = solve_ivp(fun, (t, t_stop), y, method=self.method, rtol=plan.rtol, atol=plan.atol, events=evs,
@@ -168,8 +179,7 @@ class ScipyEngine:
                 else:  # left the smooth piece: continue on the next one
                     bounces = bounces + 1 if sol.t[-1] - t <= 1e-12 * max(1.0, abs(t)) else 0
                     t, y = float(sol.t[-1]), sol.y[:, -1].copy()
-                    edge = piece_margin(*piece_args, y[0], y[1], y[2], *rest_args, *piece)[1]
-                    piece = step_piece(*piece, edge, plan.nodes.shape[0] - 1)
+                    piece = step_piece(*piece, edges[k - n_rules], plan.nodes.shape[0] - 1)
             elif sol.status == 0 and t_stop < t_limit:
                 bounces = 0
                 t, y = float(sol.t[-1]), sol.y[:, -1].copy()

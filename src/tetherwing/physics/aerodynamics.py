@@ -9,7 +9,7 @@ import math
 
 from numba import njit
 
-from .polar import fold_angle, wing_coefficients
+from .polar import fold_angle, piece_coefficients
 
 
 @njit(cache=True)
@@ -84,8 +84,11 @@ def aerodynamic_force(vax, vay, c_lift, c_drag, density, area):
 
 @njit(cache=True)
 def wing_force(theta, theta_dot, length, length_rate, beta, wind_speed, density, area,
-               aspect_ratio, span_efficiency, lift_factor, nodes, cl_nodes, cd_nodes):
+               aspect_ratio, span_efficiency, lift_factor, nodes, cl_nodes, cd_nodes, seg=-1):
     """Aerodynamic force on the wing at a state, with the quantities behind it.
+
+    ``seg`` >= 0 evaluates the polar on that segment only (extended linearly), for
+    integrators that stop at the polar's nodes; -1 looks the segment up.
 
     Returns
     -------
@@ -94,6 +97,7 @@ def wing_force(theta, theta_dot, length, length_rate, beta, wind_speed, density,
     """
     vax, vay = apparent_wind(theta, theta_dot, length, length_rate, wind_speed)
     alpha = angle_of_attack(beta, theta, vax, vay)
-    c_l, c_d = wing_coefficients(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor)
+    c_l, c_d = piece_coefficients(alpha, seg, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency,
+                                  lift_factor)
     fx, fy = aerodynamic_force(vax, vay, c_l, c_d, density, area)
     return fx, fy, alpha, math.sqrt(vax * vax + vay * vay), c_l, c_d

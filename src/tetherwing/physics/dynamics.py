@@ -15,15 +15,16 @@ from .tether import drum_power, tether_angular_acceleration, tether_tension
 
 
 @njit(cache=True)
-def bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables):
-    """Bridle angle beta [rad] of a phase's law at the current state."""
+def bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables, cell_t=-2,
+                 cell_w=-2):
+    """Bridle angle beta [rad] of a phase's law at the current state (on given table cells if >= -1)."""
     if law == LAW_FIXED:
         return beta_fixed
-    return table_beta(table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
+    return table_beta(table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables, cell_t, cell_w)
 
 
 @njit(cache=True)
-def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_nodes, cd_nodes):
+def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_nodes, cd_nodes, seg=-1):
     """Accelerations and outputs at one state.
 
     Parameters
@@ -34,6 +35,8 @@ def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_n
         State [rad, rad s⁻¹, m], reel speed [m s⁻¹] (0 for the boom) and bridle angle [rad].
     p : ndarray
         Parameter vector, slots named in ``layout``.
+    seg : int
+        Polar segment to evaluate on (-1: look it up); see ``wing_force``.
 
     Returns
     -------
@@ -46,7 +49,7 @@ def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_n
         arm = p[P_BOOM_LENGTH]
         fx, fy, alpha, speed, _, _ = wing_force(theta, theta_dot, arm, 0.0, beta, p[P_WIND_SPEED], p[P_DENSITY],
                                                 p[P_AREA], p[P_ASPECT_RATIO], p[P_SPAN_EFFICIENCY],
-                                                p[P_LIFT_FACTOR], nodes, cl_nodes, cd_nodes)
+                                                p[P_LIFT_FACTOR], nodes, cl_nodes, cd_nodes, seg)
         tau = torque_of_force(theta, fx, fy, arm)
         k_gen = p[P_GENERATOR_CONSTANT]
         acc = boom_angular_acceleration(tau, theta_dot, k_gen, p[P_INERTIA])
@@ -54,7 +57,7 @@ def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_n
         return acc, generator_power(theta_dot, k_gen), pull, alpha, speed
     fx, fy, alpha, speed, _, _ = wing_force(theta, theta_dot, length, length_rate, beta, p[P_WIND_SPEED],
                                             p[P_DENSITY], p[P_AREA], p[P_ASPECT_RATIO], p[P_SPAN_EFFICIENCY],
-                                            p[P_LIFT_FACTOR], nodes, cl_nodes, cd_nodes)
+                                            p[P_LIFT_FACTOR], nodes, cl_nodes, cd_nodes, seg)
     acc = tether_angular_acceleration(theta, theta_dot, length, length_rate, fx, fy, p[P_WING_MASS])
     tension = tether_tension(theta, theta_dot, length, fx, fy, p[P_WING_MASS], 0.0)
     return acc, drum_power(tension, length_rate), tension, alpha, speed
@@ -62,15 +65,19 @@ def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_n
 
 @njit(cache=True)
 def phase_derivatives(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p,
-                      nodes, cl_nodes, cd_nodes, grid_spec, cos_tables, sin_tables):
+                      nodes, cl_nodes, cd_nodes, grid_spec, cos_tables, sin_tables, seg=-1, cell_t=-2, cell_w=-2):
     """``evaluate`` with the phase's bridle law applied first.
+
+    ``seg``, ``cell_t``, ``cell_w`` pin the smooth piece (polar segment, table cells) to
+    evaluate on; the defaults look them up.
 
     Returns
     -------
     tuple of float
         (theta'' [rad s⁻²], power [W], tension [N], alpha [rad], |v_a| [m s⁻¹], beta [rad]).
     """
-    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
+    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables,
+                        cell_t, cell_w)
     acc, power, tension, alpha, speed = evaluate(system, theta, theta_dot, length, length_rate, beta, p,
-                                                 nodes, cl_nodes, cd_nodes)
+                                                 nodes, cl_nodes, cd_nodes, seg)
     return acc, power, tension, alpha, speed, beta

@@ -76,3 +76,28 @@ def lift_slope_factor(lift_slope_2d_per_rad, aspect_ratio, lift_efficiency):
     with a0 per radian this is a = a0 / (1 + a0 / (pi e1 AR)).
     """
     return 1.0 / (1.0 + lift_slope_2d_per_rad / (math.pi * lift_efficiency * aspect_ratio))
+
+
+@njit(cache=True)
+def interp_segment(x, seg, nodes, values):
+    """The linear piece of segment ``seg`` evaluated at ``x`` [rad], extended beyond its nodes.
+
+    Equal to ``interp_periodic`` while x lies in the segment; outside, it continues the
+    same straight line, which keeps the right-hand side smooth while an integrator step
+    ends a little past a node (see engines.rules on kinks).
+    """
+    x0 = nodes[seg]
+    d = x - x0
+    d = d - TWO_PI * math.ceil((d - math.pi) / TWO_PI)
+    t = d / (nodes[seg + 1] - x0)
+    return values[seg] + t * (values[seg + 1] - values[seg])
+
+
+@njit(cache=True)
+def piece_coefficients(alpha, seg, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
+    """``wing_coefficients`` on polar segment ``seg`` (all segments when ``seg`` < 0)."""
+    if seg < 0:
+        return wing_coefficients(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor)
+    c_l = lift_factor * interp_segment(alpha, seg, nodes, cl_nodes)
+    c_d = interp_segment(alpha, seg, nodes, cd_nodes) + c_l * c_l / (math.pi * span_efficiency * aspect_ratio)
+    return c_l, c_d

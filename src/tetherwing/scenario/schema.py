@@ -108,9 +108,9 @@ SOLVER = (
     _f("rest_theta_dot_rad_s", "rad s⁻¹", "Stall detector: the wing is at rest when |theta'| is below this ...",
        1e-6, 0.0, 1.0, open_low=True),
     _f("rest_theta_ddot_rad_s2", "rad s⁻²", "... and |theta''| is below this.", 1e-6, 0.0, 1.0, open_low=True),
-    Field("split_kinks", "bool", "-", "Restart the integration at every kink of the right-hand side (polar nodes, "
-          "bridle-table grid lines) so the integrator keeps its order; false (default) integrates across them, which "
-          "measured as accurate at equal cost on the presets (README, Accuracy).", False),
+    Field("split_kinks", "bool", "-", "Integrate each smooth piece of the right-hand side on its own (the polar is "
+          "linear between nodes, the bridle table bilinear per cell) and restart at every node or grid line, so the "
+          "integrator keeps its order; false integrates across the kinks (README, Accuracy).", True),
     _i("thesis_samples", "N of the thesis metric's linspace(t_phase_start, thesis_t_final_s, N).", None, 2, 10**7,
        nullable=True, derived="9000 for the rigid boom, 7000 for the tethered wing (Appendix A)"),
     _f("thesis_t_final_s", "s", "End of that linspace (tfinal in Appendix A).", 2000.0, 0.0, 1e9, open_low=True),
