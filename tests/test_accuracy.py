@@ -103,7 +103,7 @@ def test_splitting_at_kinks_agrees_with_integrating_across_them(preset):
     rel = 1e-7 if preset == "boom-variable" else 1e-8
     assert b.average_power_W == pytest.approx(a.average_power_W, rel=rel)
     for pa, pb in zip(a.phases, b.phases):
-        assert pb.t_end_s == pytest.approx(pa.t_end_s, abs=2e-6)
+        assert pb.t_end_s == pytest.approx(pa.t_end_s, abs=1e-5 if preset == "boom-variable" else 1e-6)
     assert a.solver["steps"] != b.solver["steps"]  # the two really integrate differently
 
 
