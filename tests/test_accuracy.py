@@ -92,19 +92,32 @@ def test_mirror_symmetry():
     assert b.average_power_W == pytest.approx(a.average_power_W, rel=1e-8)
 
 
-@pytest.mark.parametrize("preset", ["rrs", "boom-variable"])
+@pytest.mark.parametrize("preset", ["rrs", "boom-fixed"])
 def test_splitting_at_kinks_agrees_with_integrating_across_them(preset):
     sc = tw.load_preset(preset).with_updates({"sets": 1} if preset == "rrs" else {"cycles": 2})
     a = tw.run(sc.with_updates({**TIGHT, "split_kinks": False}), record=False)
     b = tw.run(sc.with_updates({**TIGHT, "split_kinks": True}), record=False)
     assert b.completed and a.completed
-    # the torque-max table has steep beta gradients where its optimum switches branch; there the two
-    # ways measure 3e-8 apart at rtol 1e-12 (each within 2e-8 of an rtol 1e-13 run), the RRS 4e-10
-    rel = 1e-7 if preset == "boom-variable" else 1e-8
-    assert b.average_power_W == pytest.approx(a.average_power_W, rel=rel)
+    assert b.average_power_W == pytest.approx(a.average_power_W, rel=1e-8)
     for pa, pb in zip(a.phases, b.phases):
-        assert pb.t_end_s == pytest.approx(pa.t_end_s, abs=1e-5 if preset == "boom-variable" else 1e-6)
-    assert a.solver["steps"] != b.solver["steps"]  # the two really integrate differently
+        assert pb.t_end_s == pytest.approx(pa.t_end_s, abs=1e-6)
+    assert b.solver["steps"] < a.solver["steps"]  # smooth pieces take longer steps
+
+
+def test_splitting_is_more_accurate_at_equal_tolerance():
+    sc = tw.load_preset("rrs").with_updates({"sets": 1})
+    ref = tw.run(sc.with_updates({"rtol": 1e-13, "atol": 1e-13}), record=False).average_power_W
+    err = {s: abs(tw.run(sc.with_updates({"rtol": 1e-10, "atol": 1e-10, "split_kinks": s}),
+                         record=False).average_power_W / ref - 1) for s in (True, False)}
+    assert err[True] < err[False] / 10  # measured: 7e-10 against 1e-7
+
+
+def test_torque_max_phases_are_not_split():
+    """The torque-max law parks alpha on a polar node: there are no smooth pieces to split into."""
+    sc = tw.load_preset("boom-variable").with_updates({"cycles": 1})
+    a = tw.run(sc.with_updates({"split_kinks": False}), record=False)
+    b = tw.run(sc.with_updates({"split_kinks": True}), record=False)
+    assert a.average_power_W == b.average_power_W and a.solver == b.solver
 
 
 def test_sampling_does_not_change_the_accurate_metric():

@@ -4,9 +4,10 @@ from ..errors import InputError
 from .options import SolverOptions
 from .output import EngineOutput
 from .plan import Plan, build_plan
+from .compiled_engine import CompiledEngine
 from .scipy_engine import ScipyEngine
 
-ENGINES = {"scipy": ScipyEngine}
+ENGINES = {"scipy": ScipyEngine, "compiled": CompiledEngine}
 DEFAULT_ENGINE = "scipy"
 
 
@@ -18,5 +19,5 @@ def get_engine(name):
         raise InputError(f"engine: unknown engine {name!r}; choose one of {', '.join(sorted(ENGINES))}") from None
 
 
-__all__ = ["ENGINES", "DEFAULT_ENGINE", "EngineOutput", "Plan", "ScipyEngine", "SolverOptions", "build_plan",
+__all__ = ["ENGINES", "DEFAULT_ENGINE", "CompiledEngine", "EngineOutput", "Plan", "ScipyEngine", "SolverOptions", "build_plan",
            "get_engine"]

@@ -13,8 +13,8 @@ import math
 import numpy as np
 from numba import njit
 
-from ..physics import angle_of_attack, apparent_wind, bridle_angle
-from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, LAW_TABLE, OUTCOME_AT_REST, OUTCOME_COMPLETED,
+from ..physics import angle_of_attack, apparent_wind
+from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, LAW_FIXED, OUTCOME_AT_REST, OUTCOME_COMPLETED,
                               OUTCOME_NOT_RUN, OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, P_BOOM_LENGTH,
                               P_WIND_SPEED, SYSTEM_BOOM, SYSTEM_TETHER)
 
@@ -108,13 +108,21 @@ def trapezoid(t, y):
 
 
 # --- kinks of the right-hand side ---------------------------------------------------------
-# The polar is piecewise linear in alpha and the bridle table bilinear per cell, so the
-# right-hand side is only continuous across polar nodes and table grid lines. A step across
-# such a kink costs a high-order method its order. With ``split_kinks`` the engines integrate
-# each smooth piece with that piece's formula (extended smoothly past its edges, see
-# physics.polar.interp_segment), stop where the state leaves the piece (located like an end
-# condition on the dense output, which is exact for the smooth extension) and continue on the
-# next piece.
+# The polar is piecewise linear in alpha, so with a fixed bridle angle the right-hand side is
+# smooth between polar nodes and only continuous across them; a step across such a kink costs
+# a high-order method its order. With ``split_kinks`` the engines integrate each smooth piece
+# with that segment's formula (extended past its nodes, physics.polar.interp_segment), stop
+# where alpha leaves the segment (located like an end condition on the dense output, which is
+# exact for the smooth extension) and continue on the next segment.
+# Phases under the torque-maximising law are not split: that law parks alpha on a polar node
+# (a linear piece peaks at an end) and the table's interpolation error makes alpha graze the
+# node inside every table cell, so there are no smooth pieces to split into.
+
+@njit(cache=True)
+def splits(law, split_kinks):
+    """Whether a phase with this bridle law is integrated piece by piece."""
+    return split_kinks and law == LAW_FIXED
+
 
 @njit(cache=True)
 def polar_segment(alpha, nodes):
@@ -130,87 +138,10 @@ def polar_segment(alpha, nodes):
 
 
 @njit(cache=True)
-def grid_cell(x, x0, dx, n):
-    """Cell of a uniform grid: -1 below the first node, n-1 above the last, else floor((x-x0)/dx)."""
-    if x < x0:
-        return -1
-    j = int(math.floor((x - x0) / dx))
-    if j > n - 1:
-        return n - 1
-    return j
-
-
-@njit(cache=True)
 def angle_gap(a, b):
     """Signed a - b folded into (-pi, pi] (continuous near 0)."""
     d = a - b
     return d - 2.0 * math.pi * math.ceil((d - math.pi) / (2.0 * math.pi))
-
-
-@njit(cache=True)
-def kink_residuals(alpha, theta, theta_dot, seg, cell_t, cell_w, law, table_index, nodes, grid_spec):
-    """Distances to the edges of the current smooth piece; a piece ends where one reaches 0.
-
-    Returns six values (decreasing to 0 at an exit): alpha above the lower polar node,
-    below the upper one; theta above/below its table cell; theta' above/below its table
-    cell. Edges that do not exist (fixed law, outside the table) are +1.
-    """
-    lo = angle_gap(alpha, nodes[seg])
-    hi = angle_gap(nodes[seg + 1], alpha)
-    t_lo = 1.0
-    t_hi = 1.0
-    w_lo = 1.0
-    w_hi = 1.0
-    if law == LAW_TABLE:
-        t0 = grid_spec[table_index, 0]
-        dt = grid_spec[table_index, 1]
-        nt = int(grid_spec[table_index, 2])
-        w0 = grid_spec[table_index, 3]
-        dw = grid_spec[table_index, 4]
-        nw = int(grid_spec[table_index, 5])
-        if cell_t >= 0:
-            t_lo = theta - (t0 + cell_t * dt)
-        if cell_t <= nt - 2:
-            t_hi = (t0 + (cell_t + 1) * dt) - theta
-        if cell_w >= 0:
-            w_lo = theta_dot - (w0 + cell_w * dw)
-        if cell_w <= nw - 2:
-            w_hi = (w0 + (cell_w + 1) * dw) - theta_dot
-    return lo, hi, t_lo, t_hi, w_lo, w_hi
-
-
-@njit(cache=True)
-def step_piece(seg, cell_t, cell_w, edge, n_segments):
-    """(seg, cell_t, cell_w) after leaving the current piece through ``edge`` (polar wraps round)."""
-    if edge == 0:
-        seg = (seg - 1) % n_segments
-    elif edge == 1:
-        seg = (seg + 1) % n_segments
-    elif edge == 2:
-        cell_t -= 1
-    elif edge == 3:
-        cell_t += 1
-    elif edge == 4:
-        cell_w -= 1
-    else:
-        cell_w += 1
-    return seg, cell_t, cell_w
-
-
-@njit(cache=True)
-def current_piece(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p, nodes,
-                  grid_spec, cos_tables, sin_tables):
-    """(polar segment, theta cell, theta' cell) of the smooth piece holding this state."""
-    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
-    alpha = _alpha(system, theta, theta_dot, length, length_rate, beta, p)
-    seg = polar_segment(alpha, nodes)
-    cell_t = 0
-    cell_w = 0
-    if law == LAW_TABLE:
-        cell_t = grid_cell(theta, grid_spec[table_index, 0], grid_spec[table_index, 1], int(grid_spec[table_index, 2]))
-        cell_w = grid_cell(theta_dot, grid_spec[table_index, 3], grid_spec[table_index, 4],
-                           int(grid_spec[table_index, 5]))
-    return seg, cell_t, cell_w
 
 
 @njit(cache=True)
@@ -223,14 +154,23 @@ def _alpha(system, theta, theta_dot, length, length_rate, beta, p):
 
 
 @njit(cache=True)
-def piece_edges(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p, nodes,
-                grid_spec, cos_tables, sin_tables, seg, cell_t, cell_w):
-    """The six edge distances of ``kink_residuals`` at a state; the piece ends where one falls to 0.
+def current_segment(system, beta, theta, theta_dot, length, length_rate, p, nodes):
+    """Polar segment of the smooth piece holding this state (fixed bridle angle ``beta``)."""
+    return polar_segment(_alpha(system, theta, theta_dot, length, length_rate, beta, p), nodes)
 
-    Each edge is watched on its own: the edge just crossed starts at 0 and grows, the others
-    start positive, so a piece crossed within a single step is still seen.
+
+@njit(cache=True)
+def segment_edges(system, beta, theta, theta_dot, length, length_rate, p, nodes, seg):
+    """(alpha above the segment's lower node, below its upper node) [rad]; the piece ends where one is 0.
+
+    The two edges are watched apart: the one just crossed starts at 0 and grows, the other
+    starts positive, so a segment crossed within a single step is still seen.
     """
-    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables,
-                        cell_t, cell_w)
     alpha = _alpha(system, theta, theta_dot, length, length_rate, beta, p)
-    return kink_residuals(alpha, theta, theta_dot, seg, cell_t, cell_w, law, table_index, nodes, grid_spec)
+    return angle_gap(alpha, nodes[seg]), angle_gap(nodes[seg + 1], alpha)
+
+
+@njit(cache=True)
+def next_segment(seg, edge, n_segments):
+    """Segment after leaving ``seg`` through edge 0 (down) or 1 (up); the polar wraps round."""
+    return (seg - 1) % n_segments if edge == 0 else (seg + 1) % n_segments

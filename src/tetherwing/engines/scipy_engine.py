@@ -13,12 +13,12 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from ..physics import phase_derivatives
-from ..physics.layout import (END_THETA, LAW_FIXED, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
+from ..physics.layout import (END_THETA, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
                               OUTCOME_REVERSED, OUTCOME_SOLVER_FAILED, OUTCOME_TETHER_LENGTH, OUTCOME_TIME_LIMIT,
                               SYSTEM_TETHER)
 from .output import EngineOutput
-from .rules import (current_piece, end_residual, piece_edges, rest_residual, start_check, step_piece, thesis_grid,
-                    trapezoid, watches_length, watches_rest)
+from .rules import (current_segment, end_residual, next_segment, rest_residual, segment_edges, splits, start_check,
+                    thesis_grid, trapezoid, watches_length, watches_rest)
 
 class _Pieces:
     """Dense output of a phase made of consecutive solve_ivp solutions."""
@@ -81,7 +81,7 @@ class ScipyEngine:
         tables = (plan.grid_spec, plan.cos_tables, plan.sin_tables)
         flags = {"non_finite": False}
 
-        pin = [-1, -2, -2]  # smooth piece the right-hand side is evaluated on (-1/-2: look up)
+        seg_pin = [-1]  # polar segment the right-hand side is evaluated on (-1: look it up)
 
         def derivs(y):
             return phase_derivatives(sysk, law, beta, tidx, y[0], y[1], y[2], ldot, plan.params, plan.nodes,
@@ -89,7 +89,7 @@ class ScipyEngine:
 
         def piece_derivs(y):
             return phase_derivatives(sysk, law, beta, tidx, y[0], y[1], y[2], ldot, plan.params, plan.nodes,
-                                     plan.cl, plan.cd, *tables, pin[0], pin[1], pin[2])
+                                     plan.cl, plan.cd, *tables, seg_pin[0])
 
         def fun(_t, y):
             acc, power, _, _, _, _ = piece_derivs(y)
@@ -116,10 +116,12 @@ class ScipyEngine:
             ev_reverse.terminal, ev_reverse.direction = True, -1
             events.append(ev_reverse)
             codes.append(OUTCOME_REVERSED)
+        ev_rest_fn = None
         if watches_rest(kind):
             def ev_rest(_t, y):
                 return rest_residual(y[1], piece_derivs(y)[0], plan.rest_theta_dot, plan.rest_theta_ddot)
             ev_rest.terminal, ev_rest.direction = True, -1
+            ev_rest_fn = ev_rest
             events.append(ev_rest)
             codes.append(OUTCOME_AT_REST)
         if watches_length(sysk, ldot):
@@ -133,9 +135,9 @@ class ScipyEngine:
         def ev_tension(_t, y):
             return derivs(y)[2]
         watch_tension = sysk == SYSTEM_TETHER
-        piece_args = (sysk, law, beta, tidx)
-        rest_args = (ldot, plan.params, plan.nodes, *tables)
-        piece = current_piece(*piece_args, y0[0], y0[1], y0[2], *rest_args)
+        split = splits(law, plan.split_kinks)
+        geometry = (plan.params, plan.nodes)
+        seg = current_segment(sysk, beta, y0[0], y0[1], y0[2], ldot, *geometry) if split else -1
 
         t_limit = t0 + float(plan.max_duration[i])
         t, y = t0, y0
@@ -145,21 +147,20 @@ class ScipyEngine:
         verdict = None
         while verdict is None:
             evs = list(events)
-            edges = []
             t_stop = t_limit
-            pin[:] = [-1, -2, -2]
+            seg_pin[0] = -1
             if bounces >= 2:
-                # the state sits on a kink that the dynamics push it back onto from both sides:
+                # the state sits on a polar node that the dynamics push it back onto from both sides:
                 # step across it without splitting, then resume
                 t_stop = min(t_limit, t + 4.0 * last_step)
-            elif plan.split_kinks:
-                pin[:] = list(piece)
-                for edge in range(2 if law == LAW_FIXED else 6):
-                    def ev_edge(_t, yy, pc=piece, k=edge):
-                        return piece_edges(*piece_args, yy[0], yy[1], yy[2], *rest_args, *pc)[k]
+            elif split:
+                seg_pin[0] = seg
+                for edge in (0, 1):
+                    def ev_edge(_t, yy, sg=seg, k=edge, t_in=t):
+                        g = segment_edges(sysk, beta, yy[0], yy[1], yy[2], ldot, *geometry, sg)[k]
+                        return max(g, 0.0) if _t == t_in else g  # the edge just crossed starts at 0
                     ev_edge.terminal, ev_edge.direction = True, -1
                     evs.append(ev_edge)
-                    edges.append(edge)
             if watch_tension:
                 evs.append(ev_tension)
             sol = solve_ivp(fun, (t, t_stop), y, method=self.method, rtol=plan.rtol, atol=plan.atol, events=evs,
@@ -178,12 +179,27 @@ class ScipyEngine:
                     verdict = codes[k]
                 else:  # left the smooth piece: continue on the next one
                     bounces = bounces + 1 if sol.t[-1] - t <= 1e-12 * max(1.0, abs(t)) else 0
-                    t, y = float(sol.t[-1]), sol.y[:, -1].copy()
-                    piece = step_piece(*piece, edges[k - n_rules], plan.nodes.shape[0] - 1)
+                    y_new = sol.y[:, -1]
+                    # a rule firing at (almost) the same instant as the edge fires first: the next piece
+                    # would start beyond its crossing and never see it
+                    for r in range(n_rules):
+                        if r == 0 or events[r] is not ev_rest_fn:
+                            g0, g1 = events[r](t, y), events[r](0.0, y_new)
+                            if r == 0:
+                                crossed = g1 == 0.0 or (g0 > 0) != (g1 > 0)
+                            else:
+                                crossed = g0 >= 0 >= g1 and not (g0 == 0 and g1 == 0)
+                            if crossed:
+                                verdict = codes[r]
+                                break
+                    t, y = float(sol.t[-1]), y_new.copy()
+                    if verdict is not None:
+                        break
+                    seg = next_segment(seg, k - n_rules, plan.nodes.shape[0] - 1)
             elif sol.status == 0 and t_stop < t_limit:
                 bounces = 0
                 t, y = float(sol.t[-1]), sol.y[:, -1].copy()
-                piece = current_piece(*piece_args, y[0], y[1], y[2], *rest_args)
+                seg = current_segment(sysk, beta, y[0], y[1], y[2], ldot, *geometry)
             elif sol.status == 0:
                 verdict = OUTCOME_TIME_LIMIT
             else:

@@ -106,22 +106,11 @@ def _grid_position(x, x0, dx, n):
 
 
 @njit(cache=True)
-def _cell_position(x, cell, x0, dx, n):
-    """Index and (extended) fraction within a given cell; cells -1 and n-1 are the clamped outside."""
-    if cell < 0:
-        return 0, 0.0
-    if cell > n - 2:
-        return n - 2, 1.0
-    return cell, (x - (x0 + cell * dx)) / dx
-
-
-@njit(cache=True)
-def table_beta(index, theta, theta_dot, grid_spec, cos_tables, sin_tables, cell_t=-2, cell_w=-2):
+def table_beta(index, theta, theta_dot, grid_spec, cos_tables, sin_tables):
     """Bridle angle from table ``index`` at (theta, theta') [rad].
 
     ``grid_spec`` holds (theta0, dtheta, n_theta, theta_dot0, dtheta_dot, n_theta_dot) for
-    every table; outside the grid the edge values are used. Given cells (>= -1) evaluate
-    that cell's bilinear patch, extended beyond its edges (see ``interp_segment``).
+    every table; outside the grid the edge values are used.
     """
     t0 = grid_spec[index, 0]
     dt = grid_spec[index, 1]
@@ -129,12 +118,8 @@ def table_beta(index, theta, theta_dot, grid_spec, cos_tables, sin_tables, cell_
     w0 = grid_spec[index, 3]
     dw = grid_spec[index, 4]
     nw = int(grid_spec[index, 5])
-    if cell_t < -1:
-        i, a = _grid_position(theta, t0, dt, nt)
-        j, b = _grid_position(theta_dot, w0, dw, nw)
-    else:
-        i, a = _cell_position(theta, cell_t, t0, dt, nt)
-        j, b = _cell_position(theta_dot, cell_w, w0, dw, nw)
+    i, a = _grid_position(theta, t0, dt, nt)
+    j, b = _grid_position(theta_dot, w0, dw, nw)
     c = cos_tables[index]
     s = sin_tables[index]
     cx = (1 - a) * ((1 - b) * c[i, j] + b * c[i, j + 1]) + a * ((1 - b) * c[i + 1, j] + b * c[i + 1, j + 1])

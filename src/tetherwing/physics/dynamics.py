@@ -15,12 +15,11 @@ from .tether import drum_power, tether_angular_acceleration, tether_tension
 
 
 @njit(cache=True)
-def bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables, cell_t=-2,
-                 cell_w=-2):
-    """Bridle angle beta [rad] of a phase's law at the current state (on given table cells if >= -1)."""
+def bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables):
+    """Bridle angle beta [rad] of a phase's law at the current state."""
     if law == LAW_FIXED:
         return beta_fixed
-    return table_beta(table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables, cell_t, cell_w)
+    return table_beta(table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
 
 
 @njit(cache=True)
@@ -65,19 +64,18 @@ def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_n
 
 @njit(cache=True)
 def phase_derivatives(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p,
-                      nodes, cl_nodes, cd_nodes, grid_spec, cos_tables, sin_tables, seg=-1, cell_t=-2, cell_w=-2):
+                      nodes, cl_nodes, cd_nodes, grid_spec, cos_tables, sin_tables, seg=-1):
     """``evaluate`` with the phase's bridle law applied first.
 
-    ``seg``, ``cell_t``, ``cell_w`` pin the smooth piece (polar segment, table cells) to
-    evaluate on; the defaults look them up.
+    ``seg`` >= 0 pins the polar segment to evaluate on (the smooth piece an engine is
+    integrating); -1 looks it up.
 
     Returns
     -------
     tuple of float
         (theta'' [rad s⁻²], power [W], tension [N], alpha [rad], |v_a| [m s⁻¹], beta [rad]).
     """
-    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables,
-                        cell_t, cell_w)
+    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
     acc, power, tension, alpha, speed = evaluate(system, theta, theta_dot, length, length_rate, beta, p,
                                                  nodes, cl_nodes, cd_nodes, seg)
     return acc, power, tension, alpha, speed, beta
