@@ -8,7 +8,7 @@ from .compiled_engine import CompiledEngine
 from .scipy_engine import ScipyEngine
 
 ENGINES = {"scipy": ScipyEngine, "compiled": CompiledEngine}
-DEFAULT_ENGINE = "scipy"
+DEFAULT_ENGINE = "compiled"
 
 
 def get_engine(name):

@@ -16,17 +16,28 @@ from .dop853_tableau import A, B, C, D, E3, E5, N_STAGES
 N = 4  # state: theta, theta_dot, length, energy
 
 
-@njit(cache=True)
-def rhs(y, out, ctx, ph, pc):
-    """Write dy/dt into ``out``; return (tension [N], alpha [rad]).
+@njit(cache=True, inline="always")
+def rhs_row(y, K, s, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
+    """dy/dt into row s of the stage array, inlined into the stage loops; returns the tension [N].
 
-    ``ctx`` = (system, params, nodes, cl, cd, grid_spec, cos_tables, sin_tables),
-    ``ph`` = (law, beta, table_index, reel_speed) of the phase, ``pc`` the polar segment of the
-    smooth piece (-1 to look it up).
+    ``system`` is the system code, ``p`` the parameter vector, ``nodes, cl, cd`` the polar and
+    ``gs, ct, st`` the bridle tables (grid spec, cosines, sines); ``ph`` = (law, beta,
+    table_index, reel_speed) of the phase, ``pc`` the polar segment of the smooth piece (-1: look it up).
     """
-    acc, power, tension, alpha, _, _ = phase_derivatives(ctx[0], ph[0], ph[1], ph[2], y[0], y[1], y[2], ph[3],
-                                                         ctx[1], ctx[2], ctx[3], ctx[4], ctx[5], ctx[6], ctx[7],
-                                                         pc)
+    acc, power, tension, _, _, _ = phase_derivatives(system, ph[0], ph[1], ph[2], y[0], y[1], y[2], ph[3],
+                                                     p, nodes, cl, cd, gs, ct, st, pc)
+    K[s, 0] = y[1]
+    K[s, 1] = acc
+    K[s, 2] = ph[3]
+    K[s, 3] = power
+    return tension
+
+
+@njit(cache=True)
+def rhs(y, out, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
+    """dy/dt into ``out``; returns (tension [N], alpha [rad]). Arguments as ``rhs_row``."""
+    acc, power, tension, alpha, _, _ = phase_derivatives(system, ph[0], ph[1], ph[2], y[0], y[1], y[2], ph[3],
+                                                         p, nodes, cl, cd, gs, ct, st, pc)
     out[0] = y[1]
     out[1] = acc
     out[2] = ph[3]
@@ -35,7 +46,7 @@ def rhs(y, out, ctx, ph, pc):
 
 
 @njit(cache=True)
-def step(t, y, f, h, K, ytmp, y_new, f_new, ctx, ph, pc, rtol, atol):
+def step(t, y, f, h, K, ytmp, y_new, f_new, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol):
     """One DOP853 step of size h from (t, y) with f = f(y); fills y_new, f_new, K[0..12].
 
     Returns (error norm, tension at y_new).
@@ -48,15 +59,15 @@ def step(t, y, f, h, K, ytmp, y_new, f_new, ctx, ph, pc, rtol, atol):
             for j in range(s):
                 acc += A[s, j] * K[j, i]
             ytmp[i] = y[i] + h * acc
-        rhs(ytmp, K[s], ctx, ph, pc)
+        rhs_row(ytmp, K, s, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
     for i in range(N):
         acc = 0.0
         for j in range(N_STAGES):
             acc += B[j] * K[j, i]
         y_new[i] = y[i] + h * acc
-    tension, _ = rhs(y_new, f_new, ctx, ph, pc)
+    tension = rhs_row(y_new, K, N_STAGES, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
     for i in range(N):
-        K[N_STAGES, i] = f_new[i]
+        f_new[i] = K[N_STAGES, i]
     e5 = 0.0
     e3 = 0.0
     for i in range(N):
@@ -74,7 +85,7 @@ def step(t, y, f, h, K, ytmp, y_new, f_new, ctx, ph, pc, rtol, atol):
 
 
 @njit(cache=True)
-def dense_setup(t, h, y, y_new, f, f_new, K, ytmp, F, ctx, ph, pc):
+def dense_setup(t, h, y, y_new, f, f_new, K, ytmp, F, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
     """Coefficients F (7 x 4) of the 7th-order interpolant on [t, t + h] (three more stages)."""
     for s in range(N_STAGES + 1, 16):
         for i in range(N):
@@ -82,7 +93,7 @@ def dense_setup(t, h, y, y_new, f, f_new, K, ytmp, F, ctx, ph, pc):
             for j in range(s):
                 acc += A[s, j] * K[j, i]
             ytmp[i] = y[i] + h * acc
-        rhs(ytmp, K[s], ctx, ph, pc)
+        rhs_row(ytmp, K, s, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
     for i in range(N):
         dy = y_new[i] - y[i]
         F[0, i] = dy
@@ -110,8 +121,8 @@ def dense_eval(x, y_old, F, out):
 
 
 @njit(cache=True)
-def initial_step(t, y, f, ytmp, ftmp, ctx, ph, pc, rtol, atol, t_span):
-    """First step size (Hairer, Norsett and Wanner, II.4), capped by the phase's time span."""
+def initial_step(t, y, f, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol, t_span, order):
+    """First step size (Hairer, Norsett and Wanner, II.4) for an error estimator of ``order``."""
     d0 = 0.0
     d1 = 0.0
     for i in range(N):
@@ -127,7 +138,7 @@ def initial_step(t, y, f, ytmp, ftmp, ctx, ph, pc, rtol, atol, t_span):
     h0 = min(h0, t_span)
     for i in range(N):
         ytmp[i] = y[i] + h0 * f[i]
-    rhs(ytmp, ftmp, ctx, ph, pc)
+    rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
     d2 = 0.0
     for i in range(N):
         scale = atol + abs(y[i]) * rtol
@@ -136,7 +147,7 @@ def initial_step(t, y, f, ytmp, ftmp, ctx, ph, pc, rtol, atol, t_span):
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
     else:
-        h1 = (0.01 / max(d1, d2)) ** (1.0 / 8.0)
+        h1 = (0.01 / max(d1, d2)) ** (1.0 / (order + 1.0))
     return min(100.0 * h0, h1, t_span)
 
 

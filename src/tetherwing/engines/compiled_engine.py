@@ -19,6 +19,9 @@ from ..physics.layout import (END_THETA, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUT
                               OUTCOME_TIME_LIMIT, SYSTEM_TETHER)
 from .compiled_dop853 import dense_eval, dense_setup, finite, initial_step, rhs, step
 from .dop853_tableau import ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
+
+METHODS = ("DOP853",)  # by solve_ivp's name
+from ..errors import InputError
 from .output import EngineOutput
 from .rules import (current_segment, end_residual, next_segment, rest_residual, segment_edges, splits, start_check,
                     watches_length, watches_rest)
@@ -33,7 +36,7 @@ EPS = 2.220446049250313e-16
 
 
 @njit(cache=True)
-def _residual(k, y, ctx, ph, pc, ev, ftmp):
+def _residual(k, y, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, ftmp):
     """Residual ``k`` at state y; ev = (kind, target, sign, rev?, rest?, floor?, split?, w_r, a_r, l_min).
 
     ``pc`` is the polar segment of the smooth piece (-1: look it up).
@@ -43,53 +46,61 @@ def _residual(k, y, ctx, ph, pc, ev, ftmp):
     if k == R_REV:
         return ev[2] * y[1]
     if k == R_REST:
-        rhs(y, ftmp, ctx, ph, pc)
+        rhs(y, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
         return rest_residual(y[1], ftmp[1], ev[7], ev[8])
     if k == R_FLOOR:
         return y[2] - ev[9]
     if k == R_TENSION:
-        t, _ = rhs(y, ftmp, ctx, ph, pc)
+        t, _ = rhs(y, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
         return t
-    lo, hi = segment_edges(ctx[0], ph[1], y[0], y[1], y[2], ph[3], ctx[1], ctx[2], pc)
+    lo, hi = segment_edges(system, ph[1], y[0], y[1], y[2], ph[3], p, nodes, pc)
     return lo if k == R_EDGE else hi
 
 
 @njit(cache=True)
-def _residuals(y, acc, ctx, ph, pc, ev, out):
+def _residuals(y, acc, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, out):
     out[R_END] = end_residual(int(ev[0]), ev[1], y[0], y[1], y[2])
     out[R_REV] = ev[2] * y[1] if ev[3] > 0 else 1.0
     out[R_REST] = rest_residual(y[1], acc, ev[7], ev[8]) if ev[4] > 0 else 1.0
     out[R_FLOOR] = y[2] - ev[9] if ev[5] > 0 else 1.0
     if ev[6] > 0:
-        out[R_EDGE], out[R_EDGE + 1] = segment_edges(ctx[0], ph[1], y[0], y[1], y[2], ph[3], ctx[1], ctx[2], pc)
+        out[R_EDGE], out[R_EDGE + 1] = segment_edges(system, ph[1], y[0], y[1], y[2], ph[3], p, nodes, pc)
     else:
         out[R_EDGE] = 1.0
         out[R_EDGE + 1] = 1.0
 
 
 @njit(cache=True)
-def _locate(k, t0, h, y_old, F, ta, tb, ga, gb, ctx, ph, pc, ev, ytmp, ftmp):
+def _locate(k, t0, h, y_old, F, ta, tb, ga, gb, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, ytmp, ftmp):
     """Time in [ta, tb] where residual k changes sign (Illinois regula falsi on the dense output).
 
-    Returns the bracket end on the far side of the crossing, so that the event has happened
-    at the returned time; to 4 ulp of t. Also returns the residual evaluations used.
+    Returns a time on the far side of the crossing, within 4 ulp of it (piece edges: within
+    1e-12 rad of alpha), so that the event has happened at the returned time; and the
+    number of residual evaluations.
     """
     if gb == 0.0:
         return tb, 0
     tol = 4.0 * EPS * max(abs(tb), 1.0)
+    far = gb > 0.0
     side = 0
     n = 0
-    for _ in range(200):
+    for _ in range(100):
         if tb - ta <= tol:
             break
         tc = tb - gb * (tb - ta) / (gb - ga)
         if not (ta < tc < tb):
             tc = 0.5 * (ta + tb)
+        # a residual this small puts the crossing within tol of tc (piece edges: alpha within 1e-12 rad)
+        g_small = tol * abs((gb - ga) / (tb - ta))
+        if k >= R_EDGE and k < R_TENSION:
+            g_small = max(g_small, 1e-12)
         dense_eval((tc - t0) / h, y_old, F, ytmp)
-        gc = _residual(k, ytmp, ctx, ph, pc, ev, ftmp)
+        gc = _residual(k, ytmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, ftmp)
         n += 1
-        if gc == 0.0:
+        if gc == 0.0 or (abs(gc) <= g_small and (gc > 0.0) == far):
             return tc, n
+        if abs(gc) <= g_small:
+            return min(tc + tol, tb), n
         if (gc > 0.0) == (gb > 0.0):
             tb = tc
             gb = gc
@@ -113,11 +124,20 @@ def _triggered(k, r0, r1):
 
 
 @njit(cache=True)
+def _copy(src, dst):
+    """dst[:] = src for 1-D arrays (a plain loop: slice assignment compiles a costly shape check)."""
+    for i in range(src.shape[0]):
+        dst[i] = src[i]
+
+
+@njit(cache=True)
 def _grow(buf, count):
     if count < buf.shape[0]:
         return buf
     new = np.empty((2 * buf.shape[0] + 16, N_COLS))
-    new[:count] = buf[:count]
+    for r in range(count):
+        for c in range(N_COLS):
+            new[r, c] = buf[r, c]
     return new
 
 
@@ -132,15 +152,14 @@ def _push(buf, count, t, y, i):
 
 
 @njit(cache=True)
-def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, min_length, rtol, atol, rest_w,
+def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel, end_kind, end_value, max_dur, min_length, rtol, atol, rest_w,
            rest_a, th_tf, th_n, dense_points, tension_points, split, record, out_f, out_i, out_y, buf, count):
     """Integrate phase i from (t, y); y is updated in place. Returns (t_end, ok, buf, count)."""
-    system = ctx[0]
     ph = (law[i], beta[i], tidx[i], reel[i])
     kind = end_kind[i]
     target = end_value[i]
     ldot = reel[i]
-    lookup = -1
+    lookup = np.int64(-1)
     K = np.empty((16, 4))
     F = np.empty((7, 4))
     f = np.empty(4)
@@ -149,6 +168,7 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
     ytmp = np.empty(4)
     ftmp = np.empty(4)
     ycut = np.empty(4)
+    fcut = np.empty(4)
     r0 = np.empty(N_RES)
     r1 = np.empty(N_RES)
     rc = np.empty(N_RES)
@@ -156,7 +176,7 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
     t_start = t
     out_f[i, 0] = t
     n_rhs = 1
-    tension0, _ = rhs(y, f, ctx, ph, lookup)
+    tension0, _ = rhs(y, f, system, p, nodes, cl, cd, gs, ct, st, ph, lookup)
     verdict, sign = start_check(system, kind, target, ldot, y[0], y[1], y[2], f[1], min_length, rest_w, rest_a)
     if record:
         buf, count = _push(buf, count, t, y, i)
@@ -179,12 +199,12 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
                    1.0 if watches_rest(kind) else 0.0, 1.0 if watches_length(system, ldot) else 0.0,
                    1.0 if split_here else 0.0, rest_w, rest_a, min_length])
     if split_here:
-        pc = current_segment(system, beta[i], y[0], y[1], y[2], ldot, ctx[1], ctx[2])
+        pc = current_segment(system, beta[i], y[0], y[1], y[2], ldot, p, nodes)
     else:
         pc = lookup
-    tension, _ = rhs(y, f, ctx, ph, pc)
+    tension, _ = rhs(y, f, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
     n_rhs += 1
-    _residuals(y, f[1], ctx, ph, pc, ev, r0)
+    _residuals(y, f[1], system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, r0)
     watch_tension = system == SYSTEM_TETHER
     t_limit = t + max_dur[i]
     # thesis metric: trapezoid on linspace(t_start, th_tf, th_n) before the end, then the end
@@ -196,7 +216,7 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
     t_min = tension
     t_max = tension
     negative = 0.0
-    h = initial_step(t, y, f, ytmp, ftmp, ctx, ph, pc, rtol, atol, t_limit - t)
+    h = initial_step(t, y, f, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol, t_limit - t, 7)
     n_rhs += 1
     h_last = h
     rejected = False
@@ -214,7 +234,7 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
             break
         if t + h >= t_stop:
             h = t_stop - t
-        err, tension1 = step(t, y, f, h, K, ytmp, y1, f1, ctx, ph, pc, rtol, atol)
+        err, tension1 = step(t, y, f, h, K, ytmp, y1, f1, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol)
         n_rhs += 12
         if not (finite(y1) and finite(f1) and math.isfinite(err)):
             non_finite = True
@@ -236,7 +256,7 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
             factor = min(1.0, factor)
         h_next = h * factor
         rejected = False
-        _residuals(y1, f1[1], ctx, ph, pc, ev, r1)
+        _residuals(y1, f1[1], system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, r1)
         have_dense = False
         t_cut = t1
         hit = -1
@@ -251,27 +271,27 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
                 continue
             if _triggered(k, r0[k], r1[k]):
                 if not have_dense:
-                    dense_setup(t, h_used, y, y1, f, f1, K, ytmp, F, ctx, ph, pc)
+                    dense_setup(t, h_used, y, y1, f, f1, K, ytmp, F, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
                     n_rhs += 3
                     have_dense = True
-                tk, nk = _locate(k, t, h_used, y, F, t, t1, r0[k], r1[k], ctx, ph, pc, ev, ytmp, ftmp)
+                tk, nk = _locate(k, t, h_used, y, F, t, t1, r0[k], r1[k], system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, ytmp, ftmp)
                 n_rhs += nk
                 if tk < t_cut or hit < 0:
                     t_cut = tk
                     hit = k
         if hit >= 0 and t_cut < t1:
             dense_eval((t_cut - t) / h_used, y, F, ycut)
-            tension_cut, _ = rhs(ycut, ftmp, ctx, ph, pc)
+            tension_cut, _ = rhs(ycut, fcut, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
             n_rhs += 1
         else:
             t_cut = t1
-            for j in range(4):
-                ycut[j] = y1[j]
+            _copy(y1, ycut)
+            _copy(f1, fcut)
             tension_cut = tension1
         if hit >= R_EDGE:
             # a rule that fires at (almost) the same instant as a piece edge fires first: once past
             # the edge the next piece would start beyond the crossing and never see it
-            _residuals(ycut, 0.0, ctx, ph, pc, ev, rc)
+            _residuals(ycut, 0.0, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, rc)
             for k in range(R_EDGE):
                 if k == R_REST or not (k == R_END or (k == R_REV and ev[3] > 0) or (k == R_FLOOR and ev[5] > 0)):
                     continue
@@ -283,7 +303,7 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
         # thesis samples, tension, records on [t, t_cut]
         need_dense = (grid_k * grid_h + t_start < t_cut) or (record and dense_points > 0) or tension_points > 0
         if need_dense and not have_dense:
-            dense_setup(t, h_used, y, y1, f, f1, K, ytmp, F, ctx, ph, pc)
+            dense_setup(t, h_used, y, y1, f, f1, K, ytmp, F, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
             n_rhs += 3
             have_dense = True
         while True:
@@ -291,7 +311,7 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
             if grid_k >= th_n or not (tg < t_cut or (tg == t_cut and not final)):
                 break
             dense_eval((tg - t) / h_used, y, F, ytmp)
-            rhs(ytmp, ftmp, ctx, ph, pc)
+            rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
             n_rhs += 1
             thesis += 0.5 * (tg - th_prev_t) * (ftmp[3] + th_prev_p)
             th_prev_t = tg
@@ -300,17 +320,17 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
         for q in range(1, tension_points + 1):
             tq = t + (t_cut - t) * q / (tension_points + 1)
             dense_eval((tq - t) / h_used, y, F, ytmp)
-            tq_tension, _ = rhs(ytmp, ftmp, ctx, ph, pc)
+            tq_tension, _ = rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
             n_rhs += 1
             t_min = min(t_min, tq_tension)
             t_max = max(t_max, tq_tension)
         if watch_tension:
             if (tension < 0.0) != (tension_cut < 0.0) and tension != 0.0 and tension_cut != 0.0:
                 if not have_dense:
-                    dense_setup(t, h_used, y, y1, f, f1, K, ytmp, F, ctx, ph, pc)
+                    dense_setup(t, h_used, y, y1, f, f1, K, ytmp, F, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
                     n_rhs += 3
                     have_dense = True
-                tz, nz = _locate(R_TENSION, t, h_used, y, F, t, t_cut, tension, tension_cut, ctx, ph, pc, ev,
+                tz, nz = _locate(R_TENSION, t, h_used, y, F, t, t_cut, tension, tension_cut, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev,
                                  ytmp, ftmp)
                 n_rhs += nz
                 negative += (tz - t) if tension < 0.0 else (t_cut - tz)
@@ -335,7 +355,8 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
             break
         if hit >= R_EDGE:
             edge = hit - R_EDGE
-            bounces = bounces + 1 if t_cut - t_piece <= 1e-12 * max(1.0, abs(t_cut)) else 0
+            piece_length = t_cut - t_piece
+            bounces = bounces + 1 if piece_length <= 1e-12 * max(1.0, abs(t_cut)) else 0
             t = t_cut
             t_piece = t
             if bounces >= 2:
@@ -343,31 +364,32 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
                 ev[6] = 0.0
                 window_end = min(t_limit, t + 4.0 * h_last)
             else:
-                pc = next_segment(pc, edge, ctx[2].shape[0] - 1)
-            rhs(y, f, ctx, ph, pc)
-            n_rhs += 1
-            _residuals(y, f[1], ctx, ph, pc, ev, r0)
+                pc = next_segment(pc, edge, nodes.shape[0] - 1)
+            _copy(fcut, f)  # the right-hand side is continuous across the node: both pieces agree here
+            _residuals(y, f[1], system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, r0)
             if bounces < 2:
                 entry = R_EDGE + (edge ^ 1)
                 r0[entry] = max(r0[entry], 0.0)
-            h = max(h_next, h_used)
+            # alpha crosses the polar's nodes at a slowly changing rate, so the next piece lasts about
+            # as long as the last one: a step a little longer ends just past the next node
+            h = min(h_next, 1.25 * piece_length) if piece_length > 0.0 else h_next
             continue
         t = t_cut
-        f[:] = f1
-        r0[:] = r1
+        _copy(f1, f)
+        _copy(r1, r0)
         h = h_next
         if window_end >= 0 and t >= window_end and t < t_limit:
             window_end = -1.0
             bounces = 0
             ev[6] = 1.0
-            pc = current_segment(system, beta[i], y[0], y[1], y[2], ldot, ctx[1], ctx[2])
+            pc = current_segment(system, beta[i], y[0], y[1], y[2], ldot, p, nodes)
             t_piece = t
-            rhs(y, f, ctx, ph, pc)
+            rhs(y, f, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
             n_rhs += 1
-            _residuals(y, f[1], ctx, ph, pc, ev, r0)
+            _residuals(y, f[1], system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, r0)
         elif t >= t_limit:
             verdict = OUTCOME_TIME_LIMIT
-    rhs(y, ftmp, ctx, ph, pc)
+    rhs(y, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
     thesis += 0.5 * (t - th_prev_t) * (ftmp[3] + th_prev_p)
     out_i[i, 0] = verdict
     out_f[i, 1] = t
@@ -384,12 +406,11 @@ def _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, mi
 
 
 @njit(cache=True)
-def run_plan(system, params, nodes, cl, cd, grid_spec, cos_tables, sin_tables, law, beta, tidx, reel, end_kind,
+def run_plan(system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel, end_kind,
              end_value, max_dur, y0, min_length, rtol, atol, rest_w, rest_a, th_tf, th_n, dense_points,
              tension_points, split, record):
     """Run every phase of a plan; returns per-phase arrays and the recorded samples."""
     n = law.shape[0]
-    ctx = (system, params, nodes, cl, cd, grid_spec, cos_tables, sin_tables)
     out_f = np.full((n, 7), np.nan)   # t_start, t_end, energy, energy_thesis, T_min, T_max, negative_s
     out_i = np.zeros((n, 3), dtype=np.int64)   # outcome, steps, rhs evaluations
     out_i[:, 0] = OUTCOME_NOT_RUN
@@ -399,12 +420,16 @@ def run_plan(system, params, nodes, cl, cd, grid_spec, cos_tables, sin_tables, l
     y = y0.copy()
     t = 0.0
     for i in range(n):
-        t, ok, buf, count = _phase(i, t, y, ctx, law, beta, tidx, reel, end_kind, end_value, max_dur, min_length,
+        t, ok, buf, count = _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel, end_kind, end_value, max_dur, min_length,
                                    rtol, atol, rest_w, rest_a, th_tf, th_n, dense_points, tension_points, split,
                                    record, out_f, out_i, out_y, buf, count)
         if not ok:
             break
-    return out_f, out_i, out_y, buf[:count].copy()
+    samples = np.empty((count, N_COLS))
+    for r in range(count):
+        for c in range(N_COLS):
+            samples[r, c] = buf[r, c]
+    return out_f, out_i, out_y, samples
 
 
 class CompiledEngine:
@@ -413,6 +438,8 @@ class CompiledEngine:
     name = "compiled"
 
     def run(self, plan, record=True) -> EngineOutput:
+        if plan.method not in METHODS:
+            raise InputError(f"solver.method: the compiled engine has {', '.join(METHODS)}, got {plan.method!r}")
         out_f, out_i, out_y, samples = run_plan(
             plan.system, plan.params, plan.nodes, plan.cl, plan.cd, plan.grid_spec, plan.cos_tables,
             plan.sin_tables, plan.law, plan.beta, plan.table_index, plan.reel_speed, plan.end_kind, plan.end_value,

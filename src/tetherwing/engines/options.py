@@ -12,6 +12,8 @@ class SolverOptions:
 
     Parameters
     ----------
+    method : str
+        Runge-Kutta pair, by solve_ivp's name: ``DOP853`` (8th order) or ``RK45`` (5th).
     rtol, atol : float
         Relative and absolute error tolerances of the integrator.
     rest_theta_dot_rad_s, rest_theta_ddot_rad_s2 : float
@@ -31,6 +33,7 @@ class SolverOptions:
         (polar nodes, bridle-table grid lines), so that the integrator keeps its order.
     """
 
+    method: str = "DOP853"
     rtol: float = 1e-10
     atol: float = 1e-10
     rest_theta_dot_rad_s: float = 1e-6

@@ -38,6 +38,7 @@ class Plan:
     max_duration: np.ndarray   # [s]
     y0: np.ndarray             # (theta, theta_dot, length, energy)
     min_length: float
+    method: str
     rtol: float
     atol: float
     rest_theta_dot: float
@@ -99,7 +100,7 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
         max_duration=np.array([ph.max_duration_s for ph in phases], dtype=float),
         y0=y0,
         min_length=float(getattr(system, "min_length_m", 0.0)),
-        rtol=float(options.rtol), atol=float(options.atol),
+        method=str(options.method), rtol=float(options.rtol), atol=float(options.atol),
         rest_theta_dot=float(options.rest_theta_dot_rad_s), rest_theta_ddot=float(options.rest_theta_ddot_rad_s2),
         thesis_t_final=float(options.thesis_t_final_s), thesis_samples=int(n_thesis),
         dense_points=int(options.dense_points), tension_points=int(options.tension_points),

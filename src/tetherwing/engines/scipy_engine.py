@@ -46,16 +46,10 @@ class _Pieces:
 class ScipyEngine:
     """Integrate a Plan phase by phase with ``scipy.integrate.solve_ivp``.
 
-    Parameters
-    ----------
-    method : str
-        Any explicit solve_ivp method with dense output; DOP853 by default.
+    The Runge-Kutta pair is the plan's ``method`` (any explicit solve_ivp method).
     """
 
     name = "scipy"
-
-    def __init__(self, method="DOP853"):
-        self.method = method
 
     def run(self, plan, record=True) -> EngineOutput:
         out = EngineOutput.empty(plan.n_phases)
@@ -163,7 +157,7 @@ class ScipyEngine:
                     evs.append(ev_edge)
             if watch_tension:
                 evs.append(ev_tension)
-            sol = solve_ivp(fun, (t, t_stop), y, method=self.method, rtol=plan.rtol, atol=plan.atol, events=evs,
+            sol = solve_ivp(fun, (t, t_stop), y, method=plan.method, rtol=plan.rtol, atol=plan.atol, events=evs,
                             dense_output=True)
             sols.append(sol)
             if len(sol.t) > 1:

@@ -14,7 +14,7 @@ from .layout import (LAW_FIXED, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH, P_DENSITY
 from .tether import drum_power, tether_angular_acceleration, tether_tension
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables):
     """Bridle angle beta [rad] of a phase's law at the current state."""
     if law == LAW_FIXED:
@@ -22,7 +22,7 @@ def bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_
     return table_beta(table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_nodes, cd_nodes, seg=-1):
     """Accelerations and outputs at one state.
 
@@ -62,7 +62,7 @@ def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_n
     return acc, drum_power(tension, length_rate), tension, alpha, speed
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def phase_derivatives(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p,
                       nodes, cl_nodes, cd_nodes, grid_spec, cos_tables, sin_tables, seg=-1):
     """``evaluate`` with the phase's bridle law applied first.

@@ -44,7 +44,7 @@ def build(scenario) -> Built:
                 lift_slope_efficiency=d["polar"]["lift_slope_efficiency"])
     wind = Wind(d["wind"]["speed_m_s"], d["wind"]["density_kg_m3"])
     s = d["solver"]
-    solver = SolverOptions(rtol=s["rtol"], atol=s["atol"], rest_theta_dot_rad_s=s["rest_theta_dot_rad_s"],
+    solver = SolverOptions(method=s["method"], rtol=s["rtol"], atol=s["atol"], rest_theta_dot_rad_s=s["rest_theta_dot_rad_s"],
                            rest_theta_ddot_rad_s2=s["rest_theta_ddot_rad_s2"], thesis_samples=s["thesis_samples"],
                            thesis_t_final_s=s["thesis_t_final_s"], split_kinks=s["split_kinks"])
     tmax = s["max_phase_duration_s"]

@@ -100,6 +100,9 @@ POLAR = (
 
 SOLVER = (
     Field("engine", "choice", "-", "Integration engine.", DEFAULT_ENGINE, choices=tuple(ENGINES)),
+    Field("method", "choice", "-", "Runge-Kutta pair, by solve_ivp's name: DOP853 (8th order, 7th-order dense "
+          "output; both engines) or RK45 (Dormand-Prince 5(4); scipy engine only).", "DOP853",
+          choices=("DOP853", "RK45")),
     _f("rtol", "-", "Relative tolerance.", 1e-10, 0.0, 1e-2, open_low=True),
     _f("atol", "-", "Absolute tolerance (on theta [rad], theta' [rad s⁻¹], l [m], energy [J]).", 1e-10,
        0.0, 1.0, open_low=True),
