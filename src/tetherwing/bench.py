@@ -1,0 +1,145 @@
+"""``tetherwing bench``: speed of the engines at matched accuracy, measured in one process.
+
+For each case the engines run a ladder of tolerances; each engine is timed at the loosest
+tolerance whose average power is within ``accuracy`` (relative) of a tight reference (scipy
+DOP853, rtol = atol = 1e-12). The figures printed: wall time per simulation (median of
+repeats), the scipy/compiled ratio, right-hand-side evaluations, steps, simulated seconds
+per wall second; also the ratio against scipy DOP853 at rtol 1e-6, and the time to a first
+result in a fresh process with an empty and with a filled compilation cache.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from .engines import SolverOptions, build_plan, get_engine
+from .scenario import load_preset
+
+CASES = (("rrs", {"sets": 3}), ("clrs", {}), ("boom-fixed", {"cycles": 4}))
+LADDER = (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)
+
+
+@dataclass
+class Timing:
+    case: str
+    engine: str
+    rtol: float
+    error: float
+    wall_s: float
+    rhs_evaluations: int
+    steps: int
+    simulated_s: float
+
+    @property
+    def sim_per_wall(self):
+        return self.simulated_s / self.wall_s
+
+
+def _measure(built, engine, tol, repeats, min_time=0.2):
+    """Median wall time of ``engine.run`` on the plan at ``tol`` (at least ``repeats`` runs)."""
+    opts = SolverOptions(rtol=tol, atol=tol, split_kinks=built.solver.split_kinks)
+    plan = build_plan(built.system, built.schedule, built.initial, opts)
+    eng = get_engine(engine)
+    out = eng.run(plan, record=False)
+    times = []
+    t_start = time.perf_counter()
+    while len(times) < repeats or (time.perf_counter() - t_start < min_time and len(times) < 1000):
+        t0 = time.perf_counter()
+        eng.run(plan, record=False)
+        times.append(time.perf_counter() - t0)
+    return out, float(np.median(times))
+
+
+def _score(out):
+    """(average power of the last complete segment or total energy, simulated seconds)."""
+    done = out.outcome >= 0
+    return float(np.nansum(out.energy[done])), float(np.nanmax(out.t_end[done]))
+
+
+def _metric(built, out):
+    """Average power over the last segment if it completed, else the energy up to the failure."""
+    segs = [s for s in built.schedule.segments if s.last < out.outcome.size and np.all(out.outcome[s.first:s.last + 1] == 0)]
+    if segs:
+        s = segs[-1]
+        e = float(np.sum(out.energy[s.first:s.last + 1]))
+        return e / float(out.t_end[s.last] - out.t_start[s.first])
+    return _score(out)[0]
+
+
+def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
+    """Run the benchmark; returns a dict of the figures (also printed through ``log``)."""
+    cases = CASES[:1] if quick else CASES
+    ladder = LADDER[::2] if quick else LADDER
+    rows = []
+    ratios = {}
+    for name, updates in cases:
+        built = load_preset(name).with_updates(updates).build()
+        ref_out, _ = _measure(built, "scipy", 1e-12, 1, 0.0)
+        ref = _metric(built, ref_out)
+        picked = {}
+        for engine in ("compiled", "scipy"):
+            for tol in ladder:
+                out, wall = _measure(built, engine, tol, 1 if engine == "scipy" else repeats,
+                                     0.0 if engine == "scipy" else 0.2)
+                same = np.array_equal(out.outcome, ref_out.outcome)
+                err = abs(_metric(built, out) / ref - 1.0)
+                if same and err <= accuracy:
+                    if engine == "scipy" and repeats > 1:
+                        out, wall = _measure(built, engine, tol, min(repeats, 3), 0.0)
+                    picked[engine] = Timing(name, engine, tol, err, wall, int(out.n_rhs.sum()),
+                                            int(out.n_steps.sum()), _score(out)[1])
+                    break
+        loose_out, loose_wall = _measure(built, "scipy", 1e-6, 1, 0.0)
+        for t in picked.values():
+            rows.append(t)
+        if "compiled" in picked and "scipy" in picked:
+            ratios[name] = {"matched": picked["scipy"].wall_s / picked["compiled"].wall_s,
+                            "vs_scipy_rtol_1e-6": loose_wall / picked["compiled"].wall_s,
+                            "scipy_rtol_1e-6_wall_s": loose_wall}
+    log(f"{'case':<11} {'engine':<9} {'rtol':>7} {'|dP/P|':>9} {'wall/sim':>11} {'RHS evals':>10} {'steps':>7} "
+        f"{'sim s/wall s':>13}")
+    for t in rows:
+        log(f"{t.case:<11} {t.engine:<9} {t.rtol:>7.0e} {t.error:>9.1e} {_fmt(t.wall_s):>11} {t.rhs_evaluations:>10d} "
+            f"{t.steps:>7d} {t.sim_per_wall:>13.4g}")
+    for name, r in ratios.items():
+        log(f"{name}: scipy/compiled at matched accuracy {r['matched']:.0f}x; scipy DOP853 at rtol 1e-6 "
+            f"({_fmt(r['scipy_rtol_1e-6_wall_s'])}) / compiled {r['vs_scipy_rtol_1e-6']:.0f}x")
+    starts = {} if quick else startup_times(log)
+    return {"accuracy": accuracy, "timings": [dict(asdict(t), sim_per_wall=t.sim_per_wall) for t in rows],
+            "ratios": ratios, "startup": starts}
+
+
+def _fmt(seconds):
+    return f"{seconds * 1e3:.3f} ms" if seconds < 1 else f"{seconds:.3f} s"
+
+
+def startup_times(log=print):
+    """Time to a first compiled result in fresh processes: empty cache (cold), then filled (warm)."""
+    code = ("import time; t0 = time.perf_counter(); import tetherwing as tw; "
+            "r = tw.run(tw.load_preset('rrs'), engine='compiled', record=False); "
+            "print(time.perf_counter() - t0)")
+    out = {}
+    with tempfile.TemporaryDirectory(prefix="tetherwing-numba-") as cache:
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        for label in ("cold", "warm"):
+            t0 = time.perf_counter()
+            proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+            wall = time.perf_counter() - t0
+            if proc.returncode != 0:
+                raise RuntimeError(proc.stderr.strip().splitlines()[-1])
+            out[label] = {"process_s": wall, "in_process_s": float(proc.stdout.strip())}
+            log(f"first rrs result in a new process, {label} cache: {wall:.2f} s (from interpreter start; "
+                f"{out[label]['in_process_s']:.2f} s after it)")
+    return out
+
+
+def to_json(figures):
+    return json.dumps(figures, indent=2)

@@ -1,0 +1,24 @@
+"""``tetherwing bench``: engine speed at matched accuracy (see tetherwing.bench)."""
+
+from __future__ import annotations
+
+from ..bench import run_bench, to_json
+from .common import EXIT_OK
+
+
+def add_parser(sub):
+    p = sub.add_parser("bench", help="time both engines at matched accuracy and print the figures",
+                       description="Time rrs (3 sets), clrs and boom-fixed (4 cycles) with both engines, each at "
+                                   "the loosest tolerance within --accuracy of scipy DOP853 at rtol 1e-12.")
+    p.add_argument("--repeats", type=int, default=7, help="timed repeats per compiled case (median)")
+    p.add_argument("--accuracy", type=float, default=1e-6, help="|dP/P| each engine must reach")
+    p.add_argument("--quick", action="store_true", help="rrs only, a coarse tolerance ladder, no start-up timing")
+    p.add_argument("--json", action="store_true", help="also print the figures as JSON")
+    p.set_defaults(func=main)
+
+
+def main(args):
+    figures = run_bench(repeats=args.repeats, accuracy=args.accuracy, quick=args.quick)
+    if args.json:
+        print(to_json(figures))
+    return EXIT_OK
