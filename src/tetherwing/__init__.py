@@ -20,6 +20,7 @@ from .models import InitialState, Polar, RigidBoom, TetheredWing, Wind, Wing
 from .results import Failure, PhaseRecord, Result, SegmentRecord
 from .scenario import Scenario, load, load_preset, load_scenario, preset_names
 from .simulation import run_scenario, simulate
+from .sweep import sweep
 
 run = run_scenario
 
@@ -28,5 +29,5 @@ __all__ = [
     "PhaseRecord", "Polar", "Result", "RigidBoom", "Scenario", "Schedule", "SegmentRecord", "SolverOptions",
     "StrokePhase", "TetheredWing", "ThetaDotReaches", "ThetaReaches", "TorqueMaxBridle", "Wind", "Wing",
     "boom_cycles", "builtin_polar", "half_cycle", "load", "load_preset", "load_scenario", "preset_names",
-    "read_polar_csv", "reeling_sets", "run", "run_scenario", "simulate", "__version__",
+    "read_polar_csv", "reeling_sets", "run", "run_scenario", "simulate", "sweep", "__version__",
 ]

@@ -113,8 +113,26 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
         log(f"{name}: scipy/compiled at matched accuracy {r['matched']:.0f}x; scipy DOP853 at rtol 1e-6 "
             f"({_fmt(r['scipy_rtol_1e-6_wall_s'])}) / compiled {r['vs_scipy_rtol_1e-6']:.0f}x")
     starts = {} if quick else startup_times(log)
+    through = sweep_throughput(40 if quick else 600, 2, log)
     return {"accuracy": accuracy, "timings": [dict(asdict(t), sim_per_wall=t.sim_per_wall) for t in rows],
-            "ratios": ratios, "startup": starts}
+            "ratios": ratios, "startup": starts, "sweep": through}
+
+
+def sweep_throughput(points, workers, log=print):
+    """rrs (3 sets) sweep over beta1 with ``workers`` processes: points per second, start-up included or not."""
+    from .sweep import sweep
+    base = load_preset("rrs")
+    t0 = time.perf_counter()
+    small = max(2 * workers, points // 10)
+    sweep(base, {"beta1_deg": (60.0, 70.0, small)}, workers=workers, chunk=8)
+    t1 = time.perf_counter()
+    sweep(base, {"beta1_deg": (60.0, 70.0, small + points)}, workers=workers, chunk=8)
+    t2 = time.perf_counter()
+    rate_total = (small + points) / (t2 - t1)
+    rate_marginal = points / max((t2 - t1) - (t1 - t0), 1e-9)
+    log(f"sweep of rrs (3 sets), {workers} workers: {rate_total:.0f} simulations/s over {small + points} points "
+        f"with process start-up; {rate_marginal:.0f}/s for the extra {points} points")
+    return {"workers": workers, "points": small + points, "per_s": rate_total, "marginal_per_s": rate_marginal}
 
 
 def _fmt(seconds):

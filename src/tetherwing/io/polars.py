@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import math
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
@@ -63,8 +64,9 @@ def parse_polar_csv(text, lift_column, drag_column, name, source):
     return Polar.from_degrees(alpha, cl, cd, name=name, source=source)
 
 
+@lru_cache(maxsize=16)
 def builtin_polar(name="naca0015_table_b1", lift_column="cl", drag_column="cd"):
-    """A polar shipped with the package (see ``BUILTIN_POLARS``)."""
+    """A polar shipped with the package (see ``BUILTIN_POLARS``); parsed once per process."""
     try:
         filename, source = BUILTIN_POLARS[name]
     except KeyError:

@@ -1,0 +1,73 @@
+"""``tetherwing sweep`` and ``tetherwing plot-sweep``."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from ..errors import InputError
+from ..sweep import EXECUTORS, make_spec, parse_vary, read_table, run_sweep
+from .common import EXIT_OK, load_with_overrides
+
+
+def add_parsers(sub):
+    p = sub.add_parser("sweep", help="run a parameter sweep (grid, random or Latin hypercube), resumable",
+                       description="Evaluate a preset or scenario over a grid of keys (or random/LHS samples "
+                                   "within bounds), in parallel; results are written incrementally.")
+    p.add_argument("scenario", metavar="PRESET|FILE")
+    p.add_argument("--vary", action="append", default=[], metavar="KEY=START:STOP:N",
+                   help="a varied key: a grid of N points, or KEY=LO:HI bounds with --random/--lhs (repeatable)")
+    p.add_argument("--random", type=int, metavar="N", help="N uniform random samples within the --vary bounds")
+    p.add_argument("--lhs", type=int, metavar="N", help="N Latin-hypercube samples within the --vary bounds")
+    p.add_argument("--seed", type=int, default=0, help="seed of --random/--lhs (default 0)")
+    p.add_argument("--workers", type=int, default=1, help="local worker processes (default 1)")
+    p.add_argument("--out", metavar="FILE", help="results file, .parquet or .csv (default: CSV on stdout)")
+    p.add_argument("--resume", action="store_true", help="continue an interrupted sweep into --out")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="fixed overrides of the base")
+    p.add_argument("--engine", default=None, help="integration engine (overrides solver.engine)")
+    p.add_argument("--executor", choices=EXECUTORS, default="local", help="local processes or a Dask cluster")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address for --executor dask")
+    p.add_argument("--chunk", type=int, default=16, help="points per task (default 16)")
+    p.add_argument("--quiet", action="store_true", help="no progress display")
+    p.set_defaults(func=sweep_main)
+
+    p = sub.add_parser("plot-sweep", help="plot a sweep: curves against one key, or a map over two",
+                       description="1D: a column against --x, one line per value of --y; 2D (--map): a heatmap "
+                                   "over --x and --y. Failed points are marked, not hidden.")
+    p.add_argument("file", metavar="FILE")
+    p.add_argument("--x", required=True, metavar="KEY")
+    p.add_argument("--y", metavar="KEY", help="second key: one line per value (or the map's second axis)")
+    p.add_argument("--z", default="average_power_W", metavar="COLUMN", help="column to plot (default average_power_W)")
+    p.add_argument("--map", action="store_true", help="draw a 2D map over --x and --y")
+    p.add_argument("--out", metavar="PNG", help="figure file (default: FILE with .png)")
+    p.set_defaults(func=plot_main)
+
+
+def sweep_main(args):
+    scenario = load_with_overrides(args.scenario, args.set)
+    need_n = args.random is None and args.lhs is None
+    axes = [parse_vary(v, need_count=need_n) for v in args.vary]
+    spec = make_spec(scenario, axes, random=args.random, lhs=args.lhs, seed=args.seed, engine=args.engine)
+    if args.resume and not args.out:
+        raise InputError("--resume needs --out FILE")
+    frame = run_sweep(scenario, spec, out=args.out, resume=args.resume, workers=args.workers,
+                      executor=args.executor, scheduler=args.scheduler, chunk=args.chunk, progress=not args.quiet)
+    ok = int(frame["completed"].sum())
+    if args.out:
+        print(f"{len(frame)} points ({ok} completed, {len(frame) - ok} not) in {args.out}")
+    else:
+        frame.to_csv(sys.stdout, index=False)
+    return EXIT_OK
+
+
+def plot_main(args):
+    from ..plotting import sweep_figure
+    path = Path(args.file)
+    if not path.exists():
+        raise InputError(f"{args.file}: no such file")
+    frame = read_table(path)
+    fig = sweep_figure(frame, args.x, args.y, args.z, heatmap=args.map)
+    out = args.out or str(path.with_suffix(".png"))
+    fig.savefig(out, dpi=110)
+    print(f"figure: {out}")
+    return EXIT_OK

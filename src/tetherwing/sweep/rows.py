@@ -1,0 +1,88 @@
+"""One sweep point -> one flat row of results (failed and invalid points are rows too)."""
+
+from __future__ import annotations
+
+import json
+
+from ..errors import InputError
+from ..scenario import Scenario
+from ..simulation import run_scenario
+
+# columns every row has, in order, after the point index and the varied keys
+RESULT_COLUMNS = (
+    "completed", "failure_reason", "failure_stall", "failure_phase", "failure_t_s", "failure_message",
+    "average_power_W", "average_power_thesis_W", "loyd_ratio", "segments_completed", "segment_duration_s",
+    "segment_energy_J", "segment_durations_s", "segment_powers_W", "phase_energies_J", "phase_durations_s",
+    "tension_min_N", "tension_max_N", "negative_tension_s", "steps", "rhs_evaluations",
+)
+
+_BASE = {}
+
+
+def _base(data, base_dir):
+    """The validated base scenario, built once per worker process."""
+    key = (json.dumps(data, sort_keys=True, default=str), str(base_dir))
+    if key not in _BASE:
+        _BASE.clear()
+        _BASE[key] = Scenario(data, base_dir=base_dir, origin="sweep base")
+    return _BASE[key]
+
+
+def _nan(x):
+    return float("nan") if x is None else float(x)
+
+
+def result_row(result):
+    f = result.failure
+    done = [s for s in result.segments if s.completed]
+    last = done[-1] if done else None
+    ten = result.tension
+    return {
+        "completed": bool(result.completed),
+        "failure_reason": "" if f is None else f.reason,
+        "failure_stall": "" if f is None or f.stall is None else f.stall,
+        "failure_phase": -1 if f is None else int(f.phase_index),
+        "failure_t_s": float("nan") if f is None else float(f.t_s),
+        "failure_message": "" if f is None else f.message,
+        "average_power_W": _nan(result.average_power("accurate")),
+        "average_power_thesis_W": _nan(result.average_power("thesis")),
+        "loyd_ratio": _nan(result.loyd_ratio("accurate")),
+        "segments_completed": len(done),
+        "segment_duration_s": float("nan") if last is None else last.duration_s,
+        "segment_energy_J": float("nan") if last is None else last.energy_J,
+        "segment_durations_s": json.dumps([s.duration_s for s in result.segments]),
+        "segment_powers_W": json.dumps([s.average_power_accurate_W for s in result.segments]),
+        "phase_energies_J": json.dumps([p.energy_J for p in result.phases]),
+        "phase_durations_s": json.dumps([p.duration_s for p in result.phases]),
+        "tension_min_N": float("nan") if ten is None else ten.min_N,
+        "tension_max_N": float("nan") if ten is None else ten.max_N,
+        "negative_tension_s": float("nan") if ten is None else ten.negative_duration_s,
+        "steps": int(result.solver["steps"]),
+        "rhs_evaluations": int(result.solver["rhs_evaluations"]),
+    }
+
+
+def invalid_row(message):
+    row = {c: float("nan") for c in RESULT_COLUMNS}
+    row.update(completed=False, failure_reason="invalid", failure_stall="", failure_phase=-1,
+               failure_message=message, segments_completed=0, segment_durations_s="[]", segment_powers_W="[]",
+               phase_energies_J="[]", phase_durations_s="[]", steps=0, rhs_evaluations=0)
+    return row
+
+
+def evaluate_chunk(base_data, base_dir, engine, chunk):
+    """Run [(point index, {key: value}), ...] on the base scenario; returns one row per point."""
+    base = _base(base_data, base_dir)
+    rows = []
+    for index, values in chunk:
+        row = {"point": int(index), **values}
+        try:
+            scenario = base.with_updates(values)
+        except InputError as exc:
+            row.update(invalid_row(str(exc)))
+            rows.append(row)
+            continue
+        result = run_scenario(scenario, engine=engine, record=False)
+        row.update(result_row(result))
+        rows.append(row)
+    return rows

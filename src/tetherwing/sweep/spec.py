@@ -1,0 +1,117 @@
+"""What a sweep varies: grids, random and Latin-hypercube samples over scenario keys."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from ..errors import InputError
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One varied key: ``lo``..``hi`` in ``n`` points (grid), or bounds for sampling (n = None)."""
+
+    key: str
+    lo: float
+    hi: float
+    n: Optional[int] = None
+
+    def values(self):
+        return np.linspace(self.lo, self.hi, self.n)
+
+
+def parse_vary(text, need_count=True):
+    """``KEY=START:STOP:N`` (grid) or ``KEY=LO:HI`` (bounds for --random/--lhs) -> Axis."""
+    key, sep, rng = text.partition("=")
+    key = key.strip()
+    if not sep or not key:
+        raise InputError(f"--vary {text!r}: expected KEY=START:STOP:N, e.g. --vary beta1_deg=50:80:31")
+    parts = rng.split(":")
+    if len(parts) not in (2, 3):
+        raise InputError(f"--vary {text!r}: expected KEY=START:STOP:N (grid) or KEY=LO:HI (with --random/--lhs)")
+    try:
+        lo, hi = float(parts[0]), float(parts[1])
+    except ValueError:
+        raise InputError(f"--vary {text!r}: START and STOP must be numbers") from None
+    if not (np.isfinite(lo) and np.isfinite(hi)):
+        raise InputError(f"--vary {text!r}: START and STOP must be finite")
+    n = None
+    if len(parts) == 3:
+        try:
+            n = int(parts[2])
+        except ValueError:
+            raise InputError(f"--vary {text!r}: N must be an integer >= 1") from None
+        if n < 1:
+            raise InputError(f"--vary {text!r}: N must be an integer >= 1, got {n}")
+        if n > 1 and lo == hi:
+            raise InputError(f"--vary {text!r}: START equals STOP with N = {n} > 1")
+    elif need_count:
+        raise InputError(f"--vary {text!r}: a grid needs N (KEY=START:STOP:N); LO:HI bounds need --random or --lhs")
+    return Axis(key, lo, hi, n)
+
+
+def check_axes(scenario, axes: Sequence[Axis]):
+    """Resolve every key on ``scenario`` (numeric keys only); returns axes with full key names."""
+    out = []
+    seen = set()
+    for ax in axes:
+        full = scenario.resolve_key(ax.key)
+        f = scenario.field(full)
+        if f.type not in ("float", "int"):
+            raise InputError(f"--vary {ax.key}: {full} is {f.type}, not a number; only numeric keys can be varied")
+        if full in seen:
+            raise InputError(f"--vary {ax.key}: {full} is varied twice")
+        seen.add(full)
+        out.append(Axis(full, ax.lo, ax.hi, ax.n))
+    return out
+
+
+def grid_points(axes: Sequence[Axis]) -> List[Dict[str, float]]:
+    """Cartesian product, the last axis varying fastest."""
+    if not axes:
+        return [{}]
+    mesh = np.meshgrid(*[a.values() for a in axes], indexing="ij")
+    flat = [m.ravel() for m in mesh]
+    return [{a.key: float(v[i]) for a, v in zip(axes, flat)} for i in range(flat[0].size)]
+
+
+def random_points(axes: Sequence[Axis], n, seed, latin=False) -> List[Dict[str, float]]:
+    """``n`` uniform (or Latin-hypercube) samples within the axes' bounds, reproducible from ``seed``."""
+    rng = np.random.default_rng(seed)
+    d = len(axes)
+    if latin:
+        u = (np.argsort(rng.random((d, n)), axis=1).T + rng.random((n, d))) / n
+    else:
+        u = rng.random((n, d))
+    lo = np.array([a.lo for a in axes])
+    hi = np.array([a.hi for a in axes])
+    x = lo + u * (hi - lo)
+    return [{a.key: float(x[i, j]) for j, a in enumerate(axes)} for i in range(n)]
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    """Everything that defines a sweep's points; its digest guards --resume."""
+
+    base: dict
+    axes: Tuple[Axis, ...]
+    sampling: str = "grid"      # grid | random | lhs
+    samples: int = 0
+    seed: int = 0
+    engine: Optional[str] = None
+
+    def points(self):
+        if self.sampling == "grid":
+            return grid_points(self.axes)
+        return random_points(self.axes, self.samples, self.seed, latin=self.sampling == "lhs")
+
+    def digest(self):
+        text = json.dumps({"base": self.base, "axes": [a.__dict__ for a in self.axes], "sampling": self.sampling,
+                           "samples": self.samples, "seed": self.seed, "engine": self.engine},
+                          sort_keys=True, default=str)
+        return hashlib.sha256(text.encode()).hexdigest()[:16]

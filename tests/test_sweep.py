@@ -1,0 +1,147 @@
+"""Sweeps: grids and samples, failed rows, determinism across workers and executors, kill and resume.
+
+Truth: the definition of the grid, and an uninterrupted single-worker run of the same sweep.
+"""
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import tetherwing as tw
+from tetherwing.sweep import read_table
+
+BASE = tw.load_preset("half-cycle")
+VARY = {"beta1_deg": (0.0, 30.0, 4), "reel_speed2_m_s": (1.0, 3.0, 3)}
+COMPARE = ["point", "schedule.beta1_deg", "schedule.reel_speed2_m_s", "completed", "failure_reason",
+           "average_power_W", "average_power_thesis_W", "segment_duration_s", "phase_energies_J", "tension_max_N"]
+
+
+def test_grid_rows_and_columns():
+    df = tw.sweep(BASE, VARY)
+    assert len(df) == 12 and list(df["point"]) == list(range(12))
+    assert sorted(set(df["schedule.beta1_deg"])) == [0.0, 10.0, 20.0, 30.0]
+    # last key varies fastest
+    assert list(df["schedule.reel_speed2_m_s"][:3]) == [1.0, 2.0, 3.0]
+    one = df.iloc[5]
+    direct = tw.run(BASE.with_updates({"beta1_deg": one["schedule.beta1_deg"],
+                                       "reel_speed2_m_s": one["schedule.reel_speed2_m_s"]}), record=False)
+    assert one["average_power_W"] == direct.average_power_W
+
+
+def test_failed_and_invalid_points_are_rows():
+    df = tw.sweep(tw.load_preset("boom-fixed").with_updates({"cycles": 1}), {"beta_deg": (44.0, 52.0, 3)})
+    assert list(df["completed"]) == [False, False, True]
+    assert df["failure_reason"].iloc[0] == "stalled"
+    bad = tw.sweep(BASE, {"wing.mass_kg": (-1.0, 1.0, 3)})
+    assert len(bad) == 3
+    assert bad["failure_reason"].iloc[0] == "invalid"
+    assert "wing.mass_kg: -1.0 is out of range" in bad["failure_message"].iloc[0]
+    assert bad["completed"].iloc[2]
+
+
+def test_random_and_lhs_are_reproducible_and_within_bounds():
+    a = tw.sweep(BASE, {"beta1_deg": (0.0, 20.0)}, random=5, seed=3)
+    b = tw.sweep(BASE, {"beta1_deg": (0.0, 20.0)}, random=5, seed=3)
+    c = tw.sweep(BASE, {"beta1_deg": (0.0, 20.0)}, lhs=5, seed=3)
+    pd.testing.assert_frame_equal(a, b)
+    assert a["schedule.beta1_deg"].between(0, 20).all()
+    # one Latin-hypercube sample per fifth of the range
+    assert sorted(np.floor(c["schedule.beta1_deg"] / 4.0).astype(int)) == [0, 1, 2, 3, 4]
+
+
+def test_one_and_two_workers_identical(tmp_path):
+    a = tw.sweep(BASE, VARY, workers=1, chunk=2)
+    b = tw.sweep(BASE, VARY, workers=2, chunk=2, out=tmp_path / "b.parquet")
+    pd.testing.assert_frame_equal(a[COMPARE], b[COMPARE])
+    c = read_table(tmp_path / "b.parquet")
+    pd.testing.assert_frame_equal(b, c)
+
+
+def test_csv_output(tmp_path):
+    out = tmp_path / "s.csv"
+    tw.sweep(BASE, {"beta1_deg": (0.0, 10.0, 2)}, out=out)
+    df = pd.read_csv(out)
+    assert list(df.columns[:2]) == ["point", "schedule.beta1_deg"] and len(df) == 2
+
+
+def test_dask_local_cluster_equals_local(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl:
+        d = tw.sweep(BASE, VARY, executor="dask", scheduler=cl.scheduler_address, chunk=3,
+                     out=tmp_path / "d.parquet")
+    local = tw.sweep(BASE, VARY)
+    pd.testing.assert_frame_equal(local[COMPARE], d[COMPARE])
+
+
+def _cli(*args, **kw):
+    return subprocess.Popen([sys.executable, "-m", "tetherwing.cli.main", *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, **kw)
+
+
+def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
+    out = tmp_path / "k.parquet"
+    args = ["sweep", "half-cycle", "--vary", "beta1_deg=0:40:20", "--vary", "reel_speed2_m_s=0.5:4:6",
+            "--chunk", "2", "--workers", "2", "--out", str(out), "--quiet"]
+    proc = _cli(*args)
+    parts = out.with_name(out.name + ".parts")
+    deadline = time.time() + 300
+    while time.time() < deadline and len(list(parts.glob("part-*.parquet"))) < 8:
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    n_parts = len(list(parts.glob("part-*.parquet")))
+    assert 0 < n_parts < 60, "the sweep was not killed partway"
+    assert not out.exists()
+    done_before = set()
+    for p in parts.glob("part-*.parquet"):
+        done_before |= set(pd.read_parquet(p)["point"])
+    r = subprocess.run([sys.executable, "-m", "tetherwing.cli.main", *args, "--resume"], capture_output=True,
+                       text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    resumed = read_table(out)
+    assert list(resumed["point"]) == list(range(120))
+    whole = tw.sweep("half-cycle", {"beta1_deg": (0, 40, 20), "reel_speed2_m_s": (0.5, 4, 6)})
+    pd.testing.assert_frame_equal(resumed[COMPARE].reset_index(drop=True), whole[COMPARE])
+    assert len(done_before) > 0
+
+
+def test_resume_refuses_another_sweep(tmp_path):
+    out = tmp_path / "r.parquet"
+    parts = out.with_name(out.name + ".parts")
+    parts.mkdir()
+    (parts / "manifest.json").write_text('{"digest": "something-else", "points": 3}')
+    with pytest.raises(tw.InputError, match="belongs to a different sweep"):
+        tw.sweep(BASE, {"beta1_deg": (0.0, 10.0, 3)}, out=out, resume=True)
+    with pytest.raises(tw.InputError, match="add --resume"):
+        tw.sweep(BASE, {"beta1_deg": (0.0, 10.0, 3)}, out=out)
+
+
+@pytest.mark.parametrize("vary,needle", [
+    ("beta1_deg", "expected KEY=START:STOP:N"),
+    ("beta1_deg=1:2", "a grid needs N"),
+    ("beta1_deg=a:2:3", "START and STOP must be numbers"),
+    ("beta1_deg=1:2:0", "N must be an integer >= 1"),
+    ("beta9_deg=1:2:3", "beta9_deg: unknown key"),
+    ("polar.table=1:2:3", "not a number"),
+])
+def test_bad_vary_exits_2(vary, needle):
+    r = subprocess.run([sys.executable, "-m", "tetherwing.cli.main", "sweep", "half-cycle", "--vary", vary],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2
+    assert needle in r.stderr and "Traceback" not in r.stderr
+
+
+def test_plot_sweep(tmp_path):
+    out = tmp_path / "p.parquet"
+    tw.sweep(BASE, VARY, out=out)
+    from tetherwing.cli.main import main
+    assert main(["plot-sweep", str(out), "--x", "beta1_deg", "--y", "reel_speed2_m_s"]) == 0
+    assert Path(str(out.with_suffix(".png"))).stat().st_size > 1000
+    assert main(["plot-sweep", str(out), "--x", "beta1_deg", "--y", "reel_speed2_m_s", "--map", "--out",
+                 str(tmp_path / "m.png")]) == 0
