@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Optional
 
 import numpy as np
 
@@ -92,10 +93,13 @@ class TorqueMaxBridle:
     """Quasi-static law: beta(theta, theta') maximising (sense=+1) or minimising (-1) the kite torque.
 
     The table is computed once per system and grid, and cached in the process.
+    ``design_arm_m`` computes it for another arm length than the boom's (the thesis's
+    Figs. 2.9-2.11 fit a 5 m arm); None uses the boom's own length.
     """
 
     sense: int = 1
     grid: BridleGrid = BridleGrid()
+    design_arm_m: Optional[float] = None
     law = LAW_TABLE
     name = "torque-max"
 
@@ -104,13 +108,14 @@ class TorqueMaxBridle:
 
     def table(self, system) -> BridleTable:
         """The precomputed table for a rigid-boom ``system``."""
-        key = (self.sense, self.grid, system.parameter_vector().tobytes(), system.wing.polar.key)
+        key = (self.sense, self.grid, self.design_arm_m, system.parameter_vector().tobytes(), system.wing.polar.key)
         cached = _TABLE_CACHE.get(key)
         if cached is not None:
             return cached
         g = self.grid
         th, om = g.theta_nodes(), g.theta_dot_nodes()
-        beta = torque_table(th, om, float(self.sense), system.boom_length_m,
+        arm = system.boom_length_m if self.design_arm_m is None else self.design_arm_m
+        beta = torque_table(th, om, float(self.sense), arm,
                             system.wind.speed_m_s, system.wind.density_kg_m3, system.wing.area_m2,
                             system.wing.aspect_ratio, system.wing.span_efficiency, system.wing.lift_factor,
                             system.wing.polar.alpha_rad, system.wing.polar.cl, system.wing.polar.cd)

@@ -60,7 +60,8 @@ def build(scenario) -> Built:
             grid = BridleGrid(rad(br["table_theta_min_deg"]), rad(br["table_theta_max_deg"]), br["table_theta_points"],
                               br["table_theta_dot_min_rad_s"], br["table_theta_dot_max_rad_s"],
                               br["table_theta_dot_points"])
-            deploy, back = TorqueMaxBridle(+1, grid), TorqueMaxBridle(-1, grid)
+            arm = br["table_arm_m"]
+            deploy, back = TorqueMaxBridle(+1, grid, arm), TorqueMaxBridle(-1, grid, arm)
         schedule = boom_cycles(rad(sch["theta_end_deg"]), deploy, back, sch["cycles"], tmax)
         th0 = -sch["theta_end_deg"] if d["start"]["theta_deg"] is None else d["start"]["theta_deg"]
         initial = InitialState(rad(th0), d["start"]["theta_dot_rad_s"], b["length_m"])

@@ -153,6 +153,8 @@ BRIDLE = (
     _f("table_theta_dot_min_rad_s", "rad s⁻¹", "Torque-max table: smallest theta'.", -0.1, -1e3, 1e3),
     _f("table_theta_dot_max_rad_s", "rad s⁻¹", "Torque-max table: largest theta'.", 0.1, -1e3, 1e3),
     _i("table_theta_dot_points", "Torque-max table: theta' nodes.", 201, 2, 100000),
+    _f("table_arm_m", "m", "Torque-max table: arm length the quasi-static optimum is computed for.", None, 0.0, 1e5,
+       open_low=True, nullable=True, derived="boom.length_m (the thesis's Figs. 2.9-2.11 fit a 5 m arm)"),
 )
 
 # --- tethered wing ----------------------------------------------------------------------

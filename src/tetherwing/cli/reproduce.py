@@ -1,0 +1,20 @@
+"""``tetherwing reproduce``: the thesis's tables and figures beside tetherwing's."""
+
+from __future__ import annotations
+
+from ..reproduce import reproduce
+from .common import EXIT_OK
+
+
+def add_parser(sub):
+    p = sub.add_parser("reproduce", help="write the reproduction report (Markdown, HTML, figures, data)",
+                       description="Every table and figure of chapters 2-4 and Appendix B B.2, computed by "
+                                   "tetherwing, side by side with what the thesis publishes.")
+    p.add_argument("--out", default="report", metavar="DIR", help="report folder (default ./report)")
+    p.add_argument("--quick", action="store_true", help="coarser scans, same items (about a minute)")
+    p.set_defaults(func=main)
+
+
+def main(args):
+    reproduce(args.out, quick=args.quick)
+    return EXIT_OK

@@ -1,0 +1,165 @@
+"""Shared pieces of the reproduction report: item records, runs, scans and figure files."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import List, Optional
+
+import numpy as np
+import pandas as pd
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from ..control import FixedBridle, LengthReaches, Phase, Schedule, Segment, ThetaDotReaches, ThetaReaches
+from ..io import atomic_write_text
+from ..models import InitialState
+from ..scenario import load_preset
+from ..simulation import run_scenario, simulate
+
+rad = math.radians
+ENGINE = "compiled"
+
+
+@dataclass
+class Item:
+    """One thesis table or figure, side by side with tetherwing's."""
+
+    id: str
+    title: str
+    thesis: str
+    ours: str
+    difference: str = ""
+    metric: str = "accurate"
+    figures: List[str] = field(default_factory=list)
+    data: List[str] = field(default_factory=list)
+    notes: str = ""
+
+
+@dataclass
+class Context:
+    """Where the report goes and how fine its scans are."""
+
+    out: Path
+    quick: bool = False
+    log: object = print
+
+    def n(self, full, quick):
+        """Scan resolution: ``full`` points, or ``quick`` with --quick."""
+        return quick if self.quick else full
+
+    def path(self, name):
+        return self.out / name
+
+    def save_csv(self, frame, name):
+        atomic_write_text(self.path(name), frame.to_csv(index=False))
+        return name
+
+    def save_fig(self, fig, name):
+        tmp = self.path(f".{name}.tmp")
+        fig.savefig(tmp, dpi=100, format="png")
+        tmp.replace(self.path(name))
+        return name
+
+
+def run(preset, record=False, **updates):
+    sc = load_preset(preset).with_updates(updates) if updates else load_preset(preset)
+    return run_scenario(sc, engine=ENGINE, record=record)
+
+
+def fmt_w(x):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "does not complete"
+    return f"{x / 1e3:.3f} kW" if abs(x) >= 1e3 else f"{x:.4g} W"
+
+
+def pct(ours, thesis):
+    if ours is None or thesis is None or not math.isfinite(ours):
+        return "-"
+    return f"{100.0 * (ours / thesis - 1.0):+.1f} %"
+
+
+def scan(preset, key, values, extra=None, column="average_power_W"):
+    """Run ``preset`` at each value of ``key``; DataFrame of key, completed, power (both metrics), durations."""
+    base = load_preset(preset)
+    if extra:
+        base = base.with_updates(extra)
+    rows = []
+    for v in values:
+        r = run_scenario(base.with_updates({key: float(v)}), engine=ENGINE, record=False)
+        seg = r.last_complete_segment()
+        rows.append({key: float(v), "completed": r.completed,
+                     "failure_reason": "" if r.failure is None else r.failure.reason,
+                     "average_power_W": r.average_power("accurate"), "average_power_thesis_W": r.average_power("thesis"),
+                     "segment_duration_s": None if seg is None else seg.duration_s})
+    return pd.DataFrame(rows)
+
+
+def peak(frame, key, column="average_power_W"):
+    ok = frame[frame["completed"].astype(bool)]
+    if ok.empty:
+        return None, None
+    i = ok[column].astype(float).idxmax()
+    return float(ok.loc[i, key]), float(ok.loc[i, column])
+
+
+def one_phase(system, phase, start, record=False):
+    """Run a single phase from a given state (the per-phase searches of Appendix B, chapter 3)."""
+    sched = Schedule("phase", (phase,), (Segment("cycle", 1, 0, 0),))
+    return simulate(system, sched, start, engine=ENGINE, record=record)
+
+
+def phase_scan(system, start, betas_deg, speeds, end, extra_rows=None):
+    """Grid of one phase over bridle angle x reel speed; DataFrame with time, energy, power, end theta'."""
+    rows = []
+    for v in speeds:
+        for b in betas_deg:
+            ph = Phase("scan", FixedBridle(rad(b)), end, float(v))
+            r = one_phase(system, ph, start)
+            p = r.phases[0]
+            ok = p.outcome == "completed"
+            rows.append({"beta_deg": float(b), "reel_speed_m_s": float(v), "completed": ok,
+                         "outcome": p.outcome, "time_s": p.duration_s, "energy_J": p.energy_J,
+                         "average_power_W": p.energy_J / p.duration_s if p.duration_s > 0 else np.nan,
+                         "theta_dot_end_rad_s": p.theta_dot_end_rad_s})
+    return pd.DataFrame(rows)
+
+
+def lines_figure(frame, x, ys, labels, ylabel, title, xlabel=None, group=None, mark_failed=True):
+    """Curves of columns ``ys`` (or one column grouped by ``group``) against ``x``; failed points marked."""
+    fig = Figure(figsize=(6.4, 4.2))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    ok = frame["completed"].astype(bool)
+    if group is None:
+        for col, lab in zip(ys, labels):
+            part = frame[ok]
+            ax.plot(part[x], part[col], ".-", lw=1, ms=3, label=lab)
+    else:
+        for value, part in frame.groupby(group, sort=True):
+            part = part[part["completed"].astype(bool)]
+            ax.plot(part[x], part[ys[0]], ".-", lw=1, ms=3, label=f"{labels[0]} {value:g}")
+    bad = frame[~ok]
+    if mark_failed and len(bad):
+        floor = float(np.nanmin(frame.loc[ok, ys[0]])) if ok.any() else 0.0
+        ax.plot(bad[x], np.full(len(bad), floor), "x", color="tab:red", ms=4, label=f"did not complete ({len(bad)})")
+    ax.set_xlabel(xlabel or x)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    return fig
+
+
+def state(theta_deg, theta_dot, length):
+    return InitialState(rad(theta_deg), theta_dot, length)
+
+
+__all__ = ["Context", "ENGINE", "Item", "LengthReaches", "ThetaDotReaches", "ThetaReaches", "fmt_w", "lines_figure",
+           "one_phase", "peak", "pct", "phase_scan", "rad", "run", "scan", "state"]
+
+
+def optional(x) -> Optional[float]:
+    return None if x is None or not math.isfinite(float(x)) else float(x)

@@ -1,0 +1,77 @@
+"""The reproduction report (quick mode): every item present, headline numbers equal `tetherwing run`,
+a self-contained page that opens in a browser without a network.
+"""
+
+import re
+import shutil
+import subprocess
+
+import pytest
+
+import tetherwing as tw
+from tetherwing.reproduce import reproduce
+from tetherwing.reproduce.common import fmt_w
+
+ITEMS = ["table-2.1-2.2", "fig-2.5", "fig-2.6", "fig-2.7-2.8", "fig-2.9", "fig-2.10-2.11", "fig-2.12-2.14",
+         "fig-2.15", "boom-comparison", "fig-3.2-3.4", "fig-3.5-3.6", "half-cycle", "table-4.1-4.2",
+         "clrs-search", "fig-4.5-4.13", "fig-4.14", "fig-4.15", "fig-4.16", "fig-4.17", "clrs-power",
+         "table-4.3-4.4", "fig-4.20-4.25", "fig-4.26", "fig-4.27", "fig-4.28", "fig-4.29", "fig-4.30", "rrs-power",
+         "fig-B.1", "fig-B.2-B.4", "fig-B.5", "fig-B.6-B.8", "fig-B.9-B.10", "fig-B.11-B.13", "fig-B.14-B.15",
+         "fig-B.16-B.17"]
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report")
+    items, headline, elapsed = reproduce(out, quick=True, log=lambda *a: None)
+    return out, items, headline
+
+
+def test_every_item_present(report):
+    out, items, _ = report
+    assert [it.id for it in items] == ITEMS
+    md = (out / "report.md").read_text()
+    page = (out / "report.html").read_text()
+    for it in items:
+        assert it.title in md
+        assert f'id="{it.id}"' in page
+        for f in it.figures + it.data:
+            assert (out / f).stat().st_size > 0, f
+    assert "## Discrepancies, explained" in md
+
+
+def test_headline_numbers_equal_tetherwing_run(report):
+    _, _, headline = report
+    rows = {r[0]: r for r in headline}
+    for label, preset in (("Rigid boom, fixed beta (Tables 2.1/2.2)", "boom-fixed"),
+                          ("Rigid boom, variable beta", "boom-variable"), ("Half cycle (Table 3.1)", "half-cycle"),
+                          ("CLRS, nearest completing maximum (clrs-tuned)", "clrs-tuned"),
+                          ("RRS (Tables 4.3/4.4)", "rrs")):
+        r = tw.run(tw.load_preset(preset), record=False)
+        assert rows[label][2] == fmt_w(r.average_power("accurate"))
+        assert rows[label][3] == fmt_w(r.average_power("thesis"))
+    assert rows["CLRS (Tables 4.1/4.2)"][2] == "does not complete"
+
+
+def test_page_is_self_contained(report):
+    out, items, _ = report
+    page = (out / "report.html").read_text()
+    assert not re.search(r'(src|href)="(https?:)?//', page)
+    assert page.count('src="data:image/png;base64,') == sum(len(it.figures) for it in items)
+
+
+@pytest.mark.browser
+def test_page_opens_in_headless_chromium(report, tmp_path):
+    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    if exe is None:
+        pytest.skip("headless Chromium is not installed (Debian package chromium)")
+    out, items, _ = report
+    r = subprocess.run([exe, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                        "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                        f"--user-data-dir={tmp_path / 'profile'}", "--virtual-time-budget=5000",
+                        "--dump-dom", (out / "report.html").as_uri()], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]
+    dom = r.stdout
+    assert 'id="headline"' in dom
+    assert dom.count("<img") == sum(len(it.figures) for it in items)
+    assert "RRS (Tables 4.3/4.4)" in dom
