@@ -74,6 +74,7 @@ class PhaseRecord:
     tension_min_N: Optional[float]
     tension_max_N: Optional[float]
     negative_tension_s: float
+    alpha_max_deg: float
     theta_end_deg: float
     theta_dot_end_rad_s: float
     length_end_m: float

@@ -115,6 +115,7 @@ def _phase_record(i, ph, code, out, system_kind):
         tension_min_N=float(out.tension_min[i]) if tether else None,
         tension_max_N=float(out.tension_max[i]) if tether else None,
         negative_tension_s=float(out.negative_tension_s[i]),
+        alpha_max_deg=math.degrees(float(out.alpha_max[i])),
         theta_end_deg=math.degrees(y[0]), theta_dot_end_rad_s=float(y[1]), length_end_m=float(y[2]),
         steps=int(out.n_steps[i]), rhs_evaluations=int(out.n_rhs[i]),
     )

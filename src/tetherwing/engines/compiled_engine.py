@@ -23,7 +23,7 @@ from .dop853_tableau import ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
 METHODS = ("DOP853",)  # by solve_ivp's name
 from ..errors import InputError
 from .output import EngineOutput
-from .rules import (current_segment, end_residual, next_segment, rest_residual, segment_edges, splits, start_check,
+from .rules import (alpha_at, current_segment, end_residual, next_segment, rest_residual, segment_edges, splits, start_check,
                     watches_length, watches_rest)
 
 # residual slots: end condition, reversal, rest, tether floor, the two polar-segment edges; tension apart
@@ -187,6 +187,7 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
         out_f[i, 3] = 0.0
         out_f[i, 4] = tension0
         out_f[i, 5] = tension0
+        out_f[i, 7] = abs(alpha_at(system, law[i], beta[i], tidx[i], y[0], y[1], y[2], ldot, p, gs, ct, st))
         out_f[i, 6] = 0.0
         out_i[i, 1] = 0
         out_i[i, 2] = n_rhs
@@ -215,6 +216,7 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
     thesis = 0.0
     t_min = tension
     t_max = tension
+    alpha_max = abs(alpha_at(system, law[i], beta[i], tidx[i], y[0], y[1], y[2], ldot, p, gs, ct, st))
     negative = 0.0
     h = initial_step(t, y, f, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol, t_limit - t, 7)
     n_rhs += 1
@@ -338,6 +340,8 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
                 negative += t_cut - t
         t_min = min(t_min, tension_cut)
         t_max = max(t_max, tension_cut)
+        alpha_max = max(alpha_max, abs(alpha_at(system, law[i], beta[i], tidx[i], ycut[0], ycut[1], ycut[2], ldot, p,
+                                                gs, ct, st)))
         if record:
             for q in range(1, dense_points + 1):
                 tq = t + (t_cut - t) * q / (dense_points + 1)
@@ -397,6 +401,7 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
     out_f[i, 3] = thesis
     out_f[i, 4] = t_min
     out_f[i, 5] = t_max
+    out_f[i, 7] = alpha_max
     out_f[i, 6] = negative
     out_i[i, 1] = n_steps
     out_i[i, 2] = n_rhs
@@ -411,7 +416,7 @@ def run_plan(system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel, end_ki
              tension_points, split, record):
     """Run every phase of a plan; returns per-phase arrays and the recorded samples."""
     n = law.shape[0]
-    out_f = np.full((n, 7), np.nan)   # t_start, t_end, energy, energy_thesis, T_min, T_max, negative_s
+    out_f = np.full((n, 8), np.nan)   # t_start, t_end, energy, energy_thesis, T_min, T_max, negative_s, |alpha|max
     out_i = np.zeros((n, 3), dtype=np.int64)   # outcome, steps, rhs evaluations
     out_i[:, 0] = OUTCOME_NOT_RUN
     out_y = np.full((n, 4), np.nan)
@@ -450,6 +455,7 @@ class CompiledEngine:
             outcome=out_i[:, 0].copy(), t_start=out_f[:, 0].copy(), t_end=out_f[:, 1].copy(), y_end=out_y,
             energy=out_f[:, 2].copy(), energy_thesis=out_f[:, 3].copy(), tension_min=out_f[:, 4].copy(),
             tension_max=out_f[:, 5].copy(), negative_tension_s=np.nan_to_num(out_f[:, 6]),
+            alpha_max=out_f[:, 7].copy(),
             n_steps=out_i[:, 1].copy(), n_rhs=out_i[:, 2].copy(),
         )
         bad = np.flatnonzero((out.outcome != OUTCOME_COMPLETED) & (out.outcome >= 0))

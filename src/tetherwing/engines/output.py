@@ -17,7 +17,7 @@ class EngineOutput:
     ``energy`` is the exact integral of power (the energy state); ``energy_thesis`` the
     trapezoidal rule on the Appendix A sample times. Tension extremes are taken at
     ``tension_points`` samples per step; ``negative_tension_s`` comes from located
-    zero crossings of the tension.
+    zero crossings of the tension; ``alpha_max`` is the largest |alpha| [rad] at the step ends.
     """
 
     outcome: np.ndarray
@@ -31,6 +31,7 @@ class EngineOutput:
     negative_tension_s: np.ndarray
     n_steps: np.ndarray
     n_rhs: np.ndarray
+    alpha_max: np.ndarray = None
     message: str = ""
     samples_t: Optional[np.ndarray] = None
     samples_y: Optional[np.ndarray] = None
@@ -45,4 +46,5 @@ class EngineOutput:
             energy=nan.copy(), energy_thesis=nan.copy(), tension_min=nan.copy(), tension_max=nan.copy(),
             negative_tension_s=np.zeros(n_phases),
             n_steps=np.zeros(n_phases, dtype=np.int64), n_rhs=np.zeros(n_phases, dtype=np.int64),
+            alpha_max=nan.copy(),
         )

@@ -13,7 +13,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ..physics import angle_of_attack, apparent_wind
+from ..physics import angle_of_attack, apparent_wind, bridle_angle
 from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, LAW_FIXED, OUTCOME_AT_REST, OUTCOME_COMPLETED,
                               OUTCOME_NOT_RUN, OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, P_BOOM_LENGTH,
                               P_WIND_SPEED, SYSTEM_BOOM, SYSTEM_TETHER)
@@ -151,6 +151,14 @@ def _alpha(system, theta, theta_dot, length, length_rate, beta, p):
     else:
         vax, vay = apparent_wind(theta, theta_dot, length, length_rate, p[P_WIND_SPEED])
     return angle_of_attack(beta, theta, vax, vay)
+
+
+@njit(cache=True)
+def alpha_at(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p, grid_spec, cos_tables,
+             sin_tables):
+    """Angle of attack [rad] at a state under the phase's bridle law."""
+    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
+    return _alpha(system, theta, theta_dot, length, length_rate, beta, p)
 
 
 @njit(cache=True)

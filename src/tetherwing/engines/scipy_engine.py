@@ -221,8 +221,9 @@ class ScipyEngine:
         out.n_rhs[i] = n_rhs
         if dense is None:
             out.energy_thesis[i] = 0.0
-            t = derivs(y0)[2]
-            out.tension_min[i] = out.tension_max[i] = t
+            d0 = derivs(y0)
+            out.tension_min[i] = out.tension_max[i] = d0[2]
+            out.alpha_max[i] = abs(d0[3])
             return
         grid = thesis_grid(t0, t1, plan.thesis_t_final, plan.thesis_samples)
         ys = dense(grid)
@@ -237,6 +238,7 @@ class ScipyEngine:
         tension = [derivs(yy[:, k])[2] for k in range(tt.size)] + [derivs(y0)[2], derivs(y1)[2]]
         out.tension_min[i] = float(np.min(tension))
         out.tension_max[i] = float(np.max(tension))
+        out.alpha_max[i] = max(abs(derivs(dense(s)[:, 0])[3]) for s in steps)
         # time with T < 0: intervals between located zero crossings, signed at their midpoints
         marks = np.concatenate([[t0], np.sort(np.asarray(crossings, dtype=float)), [t1]])
         neg = 0.0

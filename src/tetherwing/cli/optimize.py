@@ -1,0 +1,69 @@
+"""``tetherwing optimize``."""
+
+from __future__ import annotations
+
+from ..errors import InputError
+from ..optimize import METHODS, QUANTITIES, optimize
+from .common import EXIT_OK, load_with_overrides
+
+
+def add_parser(sub):
+    p = sub.add_parser("optimize", help="optimise parameters (DE, CMA-ES, Nelder-Mead) under constraints",
+                       description="Maximise an objective of a preset or scenario over --vary bounds, under "
+                                   "--constraint bounds; writes the optimum as a scenario file.")
+    p.add_argument("scenario", metavar="PRESET|FILE")
+    p.add_argument("--vary", action="append", default=[], metavar="KEY=LO:HI", help="a varied key and its bounds")
+    p.add_argument("--objective", default="average_power_W", choices=sorted(QUANTITIES),
+                   help="quantity to optimise (default average_power_W)")
+    p.add_argument("--minimize", action="store_true", help="minimise the objective instead")
+    p.add_argument("--constraint", action="append", default=[], metavar="EXPR",
+                   help="QUANTITY<=VALUE or QUANTITY>=VALUE, e.g. tension_min_N>=0 (repeatable)")
+    p.add_argument("--method", choices=METHODS, default="de")
+    p.add_argument("--budget", type=int, default=400, help="evaluations (default 400)")
+    p.add_argument("--polish", action="store_true", help="finish with a Nelder-Mead polish from the best point")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--out", metavar="FILE", help="scenario file of the optimum (.yaml); history next to it")
+    p.add_argument("--resume", action="store_true", help="replay the evaluations saved next to --out")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    p.add_argument("--engine", default=None)
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=main)
+
+
+def _bounds(items):
+    out = {}
+    for text in items:
+        key, sep, rng = text.partition("=")
+        parts = rng.split(":")
+        if not sep or len(parts) != 2:
+            raise InputError(f"--vary {text!r}: expected KEY=LO:HI, e.g. --vary beta1_deg=50:80")
+        try:
+            out[key.strip()] = (float(parts[0]), float(parts[1]))
+        except ValueError:
+            raise InputError(f"--vary {text!r}: LO and HI must be numbers") from None
+    if not out:
+        raise InputError("--vary: give at least one KEY=LO:HI")
+    return out
+
+
+def main(args):
+    scenario = load_with_overrides(args.scenario, args.set)
+    if args.resume and not args.out:
+        raise InputError("--resume needs --out FILE")
+    res = optimize(scenario, _bounds(args.vary), objective=args.objective, sense="min" if args.minimize else "max",
+                   constraints=args.constraint, method=args.method, budget=args.budget, seed=args.seed,
+                   workers=args.workers, out=args.out, resume=args.resume, polish=args.polish, engine=args.engine,
+                   progress=not args.quiet)
+    b = res.best
+    print(f"{res.method}: {res.evaluations} evaluations ({res.computed} computed), best {res.objective} = "
+          f"{b['objective']!r} ({'feasible' if b['feasible'] else 'INFEASIBLE'})")
+    for k, v in res.parameters.items():
+        print(f"  {k} = {v!r}")
+    for c, m in b["margins"].items():
+        print(f"  constraint {c}: margin {m:.6g}")
+    if "loyd_ratio" in b.get("values", {}):
+        print(f"  Loyd ratio {b['values']['loyd_ratio']!r}")
+    if args.out:
+        print(f"optimum: {args.out} (run it with: tetherwing run {args.out})")
+    return EXIT_OK

@@ -1,0 +1,97 @@
+"""Optimisation of control and design parameters: DE, CMA-ES, Nelder-Mead, under constraints."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pandas as pd
+
+from ..errors import InputError
+from ..io import atomic_write_text
+from ..scenario import Scenario, load
+from .driver import METHODS, Optimum, optimize_scenario
+from .quantities import QUANTITIES, Constraint, parse_constraint
+
+
+def optimize(scenario, bounds, *, objective="average_power_W", sense="max", constraints=(), method="de", budget=400,
+             seed=0, workers=1, out=None, resume=False, polish=False, engine=None, progress=False):
+    """Find the parameters that maximise (or minimise) ``objective`` within ``bounds``.
+
+    Parameters
+    ----------
+    scenario : Scenario or str
+        Base scenario (preset name or file).
+    bounds : dict
+        ``{key: (lo, hi)}`` for the varied keys (``beta1_deg`` or ``schedule.beta1_deg``).
+    objective : str
+        A name of ``QUANTITIES`` (average power by default).
+    constraints : sequence of str or Constraint
+        ``"tension_min_N>=0"``-style bounds on ``QUANTITIES``; infeasible and failing points
+        are scored worse than every feasible one, never fatal.
+    method : {'de', 'cmaes', 'nelder-mead'}
+    budget : int
+        Evaluations for the method (``polish`` adds up to a quarter more).
+    seed : int
+        Makes the run reproducible.
+    out : str or Path, optional
+        Scenario file of the optimum (YAML); next to it ``.json`` (summary), ``.history.csv``,
+        ``.history.png`` and ``.evals.jsonl`` (every evaluation, the checkpoint ``resume`` reads).
+
+    Returns
+    -------
+    Optimum
+    """
+    sc = scenario if isinstance(scenario, Scenario) else load(scenario)
+    if objective not in QUANTITIES:
+        raise InputError(f"--objective: unknown quantity {objective!r}; choose one of {', '.join(QUANTITIES)}")
+    keys, lower, upper = [], [], []
+    for key, (lo, hi) in bounds.items():
+        full = sc.resolve_key(key)
+        f = sc.field(full)
+        if f.type not in ("float", "int"):
+            raise InputError(f"--vary {key}: {full} is not a number")
+        if not float(lo) < float(hi):
+            raise InputError(f"--vary {key}: LO must be smaller than HI, got {lo}:{hi}")
+        keys.append(full)
+        lower.append(float(lo))
+        upper.append(float(hi))
+    cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
+    out = Path(out) if out else None
+    res = optimize_scenario(sc, keys, lower, upper, objective=objective, sense=sense, constraints=cons,
+                            method=method, budget=int(budget), seed=int(seed), workers=int(workers),
+                            checkpoint=out.with_suffix(".evals.jsonl") if out else None, resume=resume,
+                            polish=polish, engine=engine, progress=progress)
+    if out:
+        write_outputs(sc, res, out)
+    return res
+
+
+def history_frame(res):
+    rows = []
+    best = None
+    for i, rec in enumerate(res.history, start=1):
+        if rec["feasible"] and (best is None or (rec["objective"] > best if res.sense == "max" else rec["objective"] < best)):
+            best = rec["objective"]
+        rows.append({"evaluation": i, **dict(zip(res.keys, rec["x"])), "objective": rec["objective"],
+                     "feasible": rec["feasible"], "score": rec["score"], "best_feasible": best})
+    return pd.DataFrame(rows)
+
+
+def write_outputs(scenario, res, out):
+    from ..plotting import convergence_figure
+    best = scenario.with_updates(res.parameters)
+    data = dict(best.data)
+    cons = ", ".join(res.constraints) or "none"
+    data["name"] = out.stem
+    data["description"] = f"optimum of {res.objective} ({res.sense}) over {', '.join(res.keys)}"
+    data["notes"] = (f"tetherwing optimize: method {res.method}, seed {res.seed}, {res.evaluations} evaluations; "
+                     f"constraints: {cons}; value {res.value!r}; base scenario {scenario.name!r}.")
+    atomic_write_text(out, Scenario(data, base_dir=scenario.base_dir).to_yaml())
+    atomic_write_text(out.with_suffix(".json"), json.dumps(res.to_dict(), indent=2, default=str))
+    frame = history_frame(res)
+    atomic_write_text(out.with_suffix(".history.csv"), frame.to_csv(index=False))
+    convergence_figure(frame, res.objective).savefig(out.with_suffix(".history.png"), dpi=100)
+
+
+__all__ = ["METHODS", "QUANTITIES", "Constraint", "Optimum", "optimize", "parse_constraint"]

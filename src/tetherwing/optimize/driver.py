@@ -1,0 +1,182 @@
+"""Optimisation drivers: differential evolution, CMA-ES, Nelder-Mead, and a local polish."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from multiprocessing import get_context
+from typing import Dict, List
+
+import numpy as np
+from scipy.optimize import differential_evolution, minimize
+
+from ..errors import InputError
+from .evaluation import Checkpoint, _init, score_many
+
+METHODS = ("de", "cmaes", "nelder-mead")
+
+
+@dataclass
+class Optimum:
+    """What an optimisation found (see ``tetherwing.optimize``)."""
+
+    keys: List[str]
+    lower: List[float]
+    upper: List[float]
+    method: str
+    seed: int
+    objective: str
+    sense: str
+    constraints: List[str]
+    best: Dict
+    evaluations: int
+    computed: int
+    history: List[Dict] = field(default_factory=list)
+
+    @property
+    def parameters(self):
+        return dict(zip(self.keys, self.best["x"]))
+
+    @property
+    def value(self):
+        return self.best["objective"]
+
+    def to_dict(self):
+        return {"method": self.method, "seed": self.seed, "objective": self.objective, "sense": self.sense,
+                "constraints": self.constraints, "bounds": dict(zip(self.keys, zip(self.lower, self.upper))),
+                "parameters": self.parameters, "value": self.value, "feasible": self.best["feasible"],
+                "margins": self.best["margins"], "values": self.best.get("values", {}),
+                "evaluations": self.evaluations, "computed": self.computed}
+
+
+class Evaluator:
+    """Scores batches of points: from the checkpoint when known, else on the worker pool."""
+
+    def __init__(self, init_args, workers, checkpoint, progress, budget):
+        self.checkpoint = checkpoint
+        self.history = []
+        self.computed = 0
+        self.budget = budget
+        self.progress = progress
+        self.t_last = 0.0
+        self.pool = None
+        if workers > 1:
+            self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"), initializer=_init,
+                                            initargs=init_args)
+            self.workers = workers
+        else:
+            _init(*init_args)
+
+    def close(self):
+        if self.pool is not None:
+            self.pool.shutdown()
+
+    def best(self):
+        return min(self.history, key=lambda r: r["score"]) if self.history else None
+
+    def map(self, xs):
+        xs = [[float(v) for v in x] for x in xs]
+        recs = [self.checkpoint.get(x) for x in xs]
+        todo = [i for i, r in enumerate(recs) if r is None]
+        if todo:
+            pts = [xs[i] for i in todo]
+            if self.pool is None:
+                new = score_many(pts)
+            else:
+                size = max(1, math.ceil(len(pts) / (4 * self.workers)))
+                chunks = [pts[k:k + size] for k in range(0, len(pts), size)]
+                new = [r for part in self.pool.map(score_many, chunks) for r in part]
+            for i, rec in zip(todo, new):
+                recs[i] = rec
+                self.checkpoint.put(rec)
+            self.computed += len(todo)
+        self.history.extend(recs)
+        self._report()
+        return [r["score"] for r in recs]
+
+    def _report(self, final=False):
+        now = time.monotonic()
+        if not self.progress or (not final and now - self.t_last < 0.5):
+            return
+        self.t_last = now
+        b = self.best()
+        shown = "-" if b is None or b["objective"] is None else f"{b['objective']:.6g}"
+        state = "" if b is None else (" (feasible)" if b["feasible"] else " (infeasible)")
+        sys.stderr.write(f"\roptimize: {len(self.history)}/{self.budget} evaluations, best {shown}{state}   ")
+        if final:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+
+def run_method(method, evaluator, lower, upper, x0, budget, seed, polish):
+    lower, upper = np.asarray(lower, float), np.asarray(upper, float)
+    d = lower.size
+    span = upper - lower
+    if method == "de":
+        popsize = int(min(15, max(4, budget // (d * 8))))
+        maxiter = max(1, budget // (popsize * d) - 1)
+        differential_evolution(lambda x: evaluator.map([x])[0], list(zip(lower, upper)), seed=seed, popsize=popsize,
+                               maxiter=maxiter, tol=1e-10, atol=0.0, init="latinhypercube", polish=False,
+                               updating="deferred", workers=lambda _f, pop: evaluator.map(list(pop)))
+    elif method == "cmaes":
+        import cma
+        if d < 2:
+            raise InputError("--method cmaes needs at least two --vary keys (use de or nelder-mead for one)")
+        opts = {"bounds": [0.0, 1.0], "seed": int(seed) + 1, "maxfevals": budget, "verbose": -9, "tolfun": 1e-12,
+                "tolx": 1e-10}
+        es = cma.CMAEvolutionStrategy(list((np.asarray(x0) - lower) / span), 0.3, opts)
+        while not es.stop() and len(evaluator.history) < budget:
+            us = es.ask()
+            es.tell(us, evaluator.map([lower + np.clip(u, 0, 1) * span for u in us]))
+    elif method == "nelder-mead":
+        _nelder_mead(evaluator, lower, upper, x0, budget)
+    else:
+        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
+    if polish:
+        best = evaluator.best()
+        if best is not None and best["feasible"]:
+            _nelder_mead(evaluator, lower, upper, best["x"], max(20, budget // 4))
+
+
+def _nelder_mead(evaluator, lower, upper, x0, budget):
+    span = upper - lower
+    x0 = np.clip(np.asarray(x0, float), lower, upper)
+    simplex = [x0] + [np.clip(x0 + 0.05 * span * np.eye(lower.size)[k], lower, upper) for k in range(lower.size)]
+    for k in range(1, len(simplex)):
+        if np.allclose(simplex[k], x0):  # at an upper bound: step inwards
+            simplex[k] = np.clip(x0 - 0.05 * span * np.eye(lower.size)[k - 1], lower, upper)
+    minimize(lambda x: evaluator.map([x])[0], x0, method="Nelder-Mead", bounds=list(zip(lower, upper)),
+             options={"maxfev": budget, "initial_simplex": np.array(simplex), "xatol": 1e-9 * float(np.max(span)),
+                      "fatol": 1e-12})
+
+
+def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_W", sense="max", constraints=(),
+                      method="de", budget=400, seed=0, workers=1, checkpoint=None, resume=False, polish=False,
+                      engine=None, progress=False):
+    """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum."""
+    if method not in METHODS:
+        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
+    if budget < 4:
+        raise InputError(f"--budget: expected an integer >= 4, got {budget}")
+    if workers < 1:
+        raise InputError(f"--workers: expected an integer >= 1, got {workers}")
+    if sense not in ("max", "min"):
+        raise InputError(f"sense: expected max or min, got {sense!r}")
+    x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
+          for k, lo, hi in zip(keys, lower, upper)]
+    cp = Checkpoint(checkpoint, resume)
+    init_args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, list(keys), objective, sense,
+                 list(constraints), engine)
+    ev = Evaluator(init_args, workers, cp, progress, budget)
+    try:
+        run_method(method, ev, lower, upper, x0, budget, seed, polish)
+    finally:
+        ev._report(final=True)
+        ev.close()
+        cp.close()
+    best = ev.best()
+    return Optimum(list(keys), list(lower), list(upper), method, seed, objective, sense, [str(c) for c in constraints],
+                   best, len(ev.history), ev.computed, ev.history)
