@@ -21,6 +21,8 @@ from .results import Failure, PhaseRecord, Result, SegmentRecord
 from .scenario import Scenario, load, load_preset, load_scenario, preset_names
 from .simulation import run_scenario, simulate
 from .sweep import sweep
+from .optimize import optimize
+from .analysis import analyze
 
 run = run_scenario
 
@@ -29,5 +31,6 @@ __all__ = [
     "PhaseRecord", "Polar", "Result", "RigidBoom", "Scenario", "Schedule", "SegmentRecord", "SolverOptions",
     "StrokePhase", "TetheredWing", "ThetaDotReaches", "ThetaReaches", "TorqueMaxBridle", "Wind", "Wing",
     "boom_cycles", "builtin_polar", "half_cycle", "load", "load_preset", "load_scenario", "preset_names",
-    "read_polar_csv", "reeling_sets", "run", "run_scenario", "simulate", "sweep", "__version__",
+    "analyze", "optimize", "read_polar_csv", "reeling_sets", "run", "run_scenario", "simulate", "sweep",
+    "__version__",
 ]

@@ -117,6 +117,39 @@ def _locate(k, t0, h, y_old, F, ta, tb, ga, gb, system, p, nodes, cl, cd, gs, ct
 
 
 @njit(cache=True)
+def _tension_extremum(sign, t, h, t_cut, q, n, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
+    """Golden-section search of sign * T on [sample q-1, sample q+1] of the step; returns (T there, evaluations)."""
+    golden = 0.6180339887498949
+    a = t + (t_cut - t) * (q - 1) / (n + 1)
+    b = t + (t_cut - t) * (q + 1) / (n + 1)
+    best = -np.inf
+    evals = 0
+    c = b - golden * (b - a)
+    d = a + golden * (b - a)
+    dense_eval((c - t) / h, y, F, ytmp)
+    fc = sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
+    dense_eval((d - t) / h, y, F, ytmp)
+    fd = sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
+    evals += 2
+    for _ in range(40):
+        if b - a <= 1e-9 * max(abs(t), 1.0):
+            break
+        if fc > fd:
+            b, d, fd = d, c, fc
+            c = b - golden * (b - a)
+            dense_eval((c - t) / h, y, F, ytmp)
+            fc = sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
+        else:
+            a, c, fc = c, d, fd
+            d = a + golden * (b - a)
+            dense_eval((d - t) / h, y, F, ytmp)
+            fd = sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
+        evals += 1
+    best = max(fc, fd)
+    return sign * best, evals
+
+
+@njit(cache=True)
 def _triggered(k, r0, r1):
     if k == R_END:
         return (r0 > 0.0 and r1 <= 0.0) or (r0 < 0.0 and r1 >= 0.0)
@@ -319,13 +352,30 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
             th_prev_t = tg
             th_prev_p = ftmp[3]
             grid_k += 1
-        for q in range(1, tension_points + 1):
-            tq = t + (t_cut - t) * q / (tension_points + 1)
-            dense_eval((tq - t) / h_used, y, F, ytmp)
-            tq_tension, _ = rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
-            n_rhs += 1
-            t_min = min(t_min, tq_tension)
-            t_max = max(t_max, tq_tension)
+        if tension_points > 0:
+            lo_q, lo_v, hi_q, hi_v = -1, tension, -1, tension
+            for q in range(1, tension_points + 1):
+                tq = t + (t_cut - t) * q / (tension_points + 1)
+                dense_eval((tq - t) / h_used, y, F, ytmp)
+                tq_tension, _ = rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
+                n_rhs += 1
+                if tq_tension < lo_v:
+                    lo_q, lo_v = q, tq_tension
+                if tq_tension > hi_v:
+                    hi_q, hi_v = q, tq_tension
+            # an interior sample beats both step ends: the extremum is inside, find it on the dense output
+            if hi_q > 0 and hi_v > tension_cut:
+                v, nq = _tension_extremum(1.0, t, h_used, t_cut, hi_q, tension_points, y, F, ytmp, ftmp, system, p,
+                                          nodes, cl, cd, gs, ct, st, ph, pc)
+                n_rhs += nq
+                t_max = max(t_max, v)
+            if lo_q > 0 and lo_v < tension_cut:
+                v, nq = _tension_extremum(-1.0, t, h_used, t_cut, lo_q, tension_points, y, F, ytmp, ftmp, system, p,
+                                          nodes, cl, cd, gs, ct, st, ph, pc)
+                n_rhs += nq
+                t_min = min(t_min, v)
+            t_min = min(t_min, lo_v)
+            t_max = max(t_max, hi_v)
         if watch_tension:
             if (tension < 0.0) != (tension_cut < 0.0) and tension != 0.0 and tension_cut != 0.0:
                 if not have_dense:

@@ -27,7 +27,8 @@ class SolverOptions:
     dense_points : int
         Interpolated samples recorded inside each step for the time series.
     tension_points : int
-        Samples per step at which tension extremes are taken.
+        Samples inside each step for the tension extremes; where one beats both step ends the
+        extremum is located on the dense output.
     split_kinks : bool
         Stop and restart the integration at every kink of the right-hand side
         (polar nodes, bridle-table grid lines), so that the integrator keeps its order.
@@ -41,5 +42,5 @@ class SolverOptions:
     thesis_samples: Optional[int] = None
     thesis_t_final_s: float = 2000.0
     dense_points: int = 4
-    tension_points: int = 8
+    tension_points: int = 2
     split_kinks: bool = True

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.optimize import minimize_scalar
 
 from ..physics import phase_derivatives
 from ..physics.layout import (END_THETA, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
@@ -230,14 +231,23 @@ class ScipyEngine:
         ys[:, 0], ys[:, -1] = y0, y1
         power = np.array([derivs(ys[:, k])[1] for k in range(grid.size)])
         out.energy_thesis[i] = trapezoid(grid, power)
-        # tension extremes on tension_points samples per step, step ends included
+        # tension extremes: step ends plus tension_points samples per step; where an inner sample beats both
+        # ends, the extremum is found by a bounded scalar search on the dense output
         steps = dense.steps
-        frac = np.linspace(0.0, 1.0, plan.tension_points + 1)
-        tt = (steps[:-1, None] + np.diff(steps)[:, None] * frac[None, :]).ravel()
-        yy = dense(tt)
-        tension = [derivs(yy[:, k])[2] for k in range(tt.size)] + [derivs(y0)[2], derivs(y1)[2]]
-        out.tension_min[i] = float(np.min(tension))
-        out.tension_max[i] = float(np.max(tension))
+        n = plan.tension_points
+        frac = np.linspace(0.0, 1.0, n + 2)
+        tt = (steps[:-1, None] + np.diff(steps)[:, None] * frac[None, :])
+        tension = np.array([[derivs(dense(x)[:, 0])[2] for x in row] for row in tt])
+        ext = [derivs(y0)[2], derivs(y1)[2], float(tension.min()), float(tension.max())]
+        for k, row in enumerate(tension):
+            for sign in (1.0, -1.0):
+                q = int(np.argmax(sign * row))
+                if 0 < q < n + 1:
+                    r = minimize_scalar(lambda x: -sign * derivs(dense(x)[:, 0])[2], bounds=(tt[k, q - 1], tt[k, q + 1]),
+                                        method="bounded", options={"xatol": 1e-9 * max(abs(t0), 1.0)})
+                    ext.append(-sign * r.fun)
+        out.tension_min[i] = float(np.min(ext))
+        out.tension_max[i] = float(np.max(ext))
         out.alpha_max[i] = max(abs(derivs(dense(s)[:, 0])[3]) for s in steps)
         # time with T < 0: intervals between located zero crossings, signed at their midpoints
         marks = np.concatenate([[t0], np.sort(np.asarray(crossings, dtype=float)), [t1]])

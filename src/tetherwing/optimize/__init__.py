@@ -80,7 +80,8 @@ def history_frame(res):
 
 def write_outputs(scenario, res, out):
     from ..plotting import convergence_figure
-    best = scenario.with_updates(res.parameters)
+    best = scenario.with_updates({k: (int(round(v)) if scenario.field(k).type == "int" else v)
+                                  for k, v in res.parameters.items()})
     data = dict(best.data)
     cons = ", ".join(res.constraints) or "none"
     data["name"] = out.stem

@@ -27,8 +27,10 @@ def score_point(x):
     """Run the base scenario at parameters x; returns a JSON-ready record (score, objective, margins)."""
     st = _STATE
     rec = {"x": [float(v) for v in x]}
+    # integer keys (cycles, sets) take the nearest integer, so that continuous methods can vary them
+    updates = {k: (int(round(v)) if st["base"].field(k).type == "int" else v) for k, v in zip(st["keys"], rec["x"])}
     try:
-        sc = st["base"].with_updates(dict(zip(st["keys"], rec["x"])))
+        sc = st["base"].with_updates(updates)
     except InputError as exc:
         rec.update(score=2 * FAILED, objective=None, feasible=False, completed=False, margins={}, note=str(exc))
         return rec
