@@ -45,6 +45,16 @@ def rhs(y, out, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
     return tension, alpha
 
 
+@njit(cache=True, inline="always")
+def stage_state(s, y, h, K, ytmp):
+    """ytmp = y + h sum_j A[s, j] K[j]: the state at which stage s is evaluated."""
+    for i in range(N):
+        acc = 0.0
+        for j in range(s):
+            acc += A[s, j] * K[j, i]
+        ytmp[i] = y[i] + h * acc
+
+
 @njit(cache=True)
 def step(t, y, f, h, K, ytmp, y_new, f_new, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol):
     """One DOP853 step of size h from (t, y) with f = f(y); fills y_new, f_new, K[0..12].
@@ -54,11 +64,7 @@ def step(t, y, f, h, K, ytmp, y_new, f_new, system, p, nodes, cl, cd, gs, ct, st
     for i in range(N):
         K[0, i] = f[i]
     for s in range(1, N_STAGES):
-        for i in range(N):
-            acc = 0.0
-            for j in range(s):
-                acc += A[s, j] * K[j, i]
-            ytmp[i] = y[i] + h * acc
+        stage_state(s, y, h, K, ytmp)
         rhs_row(ytmp, K, s, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
     for i in range(N):
         acc = 0.0
@@ -88,11 +94,7 @@ def step(t, y, f, h, K, ytmp, y_new, f_new, system, p, nodes, cl, cd, gs, ct, st
 def dense_setup(t, h, y, y_new, f, f_new, K, ytmp, F, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
     """Coefficients F (7 x 4) of the 7th-order interpolant on [t, t + h] (three more stages)."""
     for s in range(N_STAGES + 1, 16):
-        for i in range(N):
-            acc = 0.0
-            for j in range(s):
-                acc += A[s, j] * K[j, i]
-            ytmp[i] = y[i] + h * acc
+        stage_state(s, y, h, K, ytmp)
         rhs_row(ytmp, K, s, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
     for i in range(N):
         dy = y_new[i] - y[i]

@@ -13,7 +13,7 @@ from typing import Dict, List
 import numpy as np
 from scipy.optimize import differential_evolution, minimize
 
-from ..errors import InputError
+from ..errors import InputError, require_int_at_least
 from .evaluation import Checkpoint, _init, score_many
 
 METHODS = ("de", "cmaes", "nelder-mead")
@@ -159,10 +159,8 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_
     """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum."""
     if method not in METHODS:
         raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
-    if budget < 4:
-        raise InputError(f"--budget: expected an integer >= 4, got {budget}")
-    if workers < 1:
-        raise InputError(f"--workers: expected an integer >= 1, got {workers}")
+    require_int_at_least("--budget", budget, 4)
+    require_int_at_least("--workers", workers, 1)
     if sense not in ("max", "min"):
         raise InputError(f"sense: expected max or min, got {sense!r}")
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)

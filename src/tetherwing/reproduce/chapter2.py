@@ -46,18 +46,9 @@ def items(ctx):
         f"peak {fmt_w(p)} at {b:g} deg; does not complete a cycle for beta = {_ranges(failing, betas[1] - betas[0])} deg", f"peak power {pct(p, 5.8)}",
         figures=["fig-2.5.png"], data=["fig-2.5.csv"]))
 
-    ks = np.arange(0.0, 9000.1, ctx.n(100.0, 500.0))
-    f26 = scan("boom-fixed", "generator_constant_N_m_s", ks, {"cycles": ctx.n(4, 2)})
-    k, pk = peak(f26, "generator_constant_N_m_s")
-    ctx.save_csv(f26, "fig-2.6.csv")
-    ctx.save_fig(lines_figure(f26, "generator_constant_N_m_s", ["average_power_W"], ["accurate"], "Average power [W]",
-                              "Fig. 2.6: average power against k_gen, beta = 52 deg", "Generator constant [N m s]"),
-                 "fig-2.6.png")
-    out.append(Item(
-        "fig-2.6", "Fig. 2.6: average power against k_gen (beta = 52 deg)",
-        "k_gen 0-9000 N m s, peak at 4800 N m s (5.8 W); flatter above the peak than below",
-        f"peak {fmt_w(pk)} at k_gen = {k:g} N m s", f"peak location {k - 4800:+g} N m s",
-        figures=["fig-2.6.png"], data=["fig-2.6.csv"]))
+    out.append(_kgen_item(ctx, "boom-fixed", "2.6", np.arange(0.0, 9000.1, ctx.n(100.0, 500.0)), ctx.n(4, 2),
+                          "average power against k_gen (beta = 52 deg)",
+                          "k_gen 0-9000 N m s, peak at 4800 N m s (5.8 W); flatter above the peak than below", 4800.0))
 
     long_fixed = run("boom-fixed", record=True, cycles=5)
     figs = _histories(ctx, long_fixed, "fig-2.7-2.8", ["theta", "theta_dot", "phase_plane"])
@@ -84,18 +75,9 @@ def items(ctx):
         f"(in (-180, 180]), max |theta'| = {np.max(np.abs(long_var.timeseries['theta_dot_rad_s'])):.4f} rad/s",
         figures=figs))
 
-    ks = np.arange(1000.0, 10000.1, ctx.n(250.0, 1500.0))
-    f215 = scan("boom-variable", "generator_constant_N_m_s", ks, {"cycles": ctx.n(3, 2)})
-    k, pk = peak(f215, "generator_constant_N_m_s")
-    ctx.save_csv(f215, "fig-2.15.csv")
-    ctx.save_fig(lines_figure(f215, "generator_constant_N_m_s", ["average_power_W"], ["accurate"], "Average power [W]",
-                              "Fig. 2.15: variable beta, average power against k_gen", "Generator constant [N m s]"),
-                 "fig-2.15.png")
-    out.append(Item(
-        "fig-2.15", "Fig. 2.15: variable beta, average power against k_gen",
-        "k_gen 0-10000 N m s, optimum 4700 N m s, 7.6 W",
-        f"peak {fmt_w(pk)} at k_gen = {k:g} N m s", f"peak power {pct(pk, 7.6)}",
-        figures=["fig-2.15.png"], data=["fig-2.15.csv"]))
+    out.append(_kgen_item(ctx, "boom-variable", "2.15", np.arange(1000.0, 10000.1, ctx.n(250.0, 1500.0)),
+                          ctx.n(3, 2), "variable beta, average power against k_gen",
+                          "k_gen 0-10000 N m s, optimum 4700 N m s, 7.6 W", 4700.0))
 
     pf, pv = fixed.average_power_W, var.average_power_W
     out.append(Item(
@@ -106,6 +88,18 @@ def items(ctx):
         f"fixed {pct(pf, 5.8)}, variable {pct(pv, 7.6)}",
         notes="See the discrepancy section: the variable-beta result depends on the table (grid, range, arm)."))
     return out
+
+
+def _kgen_item(ctx, preset, fig_id, ks, cycles, title, thesis, thesis_k):
+    """A scan of the generator constant (Figs. 2.6 and 2.15)."""
+    frame = scan(preset, "generator_constant_N_m_s", ks, {"cycles": cycles})
+    k, pk = peak(frame, "generator_constant_N_m_s")
+    name = f"fig-{fig_id}"
+    ctx.save_csv(frame, name + ".csv")
+    ctx.save_fig(lines_figure(frame, "generator_constant_N_m_s", ["average_power_W"], ["accurate"], "Average power [W]",
+                              f"Fig. {fig_id}: {title}", "Generator constant [N m s]"), name + ".png")
+    return Item(name, f"Fig. {fig_id}: {title}", thesis, f"peak {fmt_w(pk)} at k_gen = {k:g} N m s",
+                f"peak location {k - thesis_k:+g} N m s", figures=[name + ".png"], data=[name + ".csv"])
 
 
 def _ranges(values, step):

@@ -10,7 +10,7 @@ from multiprocessing import get_context
 
 import pandas as pd
 
-from ..errors import InputError
+from ..errors import InputError, require_int_at_least
 from .rows import RESULT_COLUMNS, evaluate_chunk
 from .spec import SweepSpec
 from .store import Store
@@ -60,10 +60,8 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
     """
     if executor not in EXECUTORS:
         raise InputError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {executor!r}")
-    if workers < 1:
-        raise InputError(f"--workers: expected an integer >= 1, got {workers}")
-    if chunk < 1:
-        raise InputError(f"--chunk: expected an integer >= 1, got {chunk}")
+    require_int_at_least("--workers", workers, 1)
+    require_int_at_least("--chunk", chunk, 1)
     points = list(enumerate(spec.points()))
     columns = ["point"] + [a.key for a in spec.axes] + list(RESULT_COLUMNS)
     store = Store(out, spec.digest(), len(points), resume) if out else None
