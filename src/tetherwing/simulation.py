@@ -127,7 +127,8 @@ def _failure(i, ph, code, out, plan):
     t = float(out.t_end[i])
     tags = [f"set {ph.set}"] if ph.set else []
     tags += [f"cycle {ph.cycle}"] if ph.cycle else []
-    where = f"phase {i} '{ph.name}'" + (f" ({', '.join(tags)})" if tags else "")
+    tags.append(f"index {i}")
+    where = f"'{ph.name}' ({', '.join(tags)})"
     goal = ph.end.describe()
     messages = {
         "time_limit": f"{where} did not reach {goal} within {ph.max_duration_s:g} s",

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from ..engines import ENGINES
+
 import json
 
 import numpy as np
@@ -18,7 +20,7 @@ def add_parser(sub):
                                    "still returns to it.")
     p.add_argument("scenario", metavar="PRESET|FILE")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
-    p.add_argument("--engine", default="compiled")
+    p.add_argument("--engine", default="compiled", choices=sorted(ENGINES))
     p.add_argument("--no-basin", action="store_true", help="skip the basin sampling")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=main)
@@ -34,7 +36,8 @@ def main(args):
     print(f"verdict: {a.verdict}" + (f" ({a.note})" if a.note else ""))
     if not a.coordinates:
         return EXIT_OK
-    coords = ", ".join(f"{n} = {v:.12g}" for n, v in zip(a.coordinates, a.fixed_point))
+    coords = ", ".join(f"{n} = {v:.12g}" + (f" ({np.degrees(v):.6g} deg)" if n == "theta_rad" else "")
+                       for n, v in zip(a.coordinates, a.fixed_point))
     print(f"fixed point: {coords} (Newton: {a.newton_iterations} iterations, residual {a.residual:.2e}, "
           f"{'converged' if a.converged else 'did not converge'})")
     if a.converged:

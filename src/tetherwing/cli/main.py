@@ -33,6 +33,10 @@ def build_parser():
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command in ("run", "sweep", "optimize", "analyze", "reproduce", "bench"):
+        from ..engines.compiled_engine import is_compiled
+        if not is_compiled():
+            print("tetherwing: compiling the engine on first use (about 40 s; cached for later runs)", file=sys.stderr)
     try:
         return args.func(args)
     except InputError as exc:

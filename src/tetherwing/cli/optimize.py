@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from ..engines import ENGINES
+
 from ..errors import InputError
 from ..optimize import METHODS, QUANTITIES, optimize
 from .common import EXIT_OK, load_with_overrides
@@ -26,7 +28,7 @@ def add_parser(sub):
     p.add_argument("--out", metavar="FILE", help="scenario file of the optimum (.yaml); history next to it")
     p.add_argument("--resume", action="store_true", help="replay the evaluations saved next to --out")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
-    p.add_argument("--engine", default=None)
+    p.add_argument("--engine", default=None, choices=sorted(ENGINES))
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=main)
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from ..engines import ENGINES
+
 from pathlib import Path
 
 from ..io import atomic_write_text
@@ -20,7 +22,7 @@ def add_parser(sub):
     p.add_argument("--metric", choices=METRICS, default="accurate",
                    help="metric of the headline average power: accurate (exact energy integral, default) or "
                         "thesis (trapezoidal rule on Appendix A's output times)")
-    p.add_argument("--engine", default=None, help="integration engine (overrides solver.engine)")
+    p.add_argument("--engine", default=None, choices=sorted(ENGINES), help="integration engine (overrides solver.engine)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of the table")
     p.add_argument("--plots", metavar="DIR", help="write PNG figures to DIR")
     p.add_argument("--csv", metavar="FILE", help="write the time series to FILE")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from ..engines import ENGINES
+
 import sys
 from pathlib import Path
 
@@ -24,7 +26,7 @@ def add_parsers(sub):
     p.add_argument("--out", metavar="FILE", help="results file, .parquet or .csv (default: CSV on stdout)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted sweep into --out")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="fixed overrides of the base")
-    p.add_argument("--engine", default=None, help="integration engine (overrides solver.engine)")
+    p.add_argument("--engine", default=None, choices=sorted(ENGINES), help="integration engine (overrides solver.engine)")
     p.add_argument("--executor", choices=EXECUTORS, default="local", help="local processes or a Dask cluster")
     p.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address for --executor dask")
     p.add_argument("--chunk", type=int, default=16, help="points per task (default 16)")

@@ -14,17 +14,17 @@ import math
 import numpy as np
 from numba import njit
 
+from ..errors import InputError
 from ..physics.layout import (END_THETA, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE,
                               OUTCOME_NOT_RUN, OUTCOME_REVERSED, OUTCOME_SOLVER_FAILED, OUTCOME_TETHER_LENGTH,
                               OUTCOME_TIME_LIMIT, SYSTEM_TETHER)
 from .compiled_dop853 import dense_eval, dense_setup, finite, initial_step, rhs, step
 from .dop853_tableau import ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
+from .output import EngineOutput
+from .rules import (alpha_at, current_segment, end_residual, next_segment, rest_residual, segment_edges, splits,
+                    start_check, watches_length, watches_rest)
 
 METHODS = ("DOP853",)  # by solve_ivp's name
-from ..errors import InputError
-from .output import EngineOutput
-from .rules import (alpha_at, current_segment, end_residual, next_segment, rest_residual, segment_edges, splits, start_check,
-                    watches_length, watches_rest)
 
 # residual slots: end condition, reversal, rest, tether floor, the two polar-segment edges; tension apart
 R_END, R_REV, R_REST, R_FLOOR, R_EDGE = 0, 1, 2, 3, 4
@@ -122,7 +122,6 @@ def _tension_extremum(sign, t, h, t_cut, q, n, y, F, ytmp, ftmp, system, p, node
     golden = 0.6180339887498949
     a = t + (t_cut - t) * (q - 1) / (n + 1)
     b = t + (t_cut - t) * (q + 1) / (n + 1)
-    best = -np.inf
     evals = 0
     c = b - golden * (b - a)
     d = a + golden * (b - a)
@@ -145,8 +144,7 @@ def _tension_extremum(sign, t, h, t_cut, q, n, y, F, ytmp, ftmp, system, p, node
             dense_eval((d - t) / h, y, F, ytmp)
             fd = sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
         evals += 1
-    best = max(fc, fd)
-    return sign * best, evals
+    return sign * max(fc, fd), evals
 
 
 @njit(cache=True)
@@ -185,8 +183,9 @@ def _push(buf, count, t, y, i):
 
 
 @njit(cache=True)
-def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel, end_kind, end_value, max_dur, min_length, rtol, atol, rest_w,
-           rest_a, th_tf, th_n, dense_points, tension_points, split, record, out_f, out_i, out_y, buf, count):
+def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel, end_kind, end_value, max_dur,
+           min_length, rtol, atol, rest_w, rest_a, th_tf, th_n, dense_points, tension_points, split, record, out_f,
+           out_i, out_y, buf, count):
     """Integrate phase i from (t, y); y is updated in place. Returns (t_end, ok, buf, count)."""
     ph = (law[i], beta[i], tidx[i], reel[i])
     kind = end_kind[i]
@@ -485,6 +484,18 @@ def run_plan(system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel, end_ki
         for c in range(N_COLS):
             samples[r, c] = buf[r, c]
     return out_f, out_i, out_y, samples
+
+
+def is_compiled():
+    """True when this process or numba's on-disk cache already has the engine (no long first call)."""
+    if run_plan.signatures:
+        return True
+    try:
+        index = run_plan._cache._cache_file._index_path
+    except AttributeError:
+        return True
+    import os
+    return os.path.exists(index)
 
 
 class CompiledEngine:

@@ -12,19 +12,22 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-# name -> (x column, y column, x label, y label, tethered wing only, thesis figures)
+# name -> (x column, y column, x label, y label, tethered wing only, thesis figures: (rigid boom, tethered wing))
 FIGURES = {
-    "theta": ("t_s", "theta_deg", "Time [s]", "Theta [deg]", False, "2.7a, 2.12a"),
-    "theta_dot": ("t_s", "theta_dot_rad_s", "Time [s]", "Theta dot [rad/s]", False, "2.7b, 2.12b"),
-    "beta": ("t_s", "beta_deg", "Time [s]", "Beta [deg]", False, "2.13, 4.5, 4.20"),
-    "power": ("t_s", "power_W", "Time [s]", "Power [W]", False, "4.9-4.11, 4.23-4.24"),
-    "apparent_wind": ("t_s", "apparent_wind_m_s", "Time [s]", "Relative velocity V_r [m/s]", False, "4.12"),
-    "phase_plane": ("theta_deg", "theta_dot_rad_s", "Theta [deg]", "Theta dot [rad/s]", False, "2.8, 2.14, 4.22, 4.25"),
-    "length": ("t_s", "length_m", "Time [s]", "Tether length [m]", True, "4.6, 4.21"),
-    "tension": ("t_s", "tension_N", "Time [s]", "Tension [N]", True, "3.6"),
-    "theta_dot_vs_length": ("length_m", "theta_dot_rad_s", "Tether length [m]", "Theta dot [rad/s]", True, "4.7"),
-    "apparent_wind_vs_theta": ("theta_deg", "apparent_wind_m_s", "Theta [deg]", "Relative velocity V_r [m/s]", True,
-                               "4.8, 4.13"),
+    "theta": ("t_s", "theta_deg", "Time [s]", "Theta [deg]", False, ("2.7a, 2.12a", "")),
+    "theta_dot": ("t_s", "theta_dot_rad_s", "Time [s]", "Theta dot [rad/s]", False, ("2.7b, 2.12b", "")),
+    "beta": ("t_s", "beta_deg", "Time [s]", "Beta [deg]", False, ("2.13", "4.5, 4.20")),
+    "power": ("t_s", "power_W", "Time [s]", "Power [W]", False, ("", "3.5, 4.9-4.11, 4.23-4.24")),
+    "power_detail": ("t_s", "power_W", "Time [s]", "Power [W]", True, ("", "4.10-4.11, 4.24, closer view")),
+    "apparent_wind": ("t_s", "apparent_wind_m_s", "Time [s]", "Relative velocity V_r [m/s]", False, ("", "4.12")),
+    "phase_plane": ("theta_deg", "theta_dot_rad_s", "Theta [deg]", "Theta dot [rad/s]", False,
+                    ("2.8, 2.14", "4.22, 4.25")),
+    "length": ("t_s", "length_m", "Time [s]", "Tether length [m]", True, ("", "4.6, 4.21")),
+    "tension": ("t_s", "tension_N", "Time [s]", "Tension [N]", True, ("", "3.6 (half cycle)")),
+    "theta_dot_vs_length": ("length_m", "theta_dot_rad_s", "Tether length [m]", "Theta dot [rad/s]", True,
+                            ("", "4.7")),
+    "apparent_wind_vs_theta": ("theta_deg", "apparent_wind_m_s", "Theta [deg]", "Relative velocity V_r [m/s]",
+                               True, ("", "4.8, 4.13")),
 }
 
 
@@ -34,13 +37,22 @@ def _series(result):
     return result.timeseries
 
 
-def _draw(ax, ts, name):
-    x, y, xl, yl, _, fig = FIGURES[name]
+def _draw(ax, ts, name, result):
+    tether = result.system == "tethered-wing"
+    x, y, xl, yl, _, figs = FIGURES[name]
     ax.plot(ts[x], ts[y], lw=0.9)
+    if name == "power_detail":
+        # the retraction's brief spikes set the scale of the full plot; here the other kinds of phase do
+        p = np.asarray(ts[y])
+        kind = np.array([result.phases[i].name for i in np.asarray(ts["phase"], dtype=int)])
+        rest = kind != kind[np.argmax(np.abs(p))]
+        lo, hi = np.percentile(p[rest] if rest.any() else p, [0.5, 99.5])
+        pad = 0.1 * (hi - lo) or 1.0
+        ax.set_ylim(lo - pad, hi + pad)
     ax.set_xlabel(xl)
     ax.set_ylabel(yl)
     ax.grid(True, alpha=0.3)
-    return fig
+    return figs[1 if tether else 0]
 
 
 def _wanted(result, kinds):
@@ -59,9 +71,9 @@ def write_result_figures(result, directory, kinds=None, dpi=110):
         fig = Figure(figsize=(6.4, 4.0))
         FigureCanvasAgg(fig)
         ax = fig.add_subplot()
-        thesis = _draw(ax, ts, name)
-        ax.set_title(f"{result.name or result.system}: {name.replace('_', ' ')} (cf. thesis Fig. {thesis})",
-                     fontsize=9)
+        thesis = _draw(ax, ts, name, result)
+        ref = f" (cf. thesis Fig. {thesis})" if thesis else ""
+        ax.set_title(f"{result.name or result.system}: {name.replace('_', ' ')}{ref}", fontsize=9)
         fig.tight_layout()
         path = directory / f"{result.name or 'result'}_{name}.png"
         tmp = path.with_name(f".{path.name}.tmp")
@@ -80,7 +92,7 @@ def overview(result, kinds=None):
     fig = Figure(figsize=(11, 2.6 * rows))
     FigureCanvasAgg(fig)
     for k, name in enumerate(names, start=1):
-        _draw(fig.add_subplot(rows, cols, k), ts, name)
+        _draw(fig.add_subplot(rows, cols, k), ts, name, result)
     fig.suptitle(result.name or result.system)
     fig.tight_layout()
     return fig

@@ -182,7 +182,8 @@ def headline(ctx):
          "beta2 = 94 deg; the thesis metric adds the retraction spike"),
         ("RRS (Tables 4.3/4.4)", "1.05 kW", fmt_w(rrs.average_power_W), fmt_w(rrs.average_power("thesis")),
          pct(rrs.average_power_W, 1050.0),
-         f"the thesis metric counts the retraction's pushing instant ({gap / 1e3:+.1f} kJ per set) and moves "
+         f"the thesis metric counts the retraction's pushing instant ({gap / 1e3:+.1f} kJ per set above the exact "
+         f"energy) and moves "
          f"with its grid: {fmt_w(rrs_n3500)} at N = 3500"),
         ("RRS against CLRS", "+98 %", f"{100 * (rrs.average_power_W / tuned.average_power_W - 1):+.0f} %",
          f"{100 * (rrs.average_power('thesis') / tuned.average_power('thesis') - 1):+.0f} %", "",
