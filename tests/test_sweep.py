@@ -84,6 +84,33 @@ def _cli(*args, **kw):
                             stderr=subprocess.PIPE, text=True, **kw)
 
 
+def _children(pid):
+    """Live child pids of ``pid`` (from /proc; empty where there is none)."""
+    kids = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid and fields[0] != "Z":
+            kids.append(int(stat.parent.name))
+    return kids
+
+
+def _alive(pid):
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _assert_exit(pids, within_s=10.0):
+    deadline = time.time() + within_s
+    while time.time() < deadline and any(_alive(p) for p in pids):
+        time.sleep(0.1)
+    assert not [p for p in pids if _alive(p)], "worker processes outlived their killed parent"
+
+
 def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
     out = tmp_path / "k.parquet"
     args = ["sweep", "half-cycle", "--vary", "beta1_deg=0:40:20", "--vary", "reel_speed2_m_s=0.5:4:6",
@@ -93,8 +120,11 @@ def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
     deadline = time.time() + 300
     while time.time() < deadline and len(list(parts.glob("part-*.parquet"))) < 8:
         time.sleep(0.05)
+    workers = _children(proc.pid)
+    assert len(workers) >= 2 or not Path("/proc").exists()
     proc.send_signal(signal.SIGKILL)
     proc.wait()
+    _assert_exit(workers)
     n_parts = len(list(parts.glob("part-*.parquet")))
     assert 0 < n_parts < 60, "the sweep was not killed partway"
     assert not out.exists()

@@ -5,15 +5,14 @@ from __future__ import annotations
 import math
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
-from multiprocessing import get_context
 from typing import Dict, List
 
 import numpy as np
 from scipy.optimize import differential_evolution, minimize
 
 from ..errors import InputError, require_int_at_least
+from ..sweep.workers import worker_pool
 from .evaluation import Checkpoint, _init, score_many
 
 METHODS = ("de", "cmaes", "nelder-mead")
@@ -64,8 +63,7 @@ class Evaluator:
         self.t_last = 0.0
         self.pool = None
         if workers > 1:
-            self.pool = ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"), initializer=_init,
-                                            initargs=init_args)
+            self.pool = worker_pool(workers, _init, init_args)
             self.workers = workers
         else:
             _init(*init_args)

@@ -5,8 +5,7 @@ from __future__ import annotations
 import math
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from multiprocessing import get_context
+from concurrent.futures import as_completed
 
 import pandas as pd
 
@@ -14,6 +13,7 @@ from ..errors import InputError, require_int_at_least
 from .rows import RESULT_COLUMNS, evaluate_chunk
 from .spec import SweepSpec
 from .store import Store
+from .workers import worker_pool
 
 EXECUTORS = ("local", "dask")
 
@@ -85,7 +85,7 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
         for batch in batches:
             take(evaluate_chunk(*args, batch))
     else:
-        with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+        with worker_pool(workers) as pool:
             futures = [pool.submit(evaluate_chunk, *args, batch) for batch in batches]
             try:
                 for fut in as_completed(futures):
