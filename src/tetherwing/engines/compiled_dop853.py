@@ -8,15 +8,15 @@ that a step allocates nothing.
 import math
 
 import numpy as np
-from numba import njit
 
 from ..physics import phase_derivatives
+from ..physics.jit import inlined, kernel
 from .dop853_tableau import A, B, C, D, E3, E5, N_STAGES
 
 N = 4  # state: theta, theta_dot, length, energy
 
 
-@njit(cache=True, inline="always")
+@inlined
 def rhs_row(y, K, s, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
     """dy/dt into row s of the stage array, inlined into the stage loops; returns the tension [N].
 
@@ -33,7 +33,7 @@ def rhs_row(y, K, s, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
     return tension
 
 
-@njit(cache=True)
+@kernel
 def rhs(y, out, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
     """dy/dt into ``out``; returns (tension [N], alpha [rad]). Arguments as ``rhs_row``."""
     acc, power, tension, alpha, _, _ = phase_derivatives(system, ph[0], ph[1], ph[2], y[0], y[1], y[2], ph[3],
@@ -45,7 +45,7 @@ def rhs(y, out, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
     return tension, alpha
 
 
-@njit(cache=True, inline="always")
+@inlined
 def stage_state(s, y, h, K, ytmp):
     """ytmp = y + h sum_j A[s, j] K[j]: the state at which stage s is evaluated."""
     for i in range(N):
@@ -55,7 +55,7 @@ def stage_state(s, y, h, K, ytmp):
         ytmp[i] = y[i] + h * acc
 
 
-@njit(cache=True)
+@kernel
 def step(t, y, f, h, K, ytmp, y_new, f_new, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol):
     """One DOP853 step of size h from (t, y) with f = f(y); fills y_new, f_new, K[0..12].
 
@@ -90,7 +90,7 @@ def step(t, y, f, h, K, ytmp, y_new, f_new, system, p, nodes, cl, cd, gs, ct, st
     return abs(h) * e5 / math.sqrt((e5 + 0.01 * e3) * N), tension
 
 
-@njit(cache=True)
+@kernel
 def dense_setup(t, h, y, y_new, f, f_new, K, ytmp, F, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
     """Coefficients F (7 x 4) of the 7th-order interpolant on [t, t + h] (three more stages)."""
     for s in range(N_STAGES + 1, 16):
@@ -108,7 +108,7 @@ def dense_setup(t, h, y, y_new, f, f_new, K, ytmp, F, system, p, nodes, cl, cd, 
             F[3 + r, i] = h * acc
 
 
-@njit(cache=True)
+@kernel
 def dense_eval(x, y_old, F, out):
     """Interpolated state at fraction x = (t - t_old)/h of the step."""
     for i in range(N):
@@ -122,7 +122,7 @@ def dense_eval(x, y_old, F, out):
         out[i] = v + y_old[i]
 
 
-@njit(cache=True)
+@kernel
 def initial_step(t, y, f, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol, t_span, order):
     """First step size (Hairer, Norsett and Wanner, II.4) for an error estimator of ``order``."""
     d0 = 0.0
@@ -153,7 +153,7 @@ def initial_step(t, y, f, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, 
     return min(100.0 * h0, h1, t_span)
 
 
-@njit(cache=True)
+@kernel
 def finite(v):
     for i in range(v.shape[0]):
         if not np.isfinite(v[i]):

@@ -15,6 +15,7 @@ import numpy as np
 from numba import njit
 
 from ..errors import InputError
+from ..physics.jit import kernel
 from ..physics.layout import (END_THETA, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE,
                               OUTCOME_NOT_RUN, OUTCOME_REVERSED, OUTCOME_SOLVER_FAILED, OUTCOME_TETHER_LENGTH,
                               OUTCOME_TIME_LIMIT, SYSTEM_TETHER)
@@ -35,7 +36,7 @@ N_COLS = 6  # sample columns: t, theta, theta_dot, length, energy, phase
 EPS = 2.220446049250313e-16
 
 
-@njit(cache=True)
+@kernel
 def _residual(k, y, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, ftmp):
     """Residual ``k`` at state y; ev = (kind, target, sign, rev?, rest?, floor?, split?, w_r, a_r, l_min).
 
@@ -57,7 +58,7 @@ def _residual(k, y, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, ftmp):
     return lo if k == R_EDGE else hi
 
 
-@njit(cache=True)
+@kernel
 def _residuals(y, acc, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, out):
     out[R_END] = end_residual(int(ev[0]), ev[1], y[0], y[1], y[2])
     out[R_REV] = ev[2] * y[1] if ev[3] > 0 else 1.0
@@ -70,7 +71,7 @@ def _residuals(y, acc, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, out):
         out[R_EDGE + 1] = 1.0
 
 
-@njit(cache=True)
+@kernel
 def _locate(k, t0, h, y_old, F, ta, tb, ga, gb, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, ytmp, ftmp):
     """Time in [ta, tb] where residual k changes sign (Illinois regula falsi on the dense output).
 
@@ -116,7 +117,7 @@ def _locate(k, t0, h, y_old, F, ta, tb, ga, gb, system, p, nodes, cl, cd, gs, ct
     return tb, n
 
 
-@njit(cache=True)
+@kernel
 def _tension_extremum(sign, t, h, t_cut, q, n, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
     """Golden-section search of sign * T on [sample q-1, sample q+1] of the step; returns (T there, evaluations)."""
     golden = 0.6180339887498949
@@ -147,14 +148,14 @@ def _tension_extremum(sign, t, h, t_cut, q, n, y, F, ytmp, ftmp, system, p, node
     return sign * max(fc, fd), evals
 
 
-@njit(cache=True)
+@kernel
 def _triggered(k, r0, r1):
     if k == R_END:
         return (r0 > 0.0 and r1 <= 0.0) or (r0 < 0.0 and r1 >= 0.0)
     return r0 >= 0.0 and r1 <= 0.0 and not (r0 == 0.0 and r1 == 0.0)
 
 
-@njit(cache=True)
+@kernel
 def _copy(src, dst):
     """dst[:] = src for 1-D arrays (a plain loop: slice assignment compiles a costly shape check)."""
     for i in range(src.shape[0]):

@@ -14,12 +14,13 @@ import numpy as np
 from numba import njit
 
 from ..physics import angle_of_attack, apparent_wind, bridle_angle
+from ..physics.jit import kernel
 from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, LAW_FIXED, OUTCOME_AT_REST, OUTCOME_COMPLETED,
                               OUTCOME_NOT_RUN, OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, P_BOOM_LENGTH,
                               P_WIND_SPEED, SYSTEM_BOOM, SYSTEM_TETHER)
 
 
-@njit(cache=True)
+@kernel
 def end_residual(end_kind, end_value, theta, theta_dot, length):
     """Signed distance to the end condition; the phase ends where it crosses zero."""
     if end_kind == END_THETA:
@@ -29,25 +30,25 @@ def end_residual(end_kind, end_value, theta, theta_dot, length):
     return length - end_value
 
 
-@njit(cache=True)
+@kernel
 def rest_residual(theta_dot, theta_ddot, rest_theta_dot, rest_theta_ddot):
     """Negative when the wing is at rest: max(|theta'|/w_r, |theta''|/a_r) - 1."""
     return max(abs(theta_dot) / rest_theta_dot, abs(theta_ddot) / rest_theta_ddot) - 1.0
 
 
-@njit(cache=True)
+@kernel
 def watches_rest(end_kind):
     """Length phases end at a known time whatever the wing does, so only theta and theta' phases stall."""
     return end_kind != END_LENGTH
 
 
-@njit(cache=True)
+@kernel
 def watches_length(system, reel_speed):
     """The tether floor matters only while reeling in."""
     return system == SYSTEM_TETHER and reel_speed < 0.0
 
 
-@njit(cache=True)
+@kernel
 def start_check(system, end_kind, end_value, reel_speed, theta, theta_dot, length, theta_ddot,
                 min_length, rest_theta_dot, rest_theta_ddot):
     """Verdict at the start of a phase, before integrating.
@@ -98,7 +99,7 @@ def thesis_grid(t_start, t_end, t_final, n):
     return out
 
 
-@njit(cache=True)
+@kernel
 def trapezoid(t, y):
     """Trapezoidal rule (MATLAB trapz)."""
     s = 0.0
@@ -118,13 +119,13 @@ def trapezoid(t, y):
 # (a linear piece peaks at an end) and the table's interpolation error makes alpha graze the
 # node inside every table cell, so there are no smooth pieces to split into.
 
-@njit(cache=True)
+@kernel
 def splits(law, split_kinks):
     """Whether a phase with this bridle law is integrated piece by piece."""
     return split_kinks and law == LAW_FIXED
 
 
-@njit(cache=True)
+@kernel
 def polar_segment(alpha, nodes):
     """Index i of the polar segment [nodes[i], nodes[i+1]) holding alpha (periodic)."""
     n = nodes.shape[0]
@@ -137,14 +138,14 @@ def polar_segment(alpha, nodes):
     return i
 
 
-@njit(cache=True)
+@kernel
 def angle_gap(a, b):
     """Signed a - b folded into (-pi, pi] (continuous near 0)."""
     d = a - b
     return d - 2.0 * math.pi * math.ceil((d - math.pi) / (2.0 * math.pi))
 
 
-@njit(cache=True)
+@kernel
 def _alpha(system, theta, theta_dot, length, length_rate, beta, p):
     if system == SYSTEM_BOOM:
         vax, vay = apparent_wind(theta, theta_dot, p[P_BOOM_LENGTH], 0.0, p[P_WIND_SPEED])
@@ -153,7 +154,7 @@ def _alpha(system, theta, theta_dot, length, length_rate, beta, p):
     return angle_of_attack(beta, theta, vax, vay)
 
 
-@njit(cache=True)
+@kernel
 def alpha_at(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p, grid_spec, cos_tables,
              sin_tables):
     """Angle of attack [rad] at a state under the phase's bridle law."""
@@ -161,13 +162,13 @@ def alpha_at(system, law, beta_fixed, table_index, theta, theta_dot, length, len
     return _alpha(system, theta, theta_dot, length, length_rate, beta, p)
 
 
-@njit(cache=True)
+@kernel
 def current_segment(system, beta, theta, theta_dot, length, length_rate, p, nodes):
     """Polar segment of the smooth piece holding this state (fixed bridle angle ``beta``)."""
     return polar_segment(_alpha(system, theta, theta_dot, length, length_rate, beta, p), nodes)
 
 
-@njit(cache=True)
+@kernel
 def segment_edges(system, beta, theta, theta_dot, length, length_rate, p, nodes, seg):
     """(alpha above the segment's lower node, below its upper node) [rad]; the piece ends where one is 0.
 
@@ -178,7 +179,7 @@ def segment_edges(system, beta, theta, theta_dot, length, length_rate, p, nodes,
     return angle_gap(alpha, nodes[seg]), angle_gap(nodes[seg + 1], alpha)
 
 
-@njit(cache=True)
+@kernel
 def next_segment(seg, edge, n_segments):
     """Segment after leaving ``seg`` through edge 0 (down) or 1 (up); the polar wraps round."""
     return (seg - 1) % n_segments if edge == 0 else (seg + 1) % n_segments

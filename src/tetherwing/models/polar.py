@@ -11,6 +11,9 @@ from ..errors import InputError
 from ..physics import best_loyd_alpha, interp_periodic, lift_slope_factor, wing_coefficients
 
 
+_LOYD_POINTS = {}  # (polar numbers, AR, e, lift factor) -> Loyd point
+
+
 @dataclass(frozen=True, eq=False)
 class Polar:
     """Section lift and drag coefficients over one full turn of angle of attack.
@@ -104,10 +107,16 @@ class Polar:
 
     def loyd_point(self, aspect_ratio, span_efficiency, lift_factor=1.0):
         """(alpha [rad], C_L, C_D) maximising C_L^3/C_D^2 of the 3D-corrected polar."""
-        alpha = best_loyd_alpha(self.alpha_rad, self.cl, self.cd, aspect_ratio, span_efficiency, lift_factor)
-        c_l, c_d = wing_coefficients(alpha, self.alpha_rad, self.cl, self.cd, aspect_ratio, span_efficiency,
-                                     lift_factor)
-        return alpha, c_l, c_d
+        key = (self._key, float(aspect_ratio), float(span_efficiency), float(lift_factor))
+        if key not in _LOYD_POINTS:
+            # the scan takes about a millisecond, as long as a whole simulation: sweeps ask for it at every point
+            if len(_LOYD_POINTS) >= 256:
+                _LOYD_POINTS.clear()
+            alpha = best_loyd_alpha(self.alpha_rad, self.cl, self.cd, aspect_ratio, span_efficiency, lift_factor)
+            c_l, c_d = wing_coefficients(alpha, self.alpha_rad, self.cl, self.cd, aspect_ratio, span_efficiency,
+                                         lift_factor)
+            _LOYD_POINTS[key] = (alpha, c_l, c_d)
+        return _LOYD_POINTS[key]
 
     @staticmethod
     def finite_wing_lift_factor(lift_slope_2d_per_rad, aspect_ratio, lift_efficiency):

@@ -7,12 +7,11 @@ u_theta = (-sin theta, cos theta).
 
 import math
 
-from numba import njit
-
+from .jit import inlined
 from .polar import fold_angle, piece_coefficients
 
 
-@njit(cache=True, inline="always")
+@inlined
 def apparent_wind(theta, theta_dot, length, length_rate, wind_speed):
     """Apparent wind v_a = V_inf i - v_k with v_k = l' u_r + l theta' u_theta.
 
@@ -41,7 +40,7 @@ def apparent_wind(theta, theta_dot, length, length_rate, wind_speed):
     return wind_speed - vkx, -vky
 
 
-@njit(cache=True, inline="always")
+@inlined
 def inflow_angle(theta, vax, vay):
     """Signed angle gamma between u_r and v_a [rad] (A.1.2 lines 27-34).
 
@@ -59,13 +58,13 @@ def inflow_angle(theta, vax, vay):
     return -gamma
 
 
-@njit(cache=True, inline="always")
+@inlined
 def angle_of_attack(beta, theta, vax, vay):
     """alpha = beta - gamma folded into (-pi, pi] [rad]."""
     return fold_angle(beta - inflow_angle(theta, vax, vay))
 
 
-@njit(cache=True, inline="always")
+@inlined
 def aerodynamic_force(vax, vay, c_lift, c_drag, density, area):
     """Lift plus drag: F = L lambda_L + D lambda_D (Eqs. 2.6-2.13).
 
@@ -82,7 +81,7 @@ def aerodynamic_force(vax, vay, c_lift, c_drag, density, area):
     return q * (c_drag * dx - c_lift * dy), q * (c_drag * dy + c_lift * dx)
 
 
-@njit(cache=True, inline="always")
+@inlined
 def wing_force(theta, theta_dot, length, length_rate, beta, wind_speed, density, area,
                aspect_ratio, span_efficiency, lift_factor, nodes, cl_nodes, cd_nodes, seg=-1):
     """Aerodynamic force on the wing at a state, with the quantities behind it.

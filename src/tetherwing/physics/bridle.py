@@ -13,10 +13,11 @@ import numpy as np
 from numba import njit
 
 from .aerodynamics import apparent_wind, inflow_angle
+from .jit import kernel
 from .polar import fold_angle
 
 
-@njit(cache=True)
+@kernel
 def optimal_beta(theta, theta_dot, sign, boom_length, wind_speed, density, area,
                  aspect_ratio, span_efficiency, lift_factor, nodes, cl_nodes, cd_nodes):
     """Bridle angle that maximises sign * tau_kite over a full turn [rad], exactly.
@@ -91,7 +92,7 @@ def torque_table(theta_grid, theta_dot_grid, sign, boom_length, wind_speed, dens
     return out
 
 
-@njit(cache=True)
+@kernel
 def _grid_position(x, x0, dx, n):
     """Cell index and fraction on a uniform grid, clamped to its edges."""
     u = (x - x0) / dx
@@ -105,7 +106,7 @@ def _grid_position(x, x0, dx, n):
     return i, u - i
 
 
-@njit(cache=True)
+@kernel
 def table_beta(index, theta, theta_dot, grid_spec, cos_tables, sin_tables):
     """Bridle angle from table ``index`` at (theta, theta') [rad].
 

@@ -2,26 +2,25 @@
 
 import math
 
-from numba import njit
-
+from .jit import kernel
 from .polar import wing_coefficients
 
 GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)
 
 
-@njit(cache=True)
+@kernel
 def loyd_power(density, area, wind_speed, c_lift, c_drag):
     """P_Loyd = (2/27) rho S V_inf^3 C_L (C_L/C_D)^2 [W] (Loyd 1980)."""
     return 2.0 / 27.0 * density * area * wind_speed ** 3 * c_lift * (c_lift / c_drag) ** 2
 
 
-@njit(cache=True)
+@kernel
 def _merit(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
     c_l, c_d = wing_coefficients(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor)
     return c_l ** 3 / (c_d * c_d)
 
 
-@njit(cache=True)
+@kernel
 def best_loyd_alpha(nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
     """Angle of attack [rad] that maximises C_L^3 / C_D^2 of the 3D-corrected polar.
 

@@ -8,12 +8,13 @@ the lookup is periodic in the angle of attack.
 import math
 
 import numpy as np
-from numba import njit
+
+from .jit import inlined, kernel
 
 TWO_PI = 2.0 * math.pi
 
 
-@njit(cache=True, inline="always")
+@inlined
 def fold_angle(angle):
     """Fold an angle into (-pi, pi] [rad].
 
@@ -23,7 +24,7 @@ def fold_angle(angle):
     return angle - TWO_PI * math.ceil((angle - math.pi) / TWO_PI)
 
 
-@njit(cache=True, inline="always")
+@inlined
 def interp_periodic(x, nodes, values):
     """Linear interpolation of ``values`` at ``x``, periodic over the node span.
 
@@ -50,7 +51,7 @@ def interp_periodic(x, nodes, values):
     return values[i] + t * (values[i + 1] - values[i])
 
 
-@njit(cache=True, inline="always")
+@inlined
 def wing_coefficients(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
     """3D lift and drag coefficients at angle of attack ``alpha`` [rad].
 
@@ -68,7 +69,7 @@ def wing_coefficients(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_effic
     return c_l, c_d
 
 
-@njit(cache=True)
+@kernel
 def lift_slope_factor(lift_slope_2d_per_rad, aspect_ratio, lift_efficiency):
     """Finite-wing lift-slope ratio a/a0 of Eq. 2.9 [-].
 
@@ -78,7 +79,7 @@ def lift_slope_factor(lift_slope_2d_per_rad, aspect_ratio, lift_efficiency):
     return 1.0 / (1.0 + lift_slope_2d_per_rad / (math.pi * lift_efficiency * aspect_ratio))
 
 
-@njit(cache=True, inline="always")
+@inlined
 def interp_segment(x, seg, nodes, values):
     """The linear piece of segment ``seg`` evaluated at ``x`` [rad], extended beyond its nodes.
 
@@ -93,7 +94,7 @@ def interp_segment(x, seg, nodes, values):
     return values[seg] + t * (values[seg + 1] - values[seg])
 
 
-@njit(cache=True, inline="always")
+@inlined
 def piece_coefficients(alpha, seg, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
     """``wing_coefficients`` on polar segment ``seg`` (all segments when ``seg`` < 0)."""
     if seg < 0:

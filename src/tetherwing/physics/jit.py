@@ -1,0 +1,16 @@
+"""The compilation modes of the numba core.
+
+``kernel`` compiles a function that allocates nothing with numba's reference counting
+switched off (its NRT). Counting is all such a function would use the NRT for: an
+increment and a decrement of every array argument at every call and inlined call,
+which were a third of the compiled engine's run time. numba refuses to compile a
+``kernel`` that allocates, so the mode cannot be misapplied silently.
+
+``inlined`` is inlined into its callers at numba's IR level (the right-hand side and
+its parts), so that the stage loops of the integrator compile to one function.
+"""
+
+from numba import njit
+
+kernel = njit(cache=True, _nrt=False)
+inlined = njit(cache=True, inline="always")
