@@ -119,20 +119,31 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
 
 
 def sweep_throughput(points, workers, log=print):
-    """rrs (3 sets) sweep over beta1 with ``workers`` processes: points per second, start-up included or not."""
+    """rrs (3 sets) sweep over beta1 on ``workers`` processes: points per second, start-up included and not.
+
+    The first figure is a whole ``sweep`` call (pool start, imports, cache load, then the points);
+    the second is the steady rate of a pool whose workers have each finished a first chunk.
+    """
     from .sweep import sweep
+    from .sweep.rows import evaluate_chunk
+    from .sweep.workers import worker_pool
     base = load_preset("rrs")
     t0 = time.perf_counter()
-    small = max(2 * workers, points // 10)
-    sweep(base, {"beta1_deg": (60.0, 70.0, small)}, workers=workers, chunk=8)
-    t1 = time.perf_counter()
-    sweep(base, {"beta1_deg": (60.0, 70.0, small + points)}, workers=workers, chunk=8)
-    t2 = time.perf_counter()
-    rate_total = (small + points) / (t2 - t1)
-    rate_marginal = points / max((t2 - t1) - (t1 - t0), 1e-9)
-    log(f"sweep of rrs (3 sets), {workers} workers: {rate_total:.0f} simulations/s over {small + points} points "
-        f"with process start-up; {rate_marginal:.0f}/s for the extra {points} points")
-    return {"workers": workers, "points": small + points, "per_s": rate_total, "marginal_per_s": rate_marginal}
+    sweep(base, {"beta1_deg": (60.0, 70.0, points)}, workers=workers, chunk=8)
+    rate_total = points / (time.perf_counter() - t0)
+    values = [(k, {"beta1_deg": 60.0 + 10.0 * k / max(points - 1, 1)}) for k in range(points)]
+    chunks = [values[k:k + 8] for k in range(0, points, 8)]
+    with worker_pool(workers) as pool:
+        warm = [pool.submit(evaluate_chunk, base.data, None, "compiled", values[:2]) for _ in range(2 * workers)]
+        for fut in warm:
+            fut.result()
+        t1 = time.perf_counter()
+        for fut in [pool.submit(evaluate_chunk, base.data, None, "compiled", c) for c in chunks]:
+            fut.result()
+        rate_steady = points / (time.perf_counter() - t1)
+    log(f"sweep of rrs (3 sets, default tolerance), {workers} workers: {rate_total:.0f} simulations/s over {points} "
+        f"points including process start-up; {rate_steady:.0f}/s once the workers are running")
+    return {"workers": workers, "points": points, "per_s": rate_total, "steady_per_s": rate_steady}
 
 
 def _fmt(seconds):

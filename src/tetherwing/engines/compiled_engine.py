@@ -149,6 +149,62 @@ def _tension_extremum(sign, t, h, t_cut, q, n, y, F, ytmp, ftmp, system, p, node
 
 
 @kernel
+def _tension_range(t, h, t_cut, tension, tension_cut, n_points, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct,
+                   st, ph, pc):
+    """Lowest and highest tension [N] inside the step [t, t_cut] (ends excluded), and the evaluations used.
+
+    ``n_points`` equally spaced samples of the dense output; where one beats both step ends the
+    extremum is inside the step and is located by golden-section search.
+    """
+    lo_q, lo_v, hi_q, hi_v = np.int64(-1), tension, np.int64(-1), tension  # int64: a literal -1 compiles twice
+    n = 0
+    for q in range(1, n_points + 1):
+        tq = t + (t_cut - t) * q / (n_points + 1)
+        dense_eval((tq - t) / h, y, F, ytmp)
+        tq_tension, _ = rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
+        n += 1
+        if tq_tension < lo_v:
+            lo_q, lo_v = q, tq_tension
+        if tq_tension > hi_v:
+            hi_q, hi_v = q, tq_tension
+    if hi_q > 0 and hi_v > tension_cut:
+        v, nq = _tension_extremum(1.0, t, h, t_cut, hi_q, n_points, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs,
+                                  ct, st, ph, pc)
+        n += nq
+        hi_v = max(hi_v, v)
+    if lo_q > 0 and lo_v < tension_cut:
+        v, nq = _tension_extremum(-1.0, t, h, t_cut, lo_q, n_points, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs,
+                                  ct, st, ph, pc)
+        n += nq
+        lo_v = min(lo_v, v)
+    return lo_v, hi_v, n
+
+
+@kernel
+def _thesis_samples(t, h, t_cut, final, t_start, grid_h, grid_k, n_grid, prev_t, prev_p, y, F, ytmp, ftmp, system, p,
+                    nodes, cl, cd, gs, ct, st, ph, pc):
+    """Trapezoid of the thesis metric over its grid points t_start + k grid_h inside the step [t, t_cut].
+
+    A grid point at t_cut itself belongs to this step unless the phase ends there (the end is
+    added as the terminal point). Returns (area [J], next k, last point's t and power, evaluations).
+    """
+    area = 0.0
+    n = 0
+    while grid_k < n_grid:
+        tg = t_start + grid_k * grid_h
+        if not (tg < t_cut or (tg == t_cut and not final)):
+            break
+        dense_eval((tg - t) / h, y, F, ytmp)
+        rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
+        n += 1
+        area += 0.5 * (tg - prev_t) * (ftmp[3] + prev_p)
+        prev_t = tg
+        prev_p = ftmp[3]
+        grid_k += 1
+    return area, grid_k, prev_t, prev_p, n
+
+
+@kernel
 def _triggered(k, r0, r1):
     if k == R_END:
         return (r0 > 0.0 and r1 <= 0.0) or (r0 < 0.0 and r1 >= 0.0)
@@ -336,53 +392,31 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
         ends = hit >= 0 and hit < R_EDGE
         final = ends or (hit < 0 and t_cut >= t_limit)
         # thesis samples, tension, records on [t, t_cut]
-        need_dense = (grid_k * grid_h + t_start < t_cut) or (record and dense_points > 0) or tension_points > 0
+        need_dense = ((grid_k < th_n and grid_k * grid_h + t_start <= t_cut) or (record and dense_points > 0)
+                      or tension_points > 0)
         if need_dense and not have_dense:
             dense_setup(t, h_used, y, y1, f, f1, K, ytmp, F, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
             n_rhs += 3
             have_dense = True
-        while True:
-            tg = t_start + grid_k * grid_h
-            if grid_k >= th_n or not (tg < t_cut or (tg == t_cut and not final)):
-                break
-            dense_eval((tg - t) / h_used, y, F, ytmp)
-            rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
-            n_rhs += 1
-            thesis += 0.5 * (tg - th_prev_t) * (ftmp[3] + th_prev_p)
-            th_prev_t = tg
-            th_prev_p = ftmp[3]
-            grid_k += 1
+        if grid_k < th_n and t_start + grid_k * grid_h <= t_cut:
+            area, grid_k, th_prev_t, th_prev_p, ng = _thesis_samples(
+                t, h_used, t_cut, final, t_start, grid_h, grid_k, th_n, th_prev_t, th_prev_p, y, F, ytmp, ftmp,
+                system, p, nodes, cl, cd, gs, ct, st, ph, pc)
+            thesis += area
+            n_rhs += ng
         if tension_points > 0:
-            lo_q, lo_v, hi_q, hi_v = -1, tension, -1, tension
-            for q in range(1, tension_points + 1):
-                tq = t + (t_cut - t) * q / (tension_points + 1)
-                dense_eval((tq - t) / h_used, y, F, ytmp)
-                tq_tension, _ = rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
-                n_rhs += 1
-                if tq_tension < lo_v:
-                    lo_q, lo_v = q, tq_tension
-                if tq_tension > hi_v:
-                    hi_q, hi_v = q, tq_tension
-            # an interior sample beats both step ends: the extremum is inside, find it on the dense output
-            if hi_q > 0 and hi_v > tension_cut:
-                v, nq = _tension_extremum(1.0, t, h_used, t_cut, hi_q, tension_points, y, F, ytmp, ftmp, system, p,
-                                          nodes, cl, cd, gs, ct, st, ph, pc)
-                n_rhs += nq
-                t_max = max(t_max, v)
-            if lo_q > 0 and lo_v < tension_cut:
-                v, nq = _tension_extremum(-1.0, t, h_used, t_cut, lo_q, tension_points, y, F, ytmp, ftmp, system, p,
-                                          nodes, cl, cd, gs, ct, st, ph, pc)
-                n_rhs += nq
-                t_min = min(t_min, v)
-            t_min = min(t_min, lo_v)
-            t_max = max(t_max, hi_v)
+            lo, hi, nq = _tension_range(t, h_used, t_cut, tension, tension_cut, tension_points, y, F, ytmp, ftmp,
+                                        system, p, nodes, cl, cd, gs, ct, st, ph, pc)
+            n_rhs += nq
+            t_min = min(t_min, lo)
+            t_max = max(t_max, hi)
         if watch_tension:
             if (tension < 0.0) != (tension_cut < 0.0) and tension != 0.0 and tension_cut != 0.0:
                 if not have_dense:
                     dense_setup(t, h_used, y, y1, f, f1, K, ytmp, F, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
                     n_rhs += 3
                     have_dense = True
-                tz, nz = _locate(R_TENSION, t, h_used, y, F, t, t_cut, tension, tension_cut, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev,
+                tz, nz = _locate(np.int64(R_TENSION), t, h_used, y, F, t, t_cut, tension, tension_cut, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev,
                                  ytmp, ftmp)
                 n_rhs += nz
                 negative += (tz - t) if tension < 0.0 else (t_cut - tz)
@@ -471,7 +505,7 @@ def run_plan(system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel, end_ki
     out_i[:, 0] = OUTCOME_NOT_RUN
     out_y = np.full((n, 4), np.nan)
     buf = np.empty((1024 if record else 1, N_COLS))
-    count = 0
+    count = np.int64(0)  # not the literal 0: that would compile _phase twice
     y = y0.copy()
     t = 0.0
     for i in range(n):

@@ -8,7 +8,7 @@ and arrays only, so compiled code can call it without Python objects.
 from .aerodynamics import wing_force
 from .boom import boom_angular_acceleration, generator_power, torque_of_force
 from .bridle import table_beta
-from .jit import inlined
+from .jit import inlined, kernel
 from .layout import (LAW_FIXED, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH, P_DENSITY, P_GENERATOR_CONSTANT,
                      P_INERTIA, P_LIFT_FACTOR, P_SPAN_EFFICIENCY, P_WIND_SPEED, P_WING_MASS, SYSTEM_BOOM)
 from .tether import drum_power, tether_angular_acceleration, tether_tension
@@ -62,7 +62,7 @@ def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_n
     return acc, drum_power(tension, length_rate), tension, alpha, speed
 
 
-@inlined
+@kernel
 def phase_derivatives(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p,
                       nodes, cl_nodes, cd_nodes, grid_spec, cos_tables, sin_tables, seg=-1):
     """``evaluate`` with the phase's bridle law applied first.
