@@ -299,7 +299,7 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
     t_limit = t + max_dur[i]
     # thesis metric: trapezoid on linspace(t_start, th_tf, th_n) before the end, then the end
     grid_h = (th_tf - t_start) / (th_n - 1) if (t_start < th_tf and th_n >= 2) else np.inf
-    grid_k = 1
+    grid_k = np.int64(1)  # not a literal: _thesis_samples would compile twice
     th_prev_t = t
     th_prev_p = f[3]
     thesis = 0.0
