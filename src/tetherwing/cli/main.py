@@ -36,7 +36,7 @@ def main(argv=None):
     if args.command in ("run", "sweep", "optimize", "analyze", "reproduce", "bench"):
         from ..engines.compiled_engine import is_compiled
         if not is_compiled():
-            print("tetherwing: compiling the engine on first use (under a minute; cached for later runs)", file=sys.stderr)
+            print("tetherwing: compiling the engine on first use (about 20 s; cached for later runs)", file=sys.stderr)
     try:
         return args.func(args)
     except InputError as exc:
