@@ -64,7 +64,11 @@ def test_text_summary(capsys):
     (["run", "rrs", "--set", "beta1_deg"], "expected KEY=VALUE"),
     (["run", "rrs", "--set", "beta9_deg=3"], "beta9_deg: unknown key"),
     (["run", "rrs", "--set", "wing.mass_kg=-2"], "wing.mass_kg: -2.0 is out of range"),
+    (["run", "rrs", "--set", "nosuchkey=3"], "`tetherwing parameters` lists the keys"),
     (["run", "rrs", "--metric", "fast"], "invalid choice"),
+    (["run"], "the following arguments are required"),
+    (["sweep", "rrs", "--vary", "beta1_deg=60:70:3", "--workers", "abc"], "--workers: invalid int value"),
+    (["no-such-command"], "invalid choice"),
     (["show", "nope"], "unknown preset 'nope'"),
 ])
 def test_bad_input_exits_2_with_one_line(args, needle):
@@ -72,7 +76,9 @@ def test_bad_input_exits_2_with_one_line(args, needle):
     assert r.returncode == 2, r.stderr
     assert needle in r.stderr
     assert "Traceback" not in r.stderr
-    assert len([ln for ln in r.stderr.splitlines() if ln.startswith("tetherwing: error")]) == 1
+    # one line in all (argparse's usage block included); the first-use compile notice aside
+    lines = [ln for ln in r.stderr.splitlines() if not ln.startswith("tetherwing: compiling")]
+    assert len(lines) == 1 and lines[0].startswith("tetherwing: error"), r.stderr
 
 
 def test_bad_file(tmp_path):

@@ -154,7 +154,8 @@ class Scenario:
             raise InputError(f"{key}: ambiguous; write one of {', '.join(hits)}")
         every = [f"{sec}.{f.key}" for sec, fields in sections.items() for f in fields]
         leaves = [f.key for fields in sections.values() for f in fields]
-        raise InputError(f"{key}: unknown key for a {self.system} scenario{_suggest(key, leaves + every)}")
+        hint = _suggest(key, leaves + every) or "; `tetherwing parameters` lists the keys"
+        raise InputError(f"{key}: unknown key for a {self.system} scenario{hint}")
 
     def field(self, key):
         full = self.resolve_key(key)
