@@ -11,6 +11,10 @@ Quick use::
 
 __version__ = "0.1.0"
 
+from .compile_cache import install as _install_compile_cache
+
+_install_compile_cache()  # before any compiled function is decorated (see compile_cache)
+
 from .control import (BridleGrid, FixedBridle, LengthReaches, Phase, Schedule, StrokePhase, ThetaDotReaches,
                       ThetaReaches, TorqueMaxBridle, boom_cycles, half_cycle, reeling_sets)
 from .engines import ENGINES, SolverOptions
