@@ -73,7 +73,8 @@ def _residuals(y, acc, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, out):
 
 @kernel
 def _locate(k, t0, h, y_old, F, ta, tb, ga, gb, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, ytmp, ftmp):
-    """Time in [ta, tb] where residual k changes sign (Illinois regula falsi on the dense output).
+    """Time in [ta, tb] where residual k changes sign (regula falsi with the Anderson-Bjorck
+    modification, on the dense output).
 
     Returns a time on the far side of the crossing, within 4 ulp of it (piece edges: within
     1e-12 rad of alpha), so that the event has happened at the returned time; and the
@@ -102,50 +103,91 @@ def _locate(k, t0, h, y_old, F, ta, tb, ga, gb, system, p, nodes, cl, cd, gs, ct
             return tc, n
         if abs(gc) <= g_small:
             return min(tc + tol, tb), n
+        # Anderson-Bjorck: the end kept twice in a row has its residual scaled down, by the
+        # factor a parabola through the three points suggests (0.5 where that is not positive)
         if (gc > 0.0) == (gb > 0.0):
+            if side == 1:
+                m = 1.0 - gc / gb
+                ga *= m if m > 0.0 else 0.5
             tb = tc
             gb = gc
-            if side == 1:
-                ga *= 0.5
             side = 1
         else:
+            if side == -1:
+                m = 1.0 - gc / ga
+                gb *= m if m > 0.0 else 0.5
             ta = tc
             ga = gc
-            if side == -1:
-                gb *= 0.5
             side = -1
     return tb, n
 
 
 @kernel
-def _tension_extremum(sign, t, h, t_cut, q, n, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
-    """Golden-section search of sign * T on [sample q-1, sample q+1] of the step; returns (T there, evaluations)."""
-    golden = 0.6180339887498949
+def _signed_tension(sign, x, t, h, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
+    """-sign * T [N] at time x of the step on its dense output: minimised to find an extremum of T."""
+    dense_eval((x - t) / h, y, F, ytmp)
+    return -sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
+
+
+@kernel
+def _tension_extremum(sign, t, h, t_cut, q, n, v_q, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
+    """Extremum of T (sign +1: maximum, -1: minimum) between samples q-1 and q+1 of the step.
+
+    Brent's minimisation of -sign * T: parabolic steps through the three best points, golden
+    section where a parabola is not trusted, started from sample q (value ``v_q``), to within
+    1e-9 max(|t|, 1) s. Returns (T there [N], evaluations).
+    """
+    golden = 0.3819660112501051  # (3 - sqrt 5) / 2
     a = t + (t_cut - t) * (q - 1) / (n + 1)
     b = t + (t_cut - t) * (q + 1) / (n + 1)
+    x = w = v = t + (t_cut - t) * q / (n + 1)
+    fx = fw = fv = -sign * v_q
+    d = 0.0
+    e = 0.0
+    tol = 1e-9 * max(abs(t), 1.0)
     evals = 0
-    c = b - golden * (b - a)
-    d = a + golden * (b - a)
-    dense_eval((c - t) / h, y, F, ytmp)
-    fc = sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
-    dense_eval((d - t) / h, y, F, ytmp)
-    fd = sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
-    evals += 2
-    for _ in range(40):
-        if b - a <= 1e-9 * max(abs(t), 1.0):
+    for _ in range(100):
+        m = 0.5 * (a + b)
+        tol1 = 0.5 * tol
+        if abs(x - m) <= 2.0 * tol1 - 0.5 * (b - a):
             break
-        if fc > fd:
-            b, d, fd = d, c, fc
-            c = b - golden * (b - a)
-            dense_eval((c - t) / h, y, F, ytmp)
-            fc = sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
-        else:
-            a, c, fc = c, d, fd
-            d = a + golden * (b - a)
-            dense_eval((d - t) / h, y, F, ytmp)
-            fd = sign * rhs(ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)[0]
+        parabolic = False
+        if abs(e) > tol1:
+            r = (x - w) * (fx - fv)
+            s = (x - v) * (fx - fw)
+            num = (x - v) * s - (x - w) * r
+            den = 2.0 * (s - r)
+            if den > 0.0:
+                num = -num
+            den = abs(den)
+            if abs(num) < abs(0.5 * den * e) and den * (a - x) < num < den * (b - x):
+                e = d
+                d = num / den
+                parabolic = True
+                if (x + d) - a < 2.0 * tol1 or b - (x + d) < 2.0 * tol1:
+                    d = tol1 if x < m else -tol1
+        if not parabolic:
+            e = (b - x) if x < m else (a - x)
+            d = golden * e
+        u = x + d if abs(d) >= tol1 else x + (tol1 if d > 0.0 else -tol1)
+        fu = _signed_tension(sign, u, t, h, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
         evals += 1
-    return sign * max(fc, fd), evals
+        if fu <= fx:
+            if u < x:
+                b = x
+            else:
+                a = x
+            v, fv, w, fw, x, fx = w, fw, x, fx, u, fu
+        else:
+            if u < x:
+                a = u
+            else:
+                b = u
+            if fu <= fw or w == x:
+                v, fv, w, fw = w, fw, u, fu
+            elif fu <= fv or v == x or v == w:
+                v, fv = u, fu
+    return -sign * fx, evals
 
 
 @kernel
@@ -154,7 +196,7 @@ def _tension_range(t, h, t_cut, tension, tension_cut, n_points, y, F, ytmp, ftmp
     """Lowest and highest tension [N] inside the step [t, t_cut] (ends excluded), and the evaluations used.
 
     ``n_points`` equally spaced samples of the dense output; where one beats both step ends the
-    extremum is inside the step and is located by golden-section search.
+    extremum is inside the step and is located by Brent's method.
     """
     lo_q, lo_v, hi_q, hi_v = np.int64(-1), tension, np.int64(-1), tension  # int64: a literal -1 compiles twice
     n = 0
@@ -168,13 +210,13 @@ def _tension_range(t, h, t_cut, tension, tension_cut, n_points, y, F, ytmp, ftmp
         if tq_tension > hi_v:
             hi_q, hi_v = q, tq_tension
     if hi_q > 0 and hi_v > tension_cut:
-        v, nq = _tension_extremum(1.0, t, h, t_cut, hi_q, n_points, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs,
-                                  ct, st, ph, pc)
+        v, nq = _tension_extremum(1.0, t, h, t_cut, hi_q, n_points, hi_v, y, F, ytmp, ftmp, system, p, nodes, cl,
+                                  cd, gs, ct, st, ph, pc)
         n += nq
         hi_v = max(hi_v, v)
     if lo_q > 0 and lo_v < tension_cut:
-        v, nq = _tension_extremum(-1.0, t, h, t_cut, lo_q, n_points, y, F, ytmp, ftmp, system, p, nodes, cl, cd, gs,
-                                  ct, st, ph, pc)
+        v, nq = _tension_extremum(-1.0, t, h, t_cut, lo_q, n_points, lo_v, y, F, ytmp, ftmp, system, p, nodes, cl,
+                                  cd, gs, ct, st, ph, pc)
         n += nq
         lo_v = min(lo_v, v)
     return lo_v, hi_v, n
