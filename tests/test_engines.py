@@ -5,8 +5,6 @@ random valid scenarios. Targets: average power within 1e-6 relative, the same ve
 (completed, failure phase and reason), end-condition times within 1e-6 s.
 """
 
-import math
-
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -90,3 +88,26 @@ def test_random_boom_scenarios_agree(beta, k_gen):
     sc = tw.load_preset("boom-fixed").with_updates({"cycles": 1, "beta_deg": beta,
                                                     "generator_constant_N_m_s": k_gen})
     assert_agree(*both(sc))
+
+
+def test_compiled_tableau_is_scipys():
+    """The compiled engine's DOP853 coefficients (a shipped data file) equal scipy's, number for number."""
+    import numpy as np
+    from scipy.integrate._ivp import dop853_coefficients as scipy_tableau
+
+    from tetherwing.engines import dop853_tableau as ours
+
+    for name in ("A", "B", "C", "E3", "E5", "D"):
+        assert np.array_equal(getattr(ours, name), getattr(scipy_tableau, name)), name
+
+
+def test_importing_the_package_leaves_out_the_heavy_libraries():
+    """A plain run starts fast: scipy.integrate, pandas and matplotlib are imported where they are used."""
+    import subprocess
+    import sys
+
+    code = ("import sys, tetherwing.cli.main; "
+            "print(','.join(m for m in ('scipy.integrate', 'pandas', 'matplotlib') if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == ""

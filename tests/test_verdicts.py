@@ -7,7 +7,6 @@ of NaN) and the thesis's own statement that beta = 48 deg cannot complete a cycl
 
 import math
 
-import numpy as np
 import pytest
 
 import tetherwing as tw

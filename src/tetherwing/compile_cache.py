@@ -17,18 +17,19 @@ from numba.core import caching
 
 _ROOT = Path(__file__).resolve().parent
 CORE_DIRS = [_ROOT / "physics", _ROOT / "engines"]  # every module with compiled functions
+CORE_DATA = [_ROOT / "data" / "dop853_tableau.json"]  # numbers compiled into the engine
 _digests = {}
 
 
 def core_digest():
-    """SHA-256 of the names and contents of the core's source files (computed once per process)."""
-    key = tuple(CORE_DIRS)
+    """SHA-256 of the names and contents of the core's source and data files (computed once per process)."""
+    key = tuple(CORE_DIRS) + tuple(CORE_DATA)
     if key not in _digests:
         h = hashlib.sha256()
-        for folder in key:
-            for path in sorted(folder.glob("*.py")):
-                h.update(path.name.encode())
-                h.update(path.read_bytes())
+        files = [p for folder in CORE_DIRS for p in sorted(folder.glob("*.py"))] + list(CORE_DATA)
+        for path in files:
+            h.update(path.name.encode())
+            h.update(path.read_bytes())
         _digests[key] = h.hexdigest()
     return _digests[key]
 

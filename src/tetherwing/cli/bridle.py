@@ -7,7 +7,6 @@ import math
 from ..control import TorqueMaxBridle
 from ..errors import InputError
 from ..io import atomic_write_text
-from ..plotting import bridle_table_figure
 from .common import EXIT_OK, load_with_overrides
 
 
@@ -45,6 +44,8 @@ def main(args):
         atomic_write_text(args.csv, frame.to_csv(index=False))
         print(f"table: {args.csv}")
     if args.plot:
+        from ..plotting import bridle_table_figure  # here: matplotlib slows every command's start
+
         bridle_table_figure(table).savefig(args.plot, dpi=110)
         print(f"plot: {args.plot}")
     return EXIT_OK

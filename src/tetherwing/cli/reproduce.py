@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from ..reproduce import reproduce
 from .common import EXIT_OK
 
 
@@ -11,10 +10,12 @@ def add_parser(sub):
                        description="Every table and figure of chapters 2-4 and Appendix B B.2, computed by "
                                    "tetherwing, side by side with what the thesis publishes.")
     p.add_argument("--out", default="report", metavar="DIR", help="report folder (default ./report)")
-    p.add_argument("--quick", action="store_true", help="coarser scans, same items (about a minute)")
+    p.add_argument("--quick", action="store_true", help="coarser scans, same items (about 20 s)")
     p.set_defaults(func=main)
 
 
 def main(args):
+    from ..reproduce import reproduce  # here: pandas and matplotlib slow every command's start
+
     reproduce(args.out, quick=args.quick)
     return EXIT_OK

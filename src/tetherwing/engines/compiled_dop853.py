@@ -11,7 +11,7 @@ import numpy as np
 
 from ..physics import phase_derivatives
 from ..physics.jit import inlined, kernel
-from .dop853_tableau import A, B, C, D, E3, E5, N_STAGES
+from .dop853_tableau import A, B, D, E3, E5, N_STAGES
 
 N = 4  # state: theta, theta_dot, length, energy
 

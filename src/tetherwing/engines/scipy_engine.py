@@ -10,8 +10,6 @@ energies do not depend on output sampling.
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
-from scipy.optimize import minimize_scalar
 
 from ..physics import phase_derivatives
 from ..physics.layout import (END_THETA, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
@@ -69,6 +67,8 @@ class ScipyEngine:
 
     # -- one phase ---------------------------------------------------------
     def _phase(self, plan, i, t0, y0, out, samples):
+        from scipy.integrate import solve_ivp  # here: it costs 0.4 s at start-up, which the compiled engine saves
+
         sysk = plan.system
         law, beta, tidx = int(plan.law[i]), float(plan.beta[i]), int(plan.table_index[i])
         ldot = float(plan.reel_speed[i])
@@ -213,6 +213,8 @@ class ScipyEngine:
     # -- bookkeeping -----------------------------------------------------------
     @staticmethod
     def _close(plan, i, t0, y0, y1, verdict, out, dense, crossings, n_steps, n_rhs, derivs, t1=None):
+        from scipy.optimize import minimize_scalar
+
         out.outcome[i] = verdict
         t1 = t0 if t1 is None else t1
         out.t_end[i] = t1

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import pandas as pd
 
 from ..errors import InputError
 from ..io import atomic_write_text
@@ -68,6 +67,8 @@ def optimize(scenario, bounds, *, objective="average_power_W", sense="max", cons
 
 
 def history_frame(res):
+    import pandas as pd  # here: pandas costs 0.4 s at start-up
+
     rows = []
     best = None
     for i, rec in enumerate(res.history, start=1):

@@ -9,7 +9,6 @@ from dataclasses import dataclass, field
 from typing import Dict, List
 
 import numpy as np
-from scipy.optimize import differential_evolution, minimize
 
 from ..errors import InputError, require_int_at_least
 from ..sweep.workers import worker_pool
@@ -114,6 +113,8 @@ def run_method(method, evaluator, lower, upper, x0, budget, seed, polish):
     d = lower.size
     span = upper - lower
     if method == "de":
+        from scipy.optimize import differential_evolution  # here: scipy.optimize slows every start
+
         popsize = int(min(15, max(4, budget // (d * 8))))
         maxiter = max(1, budget // (popsize * d) - 1)
         differential_evolution(lambda x: evaluator.map([x])[0], list(zip(lower, upper)), seed=seed, popsize=popsize,
@@ -140,6 +141,8 @@ def run_method(method, evaluator, lower, upper, x0, budget, seed, polish):
 
 
 def _nelder_mead(evaluator, lower, upper, x0, budget):
+    from scipy.optimize import minimize
+
     span = upper - lower
     x0 = np.clip(np.asarray(x0, float), lower, upper)
     simplex = [x0] + [np.clip(x0 + 0.05 * span * np.eye(lower.size)[k], lower, upper) for k in range(lower.size)]

@@ -8,7 +8,7 @@ import numpy as np
 
 from ..models import Polar
 from ..scenario import load_preset
-from ..simulation import run_scenario, simulate
+from ..simulation import simulate
 from .common import ENGINE, fmt_w, pct, run
 
 
@@ -162,7 +162,7 @@ def sections(ctx):
 def headline(ctx):
     """Rows of the headline table: (item, thesis, accurate, thesis metric, difference, explanation)."""
     fixed, var, half = run("boom-fixed"), run("boom-variable"), run("half-cycle")
-    clrs, tuned, rrs = run("clrs"), run("clrs-tuned"), run("rrs")
+    tuned, rrs = run("clrs-tuned"), run("rrs")
     pf, pv = fixed.average_power_W, var.average_power_W
     tables = [p for _, p in table_variants()]
     gap, _ = retraction_gap(rrs)

@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 from ..physics import kite_torque
 from ..plotting import bridle_table_figure, write_result_figures
 from ..scenario import load_preset
-from .common import Item, fmt_w, lines_figure, pct, peak, rad, run, scan
+from .common import Item, fmt_w, lines_figure, pct, peak, run, scan
 
 
 def _histories(ctx, result, prefix, kinds):

@@ -7,8 +7,6 @@ import sys
 import time
 from concurrent.futures import as_completed
 
-import pandas as pd
-
 from ..errors import InputError, require_int_at_least
 from .rows import RESULT_COLUMNS, evaluate_chunk
 from .spec import SweepSpec
@@ -97,6 +95,8 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
     bar.update(0, final=True)
     if store:
         return store.finalize(columns)
+    import pandas as pd  # here: pandas costs 0.4 s at start-up
+
     frame = pd.DataFrame(rows, columns=columns)
     return frame.sort_values("point").reset_index(drop=True)
 

@@ -14,15 +14,20 @@ import json
 import shutil
 from pathlib import Path
 
-import pandas as pd
-
 from ..errors import InputError
 from ..io import atomic_write_bytes, atomic_write_text
 
 FORMATS = (".parquet", ".csv")
 
 
+def _pandas():
+    import pandas  # on first use: importing pandas costs 0.4 s, which a plain run does not need
+
+    return pandas
+
+
 def read_table(path):
+    pd = _pandas()
     path = Path(path)
     if path.suffix == ".csv":
         return pd.read_csv(path, keep_default_na=False, na_values=["", "nan", "NaN"])
@@ -65,7 +70,7 @@ class Store:
         self._n = len(list(self.parts.glob("part-*.parquet")))
 
     def _frames(self):
-        frames = [pd.read_parquet(p) for p in sorted(self.parts.glob("part-*.parquet"))]
+        frames = [_pandas().read_parquet(p) for p in sorted(self.parts.glob("part-*.parquet"))]
         if self.out.exists():
             frames.append(read_table(self.out))
         return frames
@@ -79,13 +84,14 @@ class Store:
 
     def write_part(self, rows):
         buf = io.BytesIO()
-        pd.DataFrame(rows).to_parquet(buf, index=False)
+        _pandas().DataFrame(rows).to_parquet(buf, index=False)
         while (self.parts / f"part-{self._n:06d}.parquet").exists():
             self._n += 1
         atomic_write_bytes(self.parts / f"part-{self._n:06d}.parquet", buf.getvalue())
         self._n += 1
 
     def finalize(self, columns):
+        pd = _pandas()
         frames = self._frames()
         frame = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=columns)
         frame = frame.drop_duplicates("point", keep="first").sort_values("point").reset_index(drop=True)
