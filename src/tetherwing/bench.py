@@ -17,6 +17,7 @@ import sys
 import tempfile
 import time
 from dataclasses import asdict, dataclass
+from multiprocessing import get_context
 
 import numpy as np
 
@@ -118,11 +119,18 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
             "ratios": ratios, "startup": starts, "sweep": through}
 
 
+def _warm_worker(data, barrier):
+    """Pool initializer: load the compiled engine with one simulation, then wait for the other workers."""
+    from .sweep.rows import evaluate_chunk
+    evaluate_chunk(data, None, "compiled", [(0, {})])
+    barrier.wait(timeout=300)
+
+
 def sweep_throughput(points, workers, log=print):
     """rrs (3 sets) sweep over beta1 on ``workers`` processes: points per second, start-up included and not.
 
     The first figure is a whole ``sweep`` call (pool start, imports, cache load, then the points);
-    the second is the steady rate of a pool whose workers have each finished a first chunk.
+    the second is the steady rate of a pool whose workers have all started and run a simulation.
     """
     from .sweep import sweep
     from .sweep.rows import evaluate_chunk
@@ -133,9 +141,10 @@ def sweep_throughput(points, workers, log=print):
     rate_total = points / (time.perf_counter() - t0)
     values = [(k, {"beta1_deg": 60.0 + 10.0 * k / max(points - 1, 1)}) for k in range(points)]
     chunks = [values[k:k + 8] for k in range(0, points, 8)]
-    with worker_pool(workers) as pool:
-        warm = [pool.submit(evaluate_chunk, base.data, None, "compiled", values[:2]) for _ in range(2 * workers)]
-        for fut in warm:
+    barrier = get_context("spawn").Barrier(workers)
+    with worker_pool(workers, _warm_worker, (base.data, barrier)) as pool:
+        # one task per worker; each worker starts only once every worker has run a simulation
+        for fut in [pool.submit(evaluate_chunk, base.data, None, "compiled", values[:1]) for _ in range(workers)]:
             fut.result()
         t1 = time.perf_counter()
         for fut in [pool.submit(evaluate_chunk, base.data, None, "compiled", c) for c in chunks]:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import hashlib
 from pathlib import Path
 
-from numba.core import caching
+from numba.core import caching, config
 
 _ROOT = Path(__file__).resolve().parent
 CORE_DIRS = [_ROOT / "physics", _ROOT / "engines"]  # every module with compiled functions
@@ -69,8 +69,11 @@ def _numba(name):
 def install():
     """Put the core locators ahead of numba's own (same cache folders, same order); idempotent.
 
-    Returns False, changing nothing, where numba has no locator list to extend.
+    Returns False, changing nothing, where numba has no locator list to extend or the user chose
+    the locators (``NUMBA_CACHE_LOCATOR_CLASSES``, which numba then uses instead of the list).
     """
+    if getattr(config, "CACHE_LOCATOR_CLASSES", ""):
+        return False
     classes = getattr(_numba("CacheImpl"), "_locator_classes", None)
     bases = [_numba(n) for n in ("UserProvidedCacheLocator", "InTreeCacheLocator", "UserWideCacheLocator")]
     if not isinstance(classes, list) or None in bases:

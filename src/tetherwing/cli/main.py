@@ -16,7 +16,7 @@ COMMANDS = (run.add_parser, catalog.add_parsers, bridle.add_parser, sweep.add_pa
 class _Parser(argparse.ArgumentParser):
     def error(self, message):
         # one line, like every other bad-input error; the usage is one --help away
-        raise SystemExit(fail(f"{self.prog}: {message} (see {self.prog} --help)"))
+        raise SystemExit(fail(f"{message} (see {self.prog} --help)"))
 
 
 def build_parser():

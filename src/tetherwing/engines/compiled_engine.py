@@ -74,7 +74,7 @@ def _residuals(y, acc, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, out):
 @kernel
 def _locate(k, t0, h, y_old, F, ta, tb, ga, gb, system, p, nodes, cl, cd, gs, ct, st, ph, pc, ev, ytmp, ftmp):
     """Time in [ta, tb] where residual k changes sign (regula falsi with the Anderson-Bjorck
-    modification, on the dense output).
+    modification and a bisection safeguard, on the dense output).
 
     Returns a time on the far side of the crossing, within 4 ulp of it (piece edges: within
     1e-12 rad of alpha), so that the event has happened at the returned time; and the
@@ -86,11 +86,19 @@ def _locate(k, t0, h, y_old, F, ta, tb, ga, gb, system, p, nodes, cl, cd, gs, ct
     far = gb > 0.0
     side = 0
     n = 0
-    for _ in range(100):
+    width_ref = tb - ta
+    for it in range(300):
         if tb - ta <= tol:
             break
+        # safeguard: a bracket that did not halve in four evaluations is bisected (regula falsi
+        # crawls where one end lies in a flat stretch), so at most 5 evaluations per halving;
+        # a search that converges as usual ends before the first check
+        bisect = False
+        if it % 4 == 0 and it > 0:
+            bisect = tb - ta > 0.5 * width_ref
+            width_ref = tb - ta
         tc = tb - gb * (tb - ta) / (gb - ga)
-        if not (ta < tc < tb):
+        if bisect or not (ta < tc < tb):
             tc = 0.5 * (ta + tb)
         # a residual this small puts the crossing within tol of tc (piece edges: alpha within 1e-12 rad)
         g_small = tol * abs((gb - ga) / (tb - ta))
