@@ -18,19 +18,19 @@ N = 4  # state: theta, theta_dot, length, energy
 
 @inlined
 def rhs_row(y, K, s, system, p, nodes, cl, cd, gs, ct, st, ph, pc):
-    """dy/dt into row s of the stage array, inlined into the stage loops; returns the tension [N].
+    """dy/dt into row s of the stage array, inlined into the stage loops; returns (tension [N], alpha [rad]).
 
     ``system`` is the system code, ``p`` the parameter vector, ``nodes, cl, cd`` the polar and
     ``gs, ct, st`` the bridle tables (grid spec, cosines, sines); ``ph`` = (law, beta,
     table_index, reel_speed) of the phase, ``pc`` the polar segment of the smooth piece (-1: look it up).
     """
-    acc, power, tension, _, _, _ = phase_derivatives(system, ph[0], ph[1], ph[2], y[0], y[1], y[2], ph[3],
-                                                     p, nodes, cl, cd, gs, ct, st, pc)
+    acc, power, tension, alpha, _, _ = phase_derivatives(system, ph[0], ph[1], ph[2], y[0], y[1], y[2], ph[3],
+                                                         p, nodes, cl, cd, gs, ct, st, pc)
     K[s, 0] = y[1]
     K[s, 1] = acc
     K[s, 2] = ph[3]
     K[s, 3] = power
-    return tension
+    return tension, alpha
 
 
 @kernel
@@ -59,7 +59,7 @@ def stage_state(s, y, h, K, ytmp):
 def step(t, y, f, h, K, ytmp, y_new, f_new, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol):
     """One DOP853 step of size h from (t, y) with f = f(y); fills y_new, f_new, K[0..12].
 
-    Returns (error norm, tension at y_new).
+    Returns (error norm, tension [N] and alpha [rad] at y_new).
     """
     for i in range(N):
         K[0, i] = f[i]
@@ -71,7 +71,7 @@ def step(t, y, f, h, K, ytmp, y_new, f_new, system, p, nodes, cl, cd, gs, ct, st
         for j in range(N_STAGES):
             acc += B[j] * K[j, i]
         y_new[i] = y[i] + h * acc
-    tension = rhs_row(y_new, K, N_STAGES, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
+    tension, alpha = rhs_row(y_new, K, N_STAGES, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
     for i in range(N):
         f_new[i] = K[N_STAGES, i]
     e5 = 0.0
@@ -86,8 +86,8 @@ def step(t, y, f, h, K, ytmp, y_new, f_new, system, p, nodes, cl, cd, gs, ct, st
         e5 += (s5 / scale) ** 2
         e3 += (s3 / scale) ** 2
     if e5 == 0.0 and e3 == 0.0:
-        return 0.0, tension
-    return abs(h) * e5 / math.sqrt((e5 + 0.01 * e3) * N), tension
+        return 0.0, tension, alpha
+    return abs(h) * e5 / math.sqrt((e5 + 0.01 * e3) * N), tension, alpha
 
 
 @kernel

@@ -22,7 +22,7 @@ from ..physics.layout import (END_THETA, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUT
 from .compiled_dop853 import dense_eval, dense_setup, finite, initial_step, rhs, step
 from .dop853_tableau import ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
 from .output import EngineOutput
-from .rules import (alpha_at, current_segment, end_residual, next_segment, rest_residual, segment_edges, splits,
+from .rules import (current_segment, end_residual, next_segment, rest_residual, segment_edges, splits,
                     start_check, watches_length, watches_rest)
 
 METHODS = ("DOP853",)  # by solve_ivp's name
@@ -315,7 +315,7 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
     t_start = t
     out_f[i, 0] = t
     n_rhs = 1
-    tension0, _ = rhs(y, f, system, p, nodes, cl, cd, gs, ct, st, ph, lookup)
+    tension0, alpha0 = rhs(y, f, system, p, nodes, cl, cd, gs, ct, st, ph, lookup)
     verdict, sign = start_check(system, kind, target, ldot, y[0], y[1], y[2], f[1], min_length, rest_w, rest_a)
     if record:
         buf, count = _push(buf, count, t, y, i)
@@ -326,7 +326,7 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
         out_f[i, 3] = 0.0
         out_f[i, 4] = tension0
         out_f[i, 5] = tension0
-        out_f[i, 7] = abs(alpha_at(system, law[i], beta[i], tidx[i], y[0], y[1], y[2], ldot, p, gs, ct, st))
+        out_f[i, 7] = abs(alpha0)
         out_f[i, 6] = 0.0
         out_i[i, 1] = 0
         out_i[i, 2] = n_rhs
@@ -355,7 +355,7 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
     thesis = 0.0
     t_min = tension
     t_max = tension
-    alpha_max = abs(alpha_at(system, law[i], beta[i], tidx[i], y[0], y[1], y[2], ldot, p, gs, ct, st))
+    alpha_max = abs(alpha0)
     negative = 0.0
     h = initial_step(t, y, f, ytmp, ftmp, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol, t_limit - t, 7)
     n_rhs += 1
@@ -375,7 +375,7 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
             break
         if t + h >= t_stop:
             h = t_stop - t
-        err, tension1 = step(t, y, f, h, K, ytmp, y1, f1, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol)
+        err, tension1, alpha1 = step(t, y, f, h, K, ytmp, y1, f1, system, p, nodes, cl, cd, gs, ct, st, ph, pc, rtol, atol)
         n_rhs += 12
         if not (finite(y1) and finite(f1) and math.isfinite(err)):
             non_finite = True
@@ -422,13 +422,14 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
                     hit = k
         if hit >= 0 and t_cut < t1:
             dense_eval((t_cut - t) / h_used, y, F, ycut)
-            tension_cut, _ = rhs(ycut, fcut, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
+            tension_cut, alpha_cut = rhs(ycut, fcut, system, p, nodes, cl, cd, gs, ct, st, ph, pc)
             n_rhs += 1
         else:
             t_cut = t1
             _copy(y1, ycut)
             _copy(f1, fcut)
             tension_cut = tension1
+            alpha_cut = alpha1
         if hit >= R_EDGE:
             # a rule that fires at (almost) the same instant as a piece edge fires first: once past
             # the edge the next piece would start beyond the crossing and never see it
@@ -474,8 +475,7 @@ def _phase(i, t, y, system, p, nodes, cl, cd, gs, ct, st, law, beta, tidx, reel,
                 negative += t_cut - t
         t_min = min(t_min, tension_cut)
         t_max = max(t_max, tension_cut)
-        alpha_max = max(alpha_max, abs(alpha_at(system, law[i], beta[i], tidx[i], ycut[0], ycut[1], ycut[2], ldot, p,
-                                                gs, ct, st)))
+        alpha_max = max(alpha_max, abs(alpha_cut))
         if record:
             for q in range(1, dense_points + 1):
                 tq = t + (t_cut - t) * q / (dense_points + 1)

@@ -13,7 +13,8 @@ import math
 import numpy as np
 from numba import njit
 
-from ..physics import angle_of_attack, apparent_wind, bridle_angle
+from ..physics import angle_of_attack, apparent_wind, fold_angle
+from ..physics.polar import segment_of
 from ..physics.jit import kernel
 from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, LAW_FIXED, OUTCOME_AT_REST, OUTCOME_COMPLETED,
                               OUTCOME_NOT_RUN, OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, P_BOOM_LENGTH,
@@ -126,26 +127,6 @@ def splits(law, split_kinks):
 
 
 @kernel
-def polar_segment(alpha, nodes):
-    """Index i of the polar segment [nodes[i], nodes[i+1]) holding alpha (periodic)."""
-    n = nodes.shape[0]
-    u = nodes[0] + (alpha - nodes[0]) % (nodes[n - 1] - nodes[0])
-    i = np.searchsorted(nodes, u, side="right") - 1
-    if i < 0:
-        return 0
-    if i > n - 2:
-        return n - 2
-    return i
-
-
-@kernel
-def angle_gap(a, b):
-    """Signed a - b folded into (-pi, pi] (continuous near 0)."""
-    d = a - b
-    return d - 2.0 * math.pi * math.ceil((d - math.pi) / (2.0 * math.pi))
-
-
-@kernel
 def _alpha(system, theta, theta_dot, length, length_rate, beta, p):
     if system == SYSTEM_BOOM:
         vax, vay = apparent_wind(theta, theta_dot, p[P_BOOM_LENGTH], 0.0, p[P_WIND_SPEED])
@@ -155,17 +136,9 @@ def _alpha(system, theta, theta_dot, length, length_rate, beta, p):
 
 
 @kernel
-def alpha_at(system, law, beta_fixed, table_index, theta, theta_dot, length, length_rate, p, grid_spec, cos_tables,
-             sin_tables):
-    """Angle of attack [rad] at a state under the phase's bridle law."""
-    beta = bridle_angle(law, beta_fixed, table_index, theta, theta_dot, grid_spec, cos_tables, sin_tables)
-    return _alpha(system, theta, theta_dot, length, length_rate, beta, p)
-
-
-@kernel
 def current_segment(system, beta, theta, theta_dot, length, length_rate, p, nodes):
     """Polar segment of the smooth piece holding this state (fixed bridle angle ``beta``)."""
-    return polar_segment(_alpha(system, theta, theta_dot, length, length_rate, beta, p), nodes)
+    return segment_of(_alpha(system, theta, theta_dot, length, length_rate, beta, p), nodes)[0]
 
 
 @kernel
@@ -176,7 +149,7 @@ def segment_edges(system, beta, theta, theta_dot, length, length_rate, p, nodes,
     starts positive, so a segment crossed within a single step is still seen.
     """
     alpha = _alpha(system, theta, theta_dot, length, length_rate, beta, p)
-    return angle_gap(alpha, nodes[seg]), angle_gap(nodes[seg + 1], alpha)
+    return fold_angle(alpha - nodes[seg]), fold_angle(nodes[seg + 1] - alpha)
 
 
 @kernel

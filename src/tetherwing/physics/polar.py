@@ -25,6 +25,19 @@ def fold_angle(angle):
 
 
 @inlined
+def segment_of(x, nodes):
+    """(i, u): the segment [nodes[i], nodes[i+1]) holding x [rad] and x shifted into the node span (periodic)."""
+    n = nodes.shape[0]
+    u = nodes[0] + (x - nodes[0]) % (nodes[n - 1] - nodes[0])
+    i = np.searchsorted(nodes, u, side="right") - 1
+    if i < 0:
+        i = 0
+    elif i > n - 2:
+        i = n - 2
+    return i, u
+
+
+@inlined
 def interp_periodic(x, nodes, values):
     """Linear interpolation of ``values`` at ``x``, periodic over the node span.
 
@@ -37,15 +50,7 @@ def interp_periodic(x, nodes, values):
     values : ndarray
         Ordinates at the nodes; ``values[-1] == values[0]``.
     """
-    n = nodes.shape[0]
-    period = nodes[n - 1] - nodes[0]
-    u = (x - nodes[0]) % period
-    xx = nodes[0] + u
-    i = np.searchsorted(nodes, xx, side="right") - 1
-    if i < 0:
-        i = 0
-    elif i > n - 2:
-        i = n - 2
+    i, xx = segment_of(x, nodes)
     x0 = nodes[i]
     t = (xx - x0) / (nodes[i + 1] - x0)
     return values[i] + t * (values[i + 1] - values[i])
@@ -88,9 +93,7 @@ def interp_segment(x, seg, nodes, values):
     ends a little past a node (see engines.rules on kinks).
     """
     x0 = nodes[seg]
-    d = x - x0
-    d = d - TWO_PI * math.ceil((d - math.pi) / TWO_PI)
-    t = d / (nodes[seg + 1] - x0)
+    t = fold_angle(x - x0) / (nodes[seg + 1] - x0)
     return values[seg] + t * (values[seg + 1] - values[seg])
 
 
