@@ -81,12 +81,13 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
                                       e_th / dur if done and dur > 0 else None))
     alpha, c_l, c_d = system.wing.loyd_point()
     tension = None
-    lows = [p.tension_min_N for p in phases if p.tension_min_N is not None and np.isfinite(p.tension_min_N)]
-    highs = [p.tension_max_N for p in phases if p.tension_max_N is not None and np.isfinite(p.tension_max_N)]
-    if system.kind == SYSTEM_TETHER and lows:
-        tmin, tmax = float(min(lows)), float(max(highs))
-        neg = float(sum(p.negative_tension_s for p in phases))
-        tension = TensionSummary(tmin, tmax, neg, tmin if tmin < 0 else None)
+    if system.kind == SYSTEM_TETHER:  # the boom's phases carry no tension
+        lows = [p.tension_min_N for p in phases if np.isfinite(p.tension_min_N)]
+        highs = [p.tension_max_N for p in phases if np.isfinite(p.tension_max_N)]
+        if lows:
+            tmin, tmax = float(min(lows)), float(max(highs))
+            neg = float(sum(p.negative_tension_s for p in phases))
+            tension = TensionSummary(tmin, tmax, neg, tmin if tmin < 0 else None)
     solver = {"engine": engine, "rtol": plan.rtol, "atol": plan.atol,
               "steps": int(out.n_steps.sum()), "rhs_evaluations": int(out.n_rhs.sum()),
               "thesis_samples": plan.thesis_samples, "thesis_t_final_s": plan.thesis_t_final}

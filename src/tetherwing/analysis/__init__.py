@@ -67,13 +67,11 @@ def observed_contraction(rmap, x_star, n=4, rel=1e-3, floor=1e-8):
         x[k] += rel * rmap.scales[k]
         err = rel
         for _ in range(n):
+            if err <= floor:
+                break
             x = rmap(x)
             new = float(np.max(np.abs((x - x_star) / rmap.scales)))
-            if err > floor and new > floor:
-                ratios.append(new / err)
-            elif err > floor:
-                ratios.append(new / err)
-                break
+            ratios.append(new / err)
             err = new
     return float(max(ratios)) if ratios else None
 

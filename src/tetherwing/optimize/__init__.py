@@ -9,8 +9,11 @@ from pathlib import Path
 from ..errors import InputError
 from ..io import atomic_write_text
 from ..scenario import Scenario, load
+from ..sweep.spec import Axis, check_axes
+from ..sweep.store import _pandas
 from .driver import METHODS, Optimum, optimize_scenario
-from .quantities import QUANTITIES, Constraint, parse_constraint
+from .evaluation import rounded_updates
+from .quantities import QUANTITIES, Constraint, parse_constraint, quantity
 
 
 def optimize(scenario, bounds, *, objective="average_power_W", sense="max", constraints=(), method="de", budget=400,
@@ -42,19 +45,15 @@ def optimize(scenario, bounds, *, objective="average_power_W", sense="max", cons
     Optimum
     """
     sc = scenario if isinstance(scenario, Scenario) else load(scenario)
-    if objective not in QUANTITIES:
-        raise InputError(f"--objective: unknown quantity {objective!r}; choose one of {', '.join(QUANTITIES)}")
-    keys, lower, upper = [], [], []
+    try:
+        quantity(objective)
+    except InputError as exc:
+        raise InputError(f"--objective {exc}") from None
     for key, (lo, hi) in bounds.items():
-        full = sc.resolve_key(key)
-        f = sc.field(full)
-        if f.type not in ("float", "int"):
-            raise InputError(f"--vary {key}: {full} is not a number")
         if not float(lo) < float(hi):
             raise InputError(f"--vary {key}: LO must be smaller than HI, got {lo}:{hi}")
-        keys.append(full)
-        lower.append(float(lo))
-        upper.append(float(hi))
+    axes = check_axes(sc, [Axis(key, float(lo), float(hi)) for key, (lo, hi) in bounds.items()])
+    keys, lower, upper = [a.key for a in axes], [a.lo for a in axes], [a.hi for a in axes]
     cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
     out = Path(out) if out else None
     res = optimize_scenario(sc, keys, lower, upper, objective=objective, sense=sense, constraints=cons,
@@ -67,8 +66,6 @@ def optimize(scenario, bounds, *, objective="average_power_W", sense="max", cons
 
 
 def history_frame(res):
-    import pandas as pd  # here: pandas costs 0.4 s at start-up
-
     rows = []
     best = None
     for i, rec in enumerate(res.history, start=1):
@@ -76,13 +73,12 @@ def history_frame(res):
             best = rec["objective"]
         rows.append({"evaluation": i, **dict(zip(res.keys, rec["x"])), "objective": rec["objective"],
                      "feasible": rec["feasible"], "score": rec["score"], "best_feasible": best})
-    return pd.DataFrame(rows)
+    return _pandas().DataFrame(rows)
 
 
 def write_outputs(scenario, res, out):
     from ..plotting import convergence_figure
-    best = scenario.with_updates({k: (int(round(v)) if scenario.field(k).type == "int" else v)
-                                  for k, v in res.parameters.items()})
+    best = scenario.with_updates(rounded_updates(scenario, res.parameters.keys(), res.parameters.values()))
     data = dict(best.data)
     cons = ", ".join(res.constraints) or "none"
     data["name"] = out.stem

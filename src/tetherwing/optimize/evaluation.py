@@ -23,12 +23,16 @@ def _init(data, base_dir, keys, objective, sense, constraints, engine):
                   objective=objective, sense=sense, constraints=constraints, engine=engine)
 
 
+def rounded_updates(scenario, keys, values):
+    """{key: value} with integer keys (cycles, sets) at the nearest integer, so continuous methods can vary them."""
+    return {k: (int(round(v)) if scenario.field(k).type == "int" else v) for k, v in zip(keys, values)}
+
+
 def score_point(x):
     """Run the base scenario at parameters x; returns a JSON-ready record (score, objective, margins)."""
     st = _STATE
     rec = {"x": [float(v) for v in x]}
-    # integer keys (cycles, sets) take the nearest integer, so that continuous methods can vary them
-    updates = {k: (int(round(v)) if st["base"].field(k).type == "int" else v) for k, v in zip(st["keys"], rec["x"])}
+    updates = rounded_updates(st["base"], st["keys"], rec["x"])
     try:
         sc = st["base"].with_updates(updates)
     except InputError as exc:

@@ -34,8 +34,7 @@ def _nan(x):
 
 def result_row(result):
     f = result.failure
-    done = [s for s in result.segments if s.completed]
-    last = done[-1] if done else None
+    last = result.last_complete_segment()
     ten = result.tension
     return {
         "completed": bool(result.completed),
@@ -47,7 +46,7 @@ def result_row(result):
         "average_power_W": _nan(result.average_power("accurate")),
         "average_power_thesis_W": _nan(result.average_power("thesis")),
         "loyd_ratio": _nan(result.loyd_ratio("accurate")),
-        "segments_completed": len(done),
+        "segments_completed": sum(s.completed for s in result.segments),
         "segment_duration_s": float("nan") if last is None else last.duration_s,
         "segment_energy_J": float("nan") if last is None else last.energy_J,
         "segment_durations_s": json.dumps([s.duration_s for s in result.segments]),

@@ -10,7 +10,7 @@ from concurrent.futures import as_completed
 from ..errors import InputError, require_int_at_least
 from .rows import RESULT_COLUMNS, evaluate_chunk
 from .spec import SweepSpec
-from .store import Store
+from .store import Store, _pandas
 from .workers import worker_pool
 
 EXECUTORS = ("local", "dask")
@@ -95,9 +95,7 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
     bar.update(0, final=True)
     if store:
         return store.finalize(columns)
-    import pandas as pd  # here: pandas costs 0.4 s at start-up
-
-    frame = pd.DataFrame(rows, columns=columns)
+    frame = _pandas().DataFrame(rows, columns=columns)
     return frame.sort_values("point").reset_index(drop=True)
 
 

@@ -52,7 +52,6 @@ class Store:
         if self.out.suffix not in FORMATS:
             raise InputError(f"--out {out}: the file name must end in .parquet or .csv")
         self.parts = self.out.with_name(self.out.name + ".parts")
-        self.digest = digest
         manifest = self.parts / "manifest.json"
         if self.parts.exists():
             if not resume:
