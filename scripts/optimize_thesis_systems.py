@@ -5,7 +5,7 @@
    sensible constraints: the tether never pushes (T >= 0), |l'| <= 40 m/s, l within 100-400 m.
 
 Run:  python scripts/optimize_thesis_systems.py [--budget N] [--workers N]
-Writes scripts/optimize-results/<case>.yaml (+ .json, .history.csv/.png) and prints a table.
+Writes scripts/optimize-results/<case>.yaml (+ .json, .history.csv/.png) and prints one JSON line per case.
 """
 
 import argparse
@@ -41,7 +41,6 @@ def main():
     ap.add_argument("--only", default=None)
     args = ap.parse_args()
     out = Path(__file__).with_name("optimize-results")
-    rows = []
     for name, preset, fixed, bounds, cons in CASES:
         if args.only and name != args.only:
             continue
@@ -50,8 +49,6 @@ def main():
         res = tw.optimize(base, bounds, constraints=cons, method="de", budget=args.budget, seed=0,
                           workers=args.workers, out=out / f"{name}.yaml", polish=True)
         best = tw.run(tw.load_scenario(out / f"{name}.yaml"), record=False)
-        rows.append((name, THESIS[name], at_thesis.average_power_W, best.average_power_W, best.loyd_ratio(),
-                     res.parameters, cons, res.evaluations))
         print(json.dumps({"case": name, "thesis": THESIS[name], "at_thesis_W": at_thesis.average_power_W,
                           "optimum_W": best.average_power_W, "loyd_ratio": best.loyd_ratio(),
                           "parameters": res.parameters, "constraints": cons, "evaluations": res.evaluations}),

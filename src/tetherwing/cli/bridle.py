@@ -6,7 +6,7 @@ import math
 
 from ..control import TorqueMaxBridle
 from ..errors import InputError
-from ..io import atomic_write_text
+from ..io import atomic_save_figure, atomic_write_text
 from .common import EXIT_OK, load_with_overrides
 
 
@@ -46,6 +46,6 @@ def main(args):
     if args.plot:
         from ..plotting import bridle_table_figure  # here: matplotlib slows every command's start
 
-        bridle_table_figure(table).savefig(args.plot, dpi=110)
+        atomic_save_figure(bridle_table_figure(table), args.plot, dpi=110)
         print(f"plot: {args.plot}")
     return EXIT_OK

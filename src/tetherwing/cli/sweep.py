@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 from ..errors import InputError
+from ..io import atomic_save_figure
 from ..sweep import EXECUTORS, make_spec, parse_vary, read_table, run_sweep
 from .common import EXIT_OK, load_with_overrides
 
@@ -70,6 +71,6 @@ def plot_main(args):
     frame = read_table(path)
     fig = sweep_figure(frame, args.x, args.y, args.z, heatmap=args.map)
     out = args.out or str(path.with_suffix(".png"))
-    fig.savefig(out, dpi=110)
+    atomic_save_figure(fig, out, dpi=110)
     print(f"figure: {out}")
     return EXIT_OK

@@ -38,6 +38,16 @@ def atomic_write_bytes(path, data: bytes):
     return path
 
 
+def atomic_save_figure(fig, path, dpi=100):
+    """Save a matplotlib figure atomically, in the format its file name ends with (PNG by default)."""
+    import io
+
+    path = Path(path)
+    buf = io.BytesIO()
+    fig.savefig(buf, dpi=dpi, format=path.suffix[1:].lower() or "png")
+    return atomic_write_bytes(path, buf.getvalue())
+
+
 def atomic_write_text(path, text: str):
     """Text version of ``atomic_write_bytes`` (UTF-8)."""
     return atomic_write_bytes(path, text.encode("utf-8"))

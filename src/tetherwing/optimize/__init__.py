@@ -7,7 +7,7 @@ from pathlib import Path
 
 
 from ..errors import InputError
-from ..io import atomic_write_text
+from ..io import atomic_save_figure, atomic_write_text
 from ..scenario import Scenario, load
 from ..sweep.spec import Axis, check_axes
 from ..sweep.store import _pandas
@@ -89,7 +89,7 @@ def write_outputs(scenario, res, out):
     atomic_write_text(out.with_suffix(".json"), json.dumps(res.to_dict(), indent=2, default=str))
     frame = history_frame(res)
     atomic_write_text(out.with_suffix(".history.csv"), frame.to_csv(index=False))
-    convergence_figure(frame, res.objective).savefig(out.with_suffix(".history.png"), dpi=100)
+    atomic_save_figure(convergence_figure(frame, res.objective), out.with_suffix(".history.png"), dpi=100)
 
 
 __all__ = ["METHODS", "QUANTITIES", "Constraint", "Optimum", "optimize", "parse_constraint"]

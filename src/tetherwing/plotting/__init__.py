@@ -1,8 +1,8 @@
 """Figures of results (matplotlib, no global pyplot state)."""
 
-from .bridle import bridle_table_figure, torque_curve_figure
+from .bridle import bridle_table_figure
 from .figures import FIGURES, overview, write_result_figures
 from .optimize import convergence_figure
 from .sweep import sweep_figure
 
-__all__ = ["FIGURES", "bridle_table_figure", "convergence_figure", "overview", "sweep_figure", "torque_curve_figure", "write_result_figures"]
+__all__ = ["FIGURES", "bridle_table_figure", "convergence_figure", "overview", "sweep_figure", "write_result_figures"]

@@ -23,19 +23,3 @@ def bridle_table_figure(table):
     fig.tight_layout()
     return fig
 
-
-def torque_curve_figure(beta_deg, torque_N_m, theta_deg, theta_dot_rad_s):
-    """Kite torque against bridle angle at one state (cf. Fig. 2.9)."""
-    fig = Figure(figsize=(6.4, 4.0))
-    FigureCanvasAgg(fig)
-    ax = fig.add_subplot()
-    ax.plot(beta_deg, torque_N_m, lw=1)
-    k = int(np.argmax(torque_N_m))
-    ax.plot(beta_deg[k], torque_N_m[k], "o")
-    ax.set_xlabel("Beta angle [deg]")
-    ax.set_ylabel("Torque [N m]")
-    ax.set_title(f"Theta {theta_deg:g} [deg] and Thetadot {theta_dot_rad_s:g} [rad/sec] (cf. thesis Fig. 2.9)",
-                 fontsize=9)
-    ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    return fig

@@ -12,6 +12,8 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from ..io import atomic_save_figure
+
 # name -> (x column, y column, x label, y label, tethered wing only, thesis figures: (rigid boom, tethered wing))
 FIGURES = {
     "theta": ("t_s", "theta_deg", "Time [s]", "Theta [deg]", False, ("2.7a, 2.12a", "")),
@@ -76,9 +78,7 @@ def write_result_figures(result, directory, kinds=None, dpi=110):
         ax.set_title(f"{result.name or result.system}: {name.replace('_', ' ')}{ref}", fontsize=9)
         fig.tight_layout()
         path = directory / f"{result.name or 'result'}_{name}.png"
-        tmp = path.with_name(f".{path.name}.tmp")
-        fig.savefig(tmp, dpi=dpi, format="png")
-        tmp.replace(path)
+        atomic_save_figure(fig, path, dpi=dpi)
         paths.append(path)
     return paths
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from . import analysis, appendix_b, chapter2, chapter3, chapter4, render
+from . import analysis, appendix_b, chapter2, chapter3, chapter4, common, render
 from .common import Context, Item
 
 TITLE = "tetherwing against Ramesh (2014): reproduction report"
@@ -19,7 +19,8 @@ def reproduce(out="report", quick=False, log=print):
     t0 = time.perf_counter()
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
-    ctx = Context(folder, quick, log)
+    ctx = Context(folder, quick)
+    common._run.cache_clear()  # each report runs its simulations afresh
     items = []
     for name, part in (("chapter 2", chapter2.items), ("chapter 3", chapter3.items),
                        ("chapter 4, CLRS", chapter4.clrs_items), ("chapter 4, RRS", chapter4.rrs_items),

@@ -8,14 +8,9 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from ..physics import kite_torque
-from ..plotting import bridle_table_figure, write_result_figures
+from ..plotting import bridle_table_figure
 from ..scenario import load_preset
-from .common import Item, fmt_w, lines_figure, pct, peak, run, scan
-
-
-def _histories(ctx, result, prefix, kinds):
-    result.name = prefix
-    return [p.name for p in write_result_figures(result, ctx.out, kinds=kinds, dpi=90)]
+from .common import Item, fmt_w, histories, lines_figure, pct, peak, run, scan
 
 
 def items(ctx):
@@ -51,7 +46,7 @@ def items(ctx):
                           "k_gen 0-9000 N m s, peak at 4800 N m s (5.8 W); flatter above the peak than below", 4800.0))
 
     long_fixed = run("boom-fixed", record=True, cycles=5)
-    figs = _histories(ctx, long_fixed, "fig-2.7-2.8", ["theta", "theta_dot", "phase_plane"])
+    figs = histories(ctx, long_fixed, "fig-2.7-2.8", ["theta", "theta_dot", "phase_plane"])
     tdot = float(np.max(np.abs(long_fixed.timeseries["theta_dot_rad_s"])))
     ctx.save_csv(long_fixed.to_pandas()[["t_s", "theta_deg", "theta_dot_rad_s"]], "fig-2.7-2.8.csv")
     out.append(Item(
@@ -65,7 +60,7 @@ def items(ctx):
     out.append(_torque_item(ctx))
     out.append(_table_item(ctx, float(np.max(np.abs(long_var.timeseries["theta_dot_rad_s"])))))
 
-    figs = _histories(ctx, long_var, "fig-2.12-2.14", ["theta", "theta_dot", "beta", "phase_plane"])
+    figs = histories(ctx, long_var, "fig-2.12-2.14", ["theta", "theta_dot", "beta", "phase_plane"])
     bdeg = long_var.timeseries["beta_deg"]
     out.append(Item(
         "fig-2.12-2.14", "Figs. 2.12-2.14: variable-beta time histories, beta(t), phase plane",

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..plotting import write_result_figures
 from ..scenario import load_preset
-from .common import Item, ThetaDotReaches, fmt_w, lines_figure, pct, phase_scan, run, state
+from .common import Item, ThetaDotReaches, fmt_w, histories, lines_figure, pct, phase_scan, run, state
 
 
 def items(ctx):
@@ -38,8 +37,7 @@ def items(ctx):
         figures=names, data=["fig-3.2-3.4.csv"]))
 
     half = run("half-cycle", record=True)
-    half.name = "fig-3.5-3.6"
-    figs = [p.name for p in write_result_figures(half, ctx.out, kinds=["power", "tension"], dpi=90)]
+    figs = histories(ctx, half, "fig-3.5-3.6", ["power", "tension"])
     ph = half.phases
     out.append(Item(
         "fig-3.5-3.6", "Figs. 3.5-3.6: instantaneous power and tension over the half cycle",

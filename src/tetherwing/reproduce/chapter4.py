@@ -7,9 +7,8 @@ import itertools
 import numpy as np
 import pandas as pd
 
-from ..plotting import write_result_figures
 from ..scenario import load_preset
-from .common import Item, fmt_w, lines_figure, pct, peak, run, scan
+from .common import Item, fmt_w, histories, lines_figure, pct, peak, run, scan
 
 CLRS_KEYS = ("beta1_deg", "beta2_deg", "theta_switch_deg", "reel_speed2_m_s")
 PUBLISHED_CLRS = {"beta1_deg": 69.0, "beta2_deg": 96.0, "theta_switch_deg": -34.0, "reel_speed2_m_s": 5.0}
@@ -86,11 +85,6 @@ def _tuned_preset_point():
     return {k: sc.get(k) for k in CLRS_KEYS}
 
 
-def _histories(ctx, result, prefix):
-    result.name = prefix
-    return [p.name for p in write_result_figures(result, ctx.out, kinds=HISTORY, dpi=90)]
-
-
 def clrs_items(ctx):
     out = []
     pub = run("clrs")
@@ -123,7 +117,7 @@ def clrs_items(ctx):
         notes="Grid and rules in tetherwing.reproduce.chapter4.clrs_search; --quick uses a coarser grid."))
 
     hist = run("clrs-tuned", record=True)
-    figs = _histories(ctx, hist, "fig-4.5-4.13")
+    figs = histories(ctx, hist, "fig-4.5-4.13", HISTORY)
     segs = ", ".join(fmt_w(s.average_power_accurate_W) for s in hist.segments)
     out.append(Item(
         "fig-4.5-4.13", "Figs. 4.5-4.13: CLRS time histories, phase planes, power and relative velocity "
@@ -174,7 +168,7 @@ def rrs_items(ctx):
         f"completes; set powers {', '.join(fmt_w(s.average_power_accurate_W) for s in r.segments)} (accurate), "
         f"{', '.join(fmt_w(s.average_power_thesis_W) for s in r.segments)} (thesis metric)",
         f"accurate {pct(p, 1050.0)}, thesis metric {pct(pth, 1050.0)}", metric="both"))
-    figs = _histories(ctx, r, "fig-4.20-4.25")
+    figs = histories(ctx, r, "fig-4.20-4.25", HISTORY)
     out.append(Item(
         "fig-4.20-4.25", "Figs. 4.20-4.25: RRS time histories, phase plane, power",
         "l between ~180 and ~270 m; theta' between -0.4 and 0.3 rad/s; power spikes of ~1.5e5 W at the retractions; "

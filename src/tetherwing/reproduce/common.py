@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import List, Optional
+from typing import List
 
 import numpy as np
 import pandas as pd
@@ -13,8 +15,9 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from ..control import FixedBridle, LengthReaches, Phase, Schedule, Segment, ThetaDotReaches, ThetaReaches
-from ..io import atomic_write_text
+from ..io import atomic_save_figure, atomic_write_text
 from ..models import InitialState
+from ..plotting import write_result_figures
 from ..scenario import load_preset
 from ..simulation import run_scenario, simulate
 
@@ -43,7 +46,6 @@ class Context:
 
     out: Path
     quick: bool = False
-    log: object = print
 
     def n(self, full, quick):
         """Scan resolution: ``full`` points, or ``quick`` with --quick."""
@@ -57,15 +59,25 @@ class Context:
         return name
 
     def save_fig(self, fig, name):
-        tmp = self.path(f".{name}.tmp")
-        fig.savefig(tmp, dpi=100, format="png")
-        tmp.replace(self.path(name))
+        atomic_save_figure(fig, self.path(name), dpi=100)
         return name
 
 
 def run(preset, record=False, **updates):
-    sc = load_preset(preset).with_updates(updates) if updates else load_preset(preset)
+    """The preset's result with ``updates``; several items quote the same runs, so each runs once per report."""
+    return _run(preset, record, tuple(sorted(updates.items())))
+
+
+@functools.lru_cache(maxsize=64)
+def _run(preset, record, updates):
+    sc = load_preset(preset).with_updates(dict(updates)) if updates else load_preset(preset)
     return run_scenario(sc, engine=ENGINE, record=record)
+
+
+def histories(ctx, result, prefix, kinds):
+    """Time-history figures of ``result`` named ``prefix_KIND.png``; returns the file names."""
+    named = dataclasses.replace(result, name=prefix)  # results are shared between items: do not rename in place
+    return [p.name for p in write_result_figures(named, ctx.out, kinds=kinds, dpi=90)]
 
 
 def fmt_w(x):
@@ -80,7 +92,7 @@ def pct(ours, thesis):
     return f"{100.0 * (ours / thesis - 1.0):+.1f} %"
 
 
-def scan(preset, key, values, extra=None, column="average_power_W"):
+def scan(preset, key, values, extra=None):
     """Run ``preset`` at each value of ``key``; DataFrame of key, completed, power (both metrics), durations."""
     base = load_preset(preset)
     if extra:
@@ -110,7 +122,7 @@ def one_phase(system, phase, start, record=False):
     return simulate(system, sched, start, engine=ENGINE, record=record)
 
 
-def phase_scan(system, start, betas_deg, speeds, end, extra_rows=None):
+def phase_scan(system, start, betas_deg, speeds, end):
     """Grid of one phase over bridle angle x reel speed; DataFrame with time, energy, power, end theta'."""
     rows = []
     for v in speeds:
@@ -126,7 +138,7 @@ def phase_scan(system, start, betas_deg, speeds, end, extra_rows=None):
     return pd.DataFrame(rows)
 
 
-def lines_figure(frame, x, ys, labels, ylabel, title, xlabel=None, group=None, mark_failed=True):
+def lines_figure(frame, x, ys, labels, ylabel, title, xlabel=None, group=None):
     """Curves of columns ``ys`` (or one column grouped by ``group``) against ``x``; failed points marked."""
     fig = Figure(figsize=(6.4, 4.2))
     FigureCanvasAgg(fig)
@@ -141,7 +153,7 @@ def lines_figure(frame, x, ys, labels, ylabel, title, xlabel=None, group=None, m
             part = part[part["completed"].astype(bool)]
             ax.plot(part[x], part[ys[0]], ".-", lw=1, ms=3, label=f"{labels[0]} {value:g}")
     bad = frame[~ok]
-    if mark_failed and len(bad):
+    if len(bad):
         floor = float(np.nanmin(frame.loc[ok, ys[0]])) if ok.any() else 0.0
         ax.plot(bad[x], np.full(len(bad), floor), "x", color="tab:red", ms=4, label=f"did not complete ({len(bad)})")
     ax.set_xlabel(xlabel or x)
@@ -157,9 +169,6 @@ def state(theta_deg, theta_dot, length):
     return InitialState(rad(theta_deg), theta_dot, length)
 
 
-__all__ = ["Context", "ENGINE", "Item", "LengthReaches", "ThetaDotReaches", "ThetaReaches", "fmt_w", "lines_figure",
-           "one_phase", "peak", "pct", "phase_scan", "rad", "run", "scan", "state"]
+__all__ = ["Context", "ENGINE", "Item", "LengthReaches", "ThetaDotReaches", "ThetaReaches", "fmt_w", "histories",
+           "lines_figure", "one_phase", "peak", "pct", "phase_scan", "rad", "run", "scan", "state"]
 
-
-def optional(x) -> Optional[float]:
-    return None if x is None or not math.isfinite(float(x)) else float(x)
