@@ -16,10 +16,8 @@ HISTORY = ["beta", "length", "theta_dot_vs_length", "phase_plane", "power", "app
 
 
 def clrs_updates(point):
-    """The CLRS return stroke mirrors the deploy stroke (section 4.2.2)."""
-    return {"beta1_deg": point["beta1_deg"], "beta3_deg": -point["beta1_deg"], "beta2_deg": point["beta2_deg"],
-            "beta4_deg": -point["beta2_deg"], "theta_switch_deg": point["theta_switch_deg"],
-            "reel_speed2_m_s": point["reel_speed2_m_s"], "reel_speed4_m_s": point["reel_speed2_m_s"]}
+    """The CLRS return stroke mirrors the deploy stroke (section 4.2.2): the scenario derives what is unset."""
+    return {**point, "beta3_deg": None, "beta4_deg": None, "reel_speed4_m_s": None}
 
 
 def _grid_runs(points):
