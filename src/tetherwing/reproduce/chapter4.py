@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 
 from ..scenario import load_preset
+from ..sweep.rows import result_row
 from .common import Item, fmt_w, histories, lines_figure, pct, peak, run, scan
 
 CLRS_KEYS = ("beta1_deg", "beta2_deg", "theta_switch_deg", "reel_speed2_m_s")
@@ -26,10 +27,8 @@ def _grid_runs(points):
     base = load_preset("clrs")
     out = []
     for pt in points:
-        r = run_scenario(base.with_updates(clrs_updates(pt)), record=False)
-        out.append({**pt, "completed": r.completed, "average_power_W": r.average_power("accurate"),
-                    "failure_reason": "" if r.failure is None else r.failure.reason,
-                    "failure_phase": -1 if r.failure is None else r.failure.phase_index})
+        row = result_row(run_scenario(base.with_updates(clrs_updates(pt)), record=False))
+        out.append({**pt, **{c: row[c] for c in ("completed", "average_power_W", "failure_reason", "failure_phase")}})
     return out
 
 

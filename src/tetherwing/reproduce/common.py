@@ -20,6 +20,7 @@ from ..models import InitialState
 from ..plotting import write_result_figures
 from ..scenario import load_preset
 from ..simulation import run_scenario, simulate
+from ..sweep.rows import result_row
 
 rad = math.radians
 ENGINE = "compiled"
@@ -92,6 +93,9 @@ def pct(ours, thesis):
     return f"{100.0 * (ours / thesis - 1.0):+.1f} %"
 
 
+SCAN_COLUMNS = ("completed", "failure_reason", "average_power_W", "average_power_thesis_W", "segment_duration_s")
+
+
 def scan(preset, key, values, extra=None):
     """Run ``preset`` at each value of ``key``; DataFrame of key, completed, power (both metrics), durations."""
     base = load_preset(preset)
@@ -99,12 +103,8 @@ def scan(preset, key, values, extra=None):
         base = base.with_updates(extra)
     rows = []
     for v in values:
-        r = run_scenario(base.with_updates({key: float(v)}), engine=ENGINE, record=False)
-        seg = r.last_complete_segment()
-        rows.append({key: float(v), "completed": r.completed,
-                     "failure_reason": "" if r.failure is None else r.failure.reason,
-                     "average_power_W": r.average_power("accurate"), "average_power_thesis_W": r.average_power("thesis"),
-                     "segment_duration_s": None if seg is None else seg.duration_s})
+        row = result_row(run_scenario(base.with_updates({key: float(v)}), engine=ENGINE, record=False))
+        rows.append({key: float(v), **{c: row[c] for c in SCAN_COLUMNS}})
     return pd.DataFrame(rows)
 
 
