@@ -35,7 +35,7 @@ def test_every_registered_bridle_law_is_dispatched():
         phase = plan.phase(i)
         for _ in range(20):
             y = np.array([rng.uniform(-1.5, 1.5), rng.uniform(-0.1, 0.1), 100.0, 0.0])
-            direct = LAW_FUNCTIONS[phase.law].py_func(0.0, y, plan.model, phase.law_params)
+            direct = LAW_FUNCTIONS[phase.law].py_func(0.0, y, plan.model, phase)
             assert bridle_command(0.0, y, plan.model, phase) == pytest.approx(direct, abs=1e-12)
 
 

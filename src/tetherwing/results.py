@@ -149,7 +149,10 @@ class Result:
     metric : str
         Metric of ``average_power_W``: ``accurate`` or ``thesis``.
     loyd_limit_W : float
-        Loyd's crosswind limit for this wing and wind [W].
+        Loyd's crosswind limit for this wing and wind [W], at the mean wind speed ``loyd_wind_m_s`` [m s⁻¹]
+        (the time average over the run; V_inf for a steady wind).
+    wind : str
+        The wind model, described.
     timeseries : dict of ndarray or None
         Named signals (see ``to_pandas``).
     """
@@ -171,6 +174,8 @@ class Result:
     solver: Dict[str, float] = field(default_factory=dict)
     timeseries: Optional[Dict[str, np.ndarray]] = None
     effects: Dict[str, bool] = field(default_factory=dict)
+    loyd_wind_m_s: Optional[float] = None
+    wind: str = ""
 
     # -- headline numbers ----------------------------------------------------
     @property
@@ -275,6 +280,8 @@ class Result:
             "net_power_metric": self.net_power_metric,
             "loyd_ratio": self.loyd_ratio(),
             "loyd_limit_W": self.loyd_limit_W,
+            "loyd_wind_m_s": self.loyd_wind_m_s,
+            "wind": self.wind,
             "loyd_point": {"alpha_deg": self.loyd_alpha_deg, "lift_coefficient": self.loyd_lift_coefficient,
                            "drag_coefficient": self.loyd_drag_coefficient},
             "segment_kind": self.segment_kind,

@@ -81,6 +81,9 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
         segments.append(SegmentRecord(seg.kind, seg.index, done, t0, t1, dur, e, e_th, e / dur if ok else None,
                                       e_th / dur if ok else None, e_el, e_el / dur if ok else None))
     alpha, c_l, c_d = system.wing.loyd_point()
+    # Loyd's limit at the mean wind of the run (V_inf itself for a steady wind)
+    t_run = phases[-1].t_end_s if phases else 0.0
+    loyd_wind = system.wind.mean_speed(0.0, t_run)
     tension = None
     if system.kind == SYSTEM_TETHER:  # the boom's phases carry no tension
         lows = [p.tension_min_N for p in phases if np.isfinite(p.tension_min_N)]
@@ -95,9 +98,10 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
     result = Result(
         name=name, system=system.label, schedule=schedule.name, engine=engine, metric=metric,
         completed=failure is None and len(phases) == len(schedule.phases), failure=failure,
-        phases=phases, segments=segments, loyd_limit_W=float(system.loyd_limit_W()),
+        phases=phases, segments=segments, loyd_limit_W=float(system.loyd_limit_W(loyd_wind)),
         loyd_alpha_deg=math.degrees(alpha), loyd_lift_coefficient=float(c_l), loyd_drag_coefficient=float(c_d),
-        tension=tension, solver=solver, effects=effects_of(system),
+        tension=tension, solver=solver, effects=effects_of(system), loyd_wind_m_s=float(loyd_wind),
+        wind=system.wind.describe(),
     )
     if record and out.samples_t is not None:
         result.timeseries = timeseries(plan, out)

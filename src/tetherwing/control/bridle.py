@@ -15,7 +15,7 @@ from typing import Optional
 import numpy as np
 
 from ..physics import torque_table
-from ..physics.layout import LAW_FIXED, LAW_TABLE
+from ..physics.layout import LAW_ALPHA, LAW_FIXED, LAW_TABLE
 
 
 class BridleLaw:
@@ -61,6 +61,36 @@ class FixedBridle(BridleLaw):
 
     def describe(self):
         return f"fixed {math.degrees(self.beta_rad):.6g} deg"
+
+
+@dataclass(frozen=True)
+class AlphaTrackingBridle(BridleLaw):
+    """beta set so that the angle of attack is a target: beta = alpha_target + gamma (``physics.laws``).
+
+    The wing measures its inflow angle gamma (between the tether or boom and the apparent wind, a
+    vane on the bridle) and commands beta at once; a bridle actuator (``BridleActuator``) follows
+    the command with its lag and rate limit, so that alpha then departs from the target.
+
+    Parameters
+    ----------
+    alpha_rad : float
+        Target angle of attack [rad].
+    """
+
+    alpha_rad: float
+    code = LAW_ALPHA
+    name = "alpha-tracking"
+
+    def law_parameters(self, system, tables):
+        return (float(self.alpha_rad),)
+
+    def describe(self):
+        return f"alpha-tracking {math.degrees(self.alpha_rad):.6g} deg"
+
+
+def as_law(bridle):
+    """A bridle law from a law or a fixed angle [rad] (the schedules' shorthand)."""
+    return bridle if isinstance(bridle, BridleLaw) else FixedBridle(float(bridle))
 
 
 @dataclass(frozen=True)
@@ -164,4 +194,4 @@ class TorqueMaxBridle(BridleLaw):
         return table
 
 
-BRIDLE_LAWS = {law.name: law for law in (FixedBridle, TorqueMaxBridle)}  # scenario name -> law
+BRIDLE_LAWS = {law.name: law for law in (FixedBridle, TorqueMaxBridle, AlphaTrackingBridle)}  # scenario name -> law

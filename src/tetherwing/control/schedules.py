@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Tuple
 
-from .bridle import FixedBridle
+from .bridle import as_law
 from .end_conditions import LengthReaches, ThetaDotReaches, ThetaReaches
 from .phases import DEFAULT_MAX_DURATION_S, Phase
 
@@ -79,9 +79,9 @@ def half_cycle(beta1_rad, reel_speed1_m_s, theta_dot_target_rad_s, beta2_rad, re
                theta_dot_final_rad_s=0.0, max_duration_s=DEFAULT_MAX_DURATION_S):
     """Chapter 3: reel in at l'_1 until theta' reaches its target, then reel out until theta' = final."""
     phases = (
-        Phase(f"phase 1 ({reel_label(reel_speed1_m_s)})", FixedBridle(beta1_rad), ThetaDotReaches(theta_dot_target_rad_s),
+        Phase(f"phase 1 ({reel_label(reel_speed1_m_s)})", as_law(beta1_rad), ThetaDotReaches(theta_dot_target_rad_s),
               reel_speed1_m_s, max_duration_s, cycle=1),
-        Phase(f"phase 2 ({reel_label(reel_speed2_m_s)})", FixedBridle(beta2_rad), ThetaDotReaches(theta_dot_final_rad_s),
+        Phase(f"phase 2 ({reel_label(reel_speed2_m_s)})", as_law(beta2_rad), ThetaDotReaches(theta_dot_final_rad_s),
               reel_speed2_m_s, max_duration_s, cycle=1),
     )
     return Schedule("half-cycle", phases, (Segment("half-cycle", 1, 0, 1),))
@@ -89,7 +89,7 @@ def half_cycle(beta1_rad, reel_speed1_m_s, theta_dot_target_rad_s, beta2_rad, re
 
 @dataclass(frozen=True)
 class StrokePhase:
-    """One of the four phases of a CLRS/RRS cycle: fixed beta, reel speed, end angle."""
+    """One of the four phases of a CLRS/RRS cycle: bridle angle [rad] or law, reel speed [m s⁻¹], end angle [rad]."""
 
     beta_rad: float
     reel_speed_m_s: float
@@ -113,10 +113,10 @@ def reeling_sets(strokes, retraction_beta_rad, retraction_speed_m_s, retraction_
         first = len(phases)
         for c in range(1, cycles_per_set + 1):
             for k, sp in enumerate(strokes, start=1):
-                phases.append(Phase(f"phase {k} ({reel_label(sp.reel_speed_m_s)})", FixedBridle(sp.beta_rad),
+                phases.append(Phase(f"phase {k} ({reel_label(sp.reel_speed_m_s)})", as_law(sp.beta_rad),
                                     ThetaReaches(sp.end_theta_rad), sp.reel_speed_m_s, max_duration_s,
                                     cycle=c, set=s))
-        phases.append(Phase("phase 5 (retraction)", FixedBridle(retraction_beta_rad),
+        phases.append(Phase("phase 5 (retraction)", as_law(retraction_beta_rad),
                             LengthReaches(retraction_length_m), retraction_speed_m_s, max_duration_s, set=s))
         segments.append(Segment("set", s, first, len(phases) - 1))
     return Schedule("set", tuple(phases), tuple(segments))

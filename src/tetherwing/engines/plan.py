@@ -110,10 +110,16 @@ class Plan:
         """The tether floor [m]."""
         return float(self.model.params[P_MIN_LENGTH])
 
-    def phase(self, i) -> PhaseSpec:
-        """The record the right-hand side reads for phase ``i``."""
+    def phase(self, i, t=0.0) -> PhaseSpec:
+        """The record the right-hand side reads for phase ``i`` at time ``t`` [s] (the wind's row in force)."""
         ph = self.phases
-        return PhaseSpec(int(ph.law[i]), ph.law_params[i], float(ph.reel_speed[i]))
+        return PhaseSpec(int(ph.law[i]), ph.law_params[i], float(ph.reel_speed[i]), self.wind_row(t))
+
+    def wind_row(self, t):
+        """Row of the model's wind table in force at time ``t`` [s]; -1 for a steady wind (``physics.wind``)."""
+        if self.model.wind_table.shape[0] == 0:
+            return -1
+        return int(np.searchsorted(self.model.wind_knots, t, side="right"))
 
 
 def optional_states(system):
@@ -151,8 +157,9 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     slots = np.full(N_OPTIONAL, -1, dtype=np.int64)
     for k, s_id in enumerate(extra):
         slots[s_id] = len(STATE_NAMES) + k
+    knots, wind_table = system.wind.table()
     model = Model(int(system.kind), system.parameter_vector(), polar.alpha_rad, polar.cl, polar.cd, spec, cos_t,
-                  sin_t, slots)
+                  sin_t, slots, knots, wind_table)
     table = PhaseTable(
         law=np.array([ph.bridle.code for ph in phases], dtype=np.int64),
         law_params=law_params,
@@ -165,7 +172,8 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     y0[Y_THETA] = initial.theta_rad
     y0[Y_THETA_DOT] = initial.theta_dot_rad_s
     y0[Y_LENGTH] = initial.length_m
-    first = PhaseSpec(int(table.law[0]), table.law_params[0], float(table.reel_speed[0]))
+    first = PhaseSpec(int(table.law[0]), table.law_params[0], float(table.reel_speed[0]),
+                      -1 if wind_table.shape[0] == 0 else int(np.searchsorted(knots, 0.0, side="right")))
     # optional states start where the thesis's model would be: the reel speed and bridle angle as commanded
     if slots[S_REEL_SPEED] >= 0:
         y0[slots[S_REEL_SPEED]] = commanded_speed.py_func(first.reel_speed, model.params)

@@ -16,10 +16,10 @@ import numpy as np
 from ..physics import angle_of_attack_at, fold_angle
 from ..physics.polar import segment_of
 from ..physics.jit import allocating, kernel
-from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, LAW_FIXED, OUTCOME_AT_REST, OUTCOME_COMPLETED,
-                              OUTCOME_NON_FINITE, OUTCOME_NOT_RUN, OUTCOME_REVERSED, OUTCOME_TETHER_LENGTH,
-                              OUTCOME_UNREACHABLE,
-                              SYSTEM_TETHER, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, LAW_ALPHA, LAW_FIXED, OUTCOME_AT_REST,
+                              OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN, OUTCOME_REVERSED,
+                              OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, S_BETA, SYSTEM_TETHER, Y_LENGTH, Y_THETA,
+                              Y_THETA_DOT)
 
 Watch = namedtuple("Watch", (
     "end_kind",         # END_* of the phase's end condition
@@ -197,9 +197,11 @@ def trapezoid(t, y):
 # node inside every table cell, so there are no smooth pieces to split into.
 
 @kernel
-def splits(law, split_kinks):
-    """Whether a phase with this bridle law is integrated piece by piece."""
-    return split_kinks and law == LAW_FIXED
+def splits(law, split_kinks, model):
+    """Whether a phase with this bridle law is integrated piece by piece: a fixed beta, or the alpha-tracking
+    law through an actuator (alpha moves with the actuator's lag; without one alpha is its target, constant,
+    and crosses no node)."""
+    return split_kinks and (law == LAW_FIXED or (law == LAW_ALPHA and model.slots[S_BETA] >= 0))
 
 
 @kernel

@@ -37,9 +37,12 @@ EPS = np.finfo(float).eps
 class _Model:
     """The plan's right-hand side at one phase, callable from Python: (t, y, piece) -> (dy/dt, aux)."""
 
-    def __init__(self, plan, i):
+    def __init__(self, plan, i, t0):
+        self.plan = plan
+        self.index = i
         self.model = tuple(plan.model)
-        self.phase = tuple(plan.phase(i))
+        self.spec = plan.phase(i, t0)  # the wind's row in force: integration never steps across a knot
+        self.phase = tuple(self.spec)
         self.n_state, self.n_aux = plan.n_state, plan.n_aux
         self.nodes = plan.model.nodes
 
@@ -47,6 +50,25 @@ class _Model:
         dydt = np.empty(self.n_state)
         aux = np.empty(self.n_aux)
         rhs_tuples(t, y, self.model, self.phase, piece, dydt, aux)
+        return dydt, aux
+
+    @property
+    def next_knot(self):
+        """Time [s] where the wind's row in force ends (inf: no further knot)."""
+        row, knots = self.spec.wind, self.plan.model.wind_knots
+        return float(knots[row]) if 0 <= row < knots.size else np.inf
+
+    def next_row(self):
+        """Move on to the wind's next row (at its knot)."""
+        self.spec = self.spec._replace(wind=self.spec.wind + 1)
+        self.phase = tuple(self.spec)
+
+    def at(self, t, y):
+        """(dy/dt, aux) at (t, y) with the wind's row in force at t, for records after the integration."""
+        dydt = np.empty(self.n_state)
+        aux = np.empty(self.n_aux)
+        steady = self.spec.wind < 0
+        rhs_tuples(t, y, self.model, self.phase if steady else tuple(self.plan.phase(self.index, t)), -1, dydt, aux)
         return dydt, aux
 
     def alpha(self, t, y):
@@ -156,13 +178,13 @@ class ScipyEngine(Engine):
         from scipy.optimize import brentq, minimize_scalar
 
         bases = {"DOP853": DOP853, "RK45": RK45}
-        model = _Model(plan, i)
+        model = _Model(plan, i, t0)
         phases, run = plan.phases, plan.run
         ldot = float(phases.reel_speed[i])
         kind, target = int(phases.end_kind[i]), float(phases.end_value[i])
         out.t_start[i] = t0
         y0 = y0.copy()
-        settle_mode(t0, y0, plan.model, plan.phase(i), model(t0, y0)[1])  # a taut tether that pushes goes slack
+        settle_mode(t0, y0, plan.model, model.spec, model(t0, y0)[1])  # a taut tether that pushes goes slack
         verdict, sign = start_check(plan.system, kind, target, ldot, y0[Y_THETA], y0[Y_THETA_DOT], y0[Y_LENGTH],
                                     model(t0, y0)[0][Y_THETA_DOT], plan.min_length, run.rest_theta_dot,
                                     run.rest_theta_ddot)
@@ -176,8 +198,8 @@ class ScipyEngine(Engine):
         # the rules in slot order, with their outcome and whether each is watched; then the two piece edges
         codes = (OUTCOME_COMPLETED, OUTCOME_REVERSED, OUTCOME_AT_REST, OUTCOME_TETHER_LENGTH)
         active = (True, watch.reversal, watch.rest, watch.floor)
-        split = splits(int(phases.law[i]), run.split_kinks)
-        seg = current_segment(t0, y0, plan.model, plan.phase(i)) if split else -1
+        split = splits(int(phases.law[i]), run.split_kinks, plan.model)
+        seg = current_segment(t0, y0, plan.model, model.spec) if split else -1
         watch_tension = plan.system == SYSTEM_TETHER
         t_limit = t0 + float(phases.max_duration[i])
         flags = {"non_finite": False}
@@ -190,10 +212,21 @@ class ScipyEngine(Engine):
         modes = bool(has_modes(plan.model))
         verdict = None
         while verdict is None:  # one solver per smooth piece
+            if t >= model.next_knot:
+                # a knot of the wind: its next formula from here on (a step of the wind makes alpha and the
+                # tension jump; a taut tether may go slack), on a new solver
+                model.next_row()
+                y = y.copy()
+                settle_mode(t, y, plan.model, model.spec, model(t, y)[1])
+                seg = current_segment(t, y, plan.model, model.spec) if split else -1
+                bounces = 0
+                clamp = -1
+                continue
             pin = seg if (split and bounces < 2) else -1
             # the state sits on a polar node that the dynamics push it back onto from both sides: step across
             # it without splitting for a few steps, then resume
             t_stop = min(t_limit, t + 4.0 * last_step) if (split and bounces >= 2) else t_limit
+            t_stop = min(t_stop, model.next_knot)
 
             def fun(tt, yy, pin=pin):
                 dydt = model(tt, yy, pin)[0]
@@ -302,8 +335,8 @@ class ScipyEngine(Engine):
                         verdict = tie
                         break
                     # a mode event (the tether going slack or snapping taut): reset the state and restart there
-                    switch_mode(hit - MODES[0], t, y, plan.model, plan.phase(i))
-                    seg = current_segment(t, y, plan.model, plan.phase(i)) if split else -1
+                    switch_mode(hit - MODES[0], t, y, plan.model, model.spec)
+                    seg = current_segment(t, y, plan.model, model.spec) if split else -1
                     bounces = 0
                     clamp = MODES[0]
                     break
@@ -330,13 +363,13 @@ class ScipyEngine(Engine):
                 t, y = t1, y1
                 r0, rate0 = r1, rate1
                 if t >= t_stop:
-                    if t_stop < t_limit:  # the unsplit stretch across a node is over: resume splitting
+                    if t >= t_limit:
+                        verdict = OUTCOME_TIME_LIMIT
+                    elif t < model.next_knot:  # the unsplit stretch across a node is over: resume splitting
                         bounces = 0
                         clamp = -1
-                        seg = current_segment(t, y, plan.model, plan.phase(i)) if split else -1
-                    else:
-                        verdict = OUTCOME_TIME_LIMIT
-                    break
+                        seg = current_segment(t, y, plan.model, model.spec) if split else -1
+                    break  # (on a knot of the wind, the loop's head moves on to its next row)
             n_rhs += solver.nfev
         y1 = y.copy()
         if not np.all(np.isfinite(y1)):
@@ -366,14 +399,14 @@ class ScipyEngine(Engine):
         out.n_rhs[i] = n_rhs
         if dense is None:
             out.energy_thesis[i] = 0.0
-            a0 = model(t0, y0)[1]
+            a0 = model.at(t0, y0)[1]
             out.tension_min[i] = out.tension_max[i] = a0[A_TENSION]
             out.alpha_max[i] = abs(a0[A_ALPHA])
             out.aux_max[i] = a0
             return
 
         def aux(t, y=None):
-            return model(t, dense(t)[:, 0] if y is None else y)[1]
+            return model.at(t, dense(t)[:, 0] if y is None else y)[1]
         grid = thesis_grid(t0, t1, plan.run.thesis_t_final, plan.run.thesis_samples)
         ys = dense(grid)
         ys[:, 0], ys[:, -1] = y0, y1

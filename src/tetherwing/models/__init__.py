@@ -4,5 +4,7 @@ from .effects import BridleActuator, TetherLine, Winch
 from .polar import Polar
 from .state import InitialState
 from .systems import RigidBoom, TetheredWing, Wind, Wing
+from .wind import ExtremeDirectionChange, ExtremeOperatingGust, SteadyWind, WindHistory, WindSeries
 
-__all__ = ["BridleActuator", "InitialState", "Polar", "RigidBoom", "TetherLine", "TetheredWing", "Winch", "Wind", "Wing"]
+__all__ = ["BridleActuator", "ExtremeDirectionChange", "ExtremeOperatingGust", "InitialState", "Polar", "RigidBoom",
+           "SteadyWind", "TetherLine", "TetheredWing", "Winch", "Wind", "WindHistory", "WindSeries", "Wing"]

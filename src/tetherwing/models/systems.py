@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Optional
 
 import numpy as np
 
@@ -18,24 +19,46 @@ from ..physics.layout import (CONTROL_GENERATOR, CONTROL_SPEED, CONTROL_TENSION,
                               P_WINCH_TENSION_SETPOINT, P_WINCH_TIME_CONSTANT, P_WING_MASS, SYSTEM_BOOM, SYSTEM_TETHER)
 from .effects import BridleActuator, TetherLine, Winch
 from .polar import Polar
+from .wind import SteadyWind, WindHistory
 
 CONTROLS = {"speed": CONTROL_SPEED, "generator": CONTROL_GENERATOR, "tension": CONTROL_TENSION}
 
 
 @dataclass(frozen=True)
 class Wind:
-    """Uniform free stream.
+    """Free stream, uniform in the plane of motion.
 
     Parameters
     ----------
     speed_m_s : float
-        V_inf [m s⁻¹].
+        V_inf [m s⁻¹]: the steady wind, or the reference speed of a varying one (its mean, the hub speed
+        of an IEC event; reeling factors scale with it).
     density_kg_m3 : float
         rho [kg m⁻³]; 1.23 for air (Appendix A), about 1000 for water.
+    history : WindHistory, optional
+        How the wind varies in time (``models.wind``); None: steady at ``speed_m_s``.
     """
 
     speed_m_s: float
     density_kg_m3: float = 1.23
+    history: Optional[WindHistory] = None
+
+    @property
+    def steady(self):
+        return self.history is None or isinstance(self.history, SteadyWind)
+
+    def table(self):
+        """The engines' wind table (``physics.wind``): knots [s] and rows; empty for a steady wind."""
+        return (self.history or SteadyWind(self.speed_m_s)).table()
+
+    def mean_speed(self, t0_s, t1_s):
+        """Time average of the wind speed over [t0, t1] [m s⁻¹]; V_inf for a steady wind."""
+        if self.steady:
+            return float(self.speed_m_s)
+        return self.history.mean_speed(t0_s, t1_s)
+
+    def describe(self):
+        return f"steady {self.speed_m_s:g} m/s" if self.steady else self.history.describe()
 
 
 @dataclass(frozen=True)
@@ -126,10 +149,12 @@ class _System:
         """Every effect beyond the thesis is off: the thesis's equations, bit for bit."""
         return self.actuator.neutral and not self.wing.added_mass
 
-    def loyd_limit_W(self):
-        """Loyd's crosswind limit (2/27) rho S V^3 C_L (C_L/C_D)^2 at the best polar point [W]."""
+    def loyd_limit_W(self, wind_speed_m_s=None):
+        """Loyd's crosswind limit (2/27) rho S V^3 C_L (C_L/C_D)^2 at the best polar point [W], at V_inf or at
+        ``wind_speed_m_s`` [m s⁻¹] (the mean of a varying wind)."""
         _, c_l, c_d = self.wing.loyd_point()
-        return loyd_power(self.wind.density_kg_m3, self.wing.area_m2, self.wind.speed_m_s, c_l, c_d)
+        v = self.wind.speed_m_s if wind_speed_m_s is None else wind_speed_m_s
+        return loyd_power(self.wind.density_kg_m3, self.wing.area_m2, v, c_l, c_d)
 
 
 @dataclass(frozen=True)

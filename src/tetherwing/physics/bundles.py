@@ -19,10 +19,13 @@ Model = namedtuple("Model", (
     "table_cos",   # bridle tables: cos beta* on the grid, (n_tables, n_theta, n_theta_dot)
     "table_sin",   # bridle tables: sin beta* on the grid
     "slots",       # int64[N_OPTIONAL]: index of each optional state S_* in y, -1 where absent (layout)
+    "wind_knots",  # float64[n]: times where the free stream's formula changes [s] (empty: steady)
+    "wind_table",  # float64[n + 1, N_WIND_COLUMNS]: the formula between the knots (layout, physics.wind)
 ))
 
 PhaseSpec = namedtuple("PhaseSpec", (
     "law",         # bridle law code LAW_* (layout)
     "law_params",  # float64[N_LAW_PARAMS]: the law's parameters (physics.laws)
     "reel_speed",  # prescribed reel speed l' [m s-1] (0 for the rigid boom)
+    "wind",        # row of model.wind_table in force (int; -1: the steady V_inf of the parameters)
 ))

@@ -13,10 +13,10 @@ from .jit import inlined, kernel
 from .laws import bridle_command
 from .layout import (A_ALPHA, A_BETA, A_BETA_COMMAND, A_DRAG, A_DRAG_COEFFICIENT, A_ELECTRICAL_POWER, A_LIFT,
                      A_LIFT_COEFFICIENT, A_LIMIT_DEMAND, A_MACHINE_FORCE, A_POWER, A_REEL_SPEED, A_SPEED,
-                     A_TAUT_TENSION, A_TENSION, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH, P_DENSITY, P_EFFECTS,
-                     P_GENERATOR_CONSTANT, P_INERTIA, P_LIFT_FACTOR, P_SPAN_EFFICIENCY, P_WIND_SPEED, P_WING_MASS,
-                     SYSTEM_BOOM, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
-from .realistic import general_kinematics, general_rhs
+                     A_TAUT_TENSION, A_TENSION, A_WIND_DIRECTION, A_WIND_SPEED, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH,
+                     P_DENSITY, P_EFFECTS, P_GENERATOR_CONSTANT, P_INERTIA, P_LIFT_FACTOR, P_SPAN_EFFICIENCY,
+                     P_WIND_SPEED, P_WING_MASS, SYSTEM_BOOM, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+from .realistic import general_kinematics, general_rhs_at
 from .tether import drum_power, tether_angular_acceleration, tether_tension
 from .wind import free_stream
 
@@ -82,17 +82,20 @@ def rhs(t, y, model, phase, piece, dydt, aux):
     """dy/dt into ``dydt`` and the auxiliary outputs into ``aux`` (slots of ``layout``) at (t, y).
 
     The thesis's model, or with any effect beyond it on (``P_EFFECTS``) the general one of
-    ``realistic``. Inlined where the integrator evaluates its stages; ``rhs_at`` is the same
-    function compiled once for every other caller.
+    ``realistic``, compiled once (``general_rhs_at``: inlined at every stage, it made a cold
+    start take minutes). Inlined where the integrator evaluates its stages; ``rhs_at`` is the
+    same function compiled once for every other caller.
     """
     if model.params[P_EFFECTS] > 0.0:
-        general_rhs(t, y, model, phase, piece, dydt, aux)
+        general_rhs_at(t, y, model, phase, piece, dydt, aux)
         return
     beta = bridle_command(t, y, model, phase)
     r, r_dot = wing_radius(model.kind, y[Y_LENGTH], phase.reel_speed, model.params)
     theta_dot = y[Y_THETA_DOT]
+    wind, direction = free_stream(t, model, phase)
+    # the forces in the wind's frame (physics.wind); theta - 0.0 is theta: a steady wind changes no bit
     acc, power, tension, alpha, speed, c_l, c_d, lift, drag = derivatives_at(
-        model.kind, y[Y_THETA], theta_dot, r, r_dot, beta, free_stream(t, model), model.params, model.nodes,
+        model.kind, y[Y_THETA] - direction, theta_dot, r, r_dot, beta, wind, model.params, model.nodes,
         model.cl, model.cd, piece)
     dydt[Y_THETA] = theta_dot
     dydt[Y_THETA_DOT] = acc
@@ -113,6 +116,8 @@ def rhs(t, y, model, phase, piece, dydt, aux):
     aux[A_BETA_COMMAND] = beta
     aux[A_TAUT_TENSION] = tension
     aux[A_LIMIT_DEMAND] = 0.0
+    aux[A_WIND_SPEED] = wind
+    aux[A_WIND_DIRECTION] = direction
 
 
 @kernel
@@ -129,7 +134,8 @@ def angle_of_attack_at(t, y, model, phase):
     else:
         beta = bridle_command(t, y, model, phase)
         r, r_dot = wing_radius(model.kind, y[Y_LENGTH], phase.reel_speed, model.params)
-    return flow(y[Y_THETA], y[Y_THETA_DOT], r, r_dot, beta, free_stream(t, model))[2]
+    wind, direction = free_stream(t, model, phase)
+    return flow(y[Y_THETA] - direction, y[Y_THETA_DOT], r, r_dot, beta, wind)[2]
 
 
 # Entry points for Python callers that cross into compiled code many times (the scipy engine):

@@ -99,9 +99,11 @@ A_REEL_SPEED = 11        # drum reel speed [m s-1]
 A_BETA_COMMAND = 12      # bridle angle the law commands [rad] (= beta without an actuator)
 A_TAUT_TENSION = 13      # tension the tether would carry taut [N]: negative where a slack tether goes slack
 A_LIMIT_DEMAND = 14      # the winch's demand as a fraction of its limit (force, power or speed) [-]: > 1 is limited
+A_WIND_SPEED = 15        # free-stream speed V(t) [m s-1]
+A_WIND_DIRECTION = 16    # free-stream direction phi(t) from the i axis, positive towards +theta [rad]
 AUX_NAMES = ("tension_N", "alpha_rad", "apparent_wind_m_s", "beta_rad", "power_W", "lift_coefficient",
              "drag_coefficient", "lift_N", "drag_N", "electrical_power_W", "machine_force_N", "drum_speed_m_s",
-             "beta_command_rad", "taut_tension_N", "winch_demand")
+             "beta_command_rad", "taut_tension_N", "winch_demand", "wind_speed_m_s", "wind_direction_rad")
 N_AUX = len(AUX_NAMES)
 
 # --- mode events of the model (physics.modes): where the dynamics change form, with a reset
@@ -112,7 +114,22 @@ N_MODE_EVENTS = 2
 # --- bridle laws (the compiled dispatch is physics.laws.bridle_command)
 LAW_FIXED = 0
 LAW_TABLE = 1
+LAW_ALPHA = 2     # angle-of-attack tracking: beta = alpha_target + gamma (the inflow angle)
 N_LAW_PARAMS = 2  # parameters a law may take per phase (physics.laws); more need only a larger number here
+
+# --- the free stream (physics.wind): uniform in the plane, piecewise in time. model.wind_knots holds the
+# times where its formula changes (the engines' steps end there); row k of model.wind_table is the formula
+# on [knot k-1, knot k), the last row from the last knot on; phase.wind is the row in force (-1: steady V_inf)
+WIND_LINEAR = 0   # V = a + b tau, phi = c + d tau (steps, ramps, series)
+WIND_EOG = 1      # IEC extreme operating gust: V = a - 0.37 b sin(3 pi tau / c) (1 - cos(2 pi tau / c)), phi = d
+WIND_EDC = 2      # IEC extreme direction change: V = a, phi = d + b (1 - cos(pi tau / c)) / 2
+W_KIND = 0        # columns of a wind_table row: the formula, ...
+W_T_REF = 1       # ... the time tau counts from [s], ...
+W_A = 2           # ... and its coefficients a, b, c, d (units as the formula says)
+W_B = 3
+W_C = 4
+W_D = 5
+N_WIND_COLUMNS = 6
 
 # --- end conditions
 END_THETA = 0

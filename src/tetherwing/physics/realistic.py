@@ -27,21 +27,22 @@ import math
 from .actuator import bridle_rate
 from .aerodynamics import aerodynamic_force, flow
 from .added_mass import chord_normal
-from .jit import inlined
+from .jit import inlined, kernel
+from .kinematics import wing_motion
 from .laws import bridle_command
 from .layout import (A_ALPHA, A_BETA, A_BETA_COMMAND, A_DRAG, A_DRAG_COEFFICIENT, A_ELECTRICAL_POWER, A_LIFT,
                      A_LIFT_COEFFICIENT, A_LIMIT_DEMAND, A_MACHINE_FORCE, A_POWER, A_REEL_SPEED, A_SPEED,
-                     A_TAUT_TENSION, A_TENSION, CONTROL_SPEED, P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH,
-                     P_DENSITY, P_GENERATOR_CONSTANT, P_INERTIA,
-                     P_DRUM_MASS, P_LIFT_FACTOR, P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY,
-                     P_TETHER_LINE_DENSITY, P_WING_MASS, P_WINCH_SPEED_LIMIT, S_BETA, S_ELECTRICAL, S_LIMIT_TIME,
-                     S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS,
-                     S_WINCH_LOSS, SYSTEM_BOOM, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+                     A_TAUT_TENSION, A_TENSION, A_WIND_DIRECTION, A_WIND_SPEED, CONTROL_SPEED, P_ADDED_MASS, P_AREA,
+                     P_ASPECT_RATIO, P_DENSITY, P_DRUM_MASS, P_GENERATOR_CONSTANT, P_INERTIA, P_LIFT_FACTOR,
+                     P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_LINE_DENSITY, P_WINCH_SPEED_LIMIT,
+                     P_WING_MASS, SYSTEM_BOOM, S_BETA, S_ELECTRICAL, S_LIMIT_TIME, S_RADIUS, S_RADIUS_RATE,
+                     S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_WINCH_LOSS, Y_ENERGY, Y_LENGTH,
+                     Y_THETA, Y_THETA_DOT)
 from .polar import piece_coefficients
 from .tether import tether_angular_acceleration, tether_tension
 from .tether_drag import tether_drag_coefficient
 from .wind import free_stream
-from .winch import (commanded_speed, electrical_power, force_limit, friction_force, speed_control_acceleration,
+from .winch import (electrical_power, force_limit, friction_force, speed_control_acceleration,
                     torque_control_force)
 
 
@@ -111,17 +112,11 @@ def reel_control(phase, p):
 @inlined
 def general_kinematics(t, y, model, phase):
     """(beta [rad], beta command [rad], l' [m s⁻¹], slack, r [m], r' [m s⁻¹]) at (t, y)."""
-    p = model.params
     slots = model.slots
     beta_command = bridle_command(t, y, model, phase)
     beta = y[slots[S_BETA]] if slots[S_BETA] >= 0 else beta_command
-    if model.kind == SYSTEM_BOOM:
-        return beta, beta_command, 0.0, False, p[P_BOOM_LENGTH], 0.0
-    l_dot = y[slots[S_REEL_SPEED]] if slots[S_REEL_SPEED] >= 0 else commanded_speed(phase.reel_speed, p)
-    slack = slots[S_SLACK] >= 0 and y[slots[S_SLACK]] > 0.5
-    if slack:
-        return beta, beta_command, l_dot, True, y[slots[S_RADIUS]], y[slots[S_RADIUS_RATE]]
-    return beta, beta_command, l_dot, False, y[Y_LENGTH], l_dot
+    l_dot, slack, r, r_dot = wing_motion(y, model, phase)
+    return beta, beta_command, l_dot, slack, r, r_dot
 
 
 @inlined
@@ -183,7 +178,8 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
     theta_dot = y[Y_THETA_DOT]
     length = y[Y_LENGTH]
     beta, beta_command, l_dot, slack, r, r_dot = general_kinematics(t, y, model, phase)
-    wind = free_stream(t, model)
+    wind, direction = free_stream(t, model, phase)
+    theta = theta - direction  # the aerodynamics and their projections in the wind's frame (physics.wind)
     vax, vay, alpha = flow(theta, theta_dot, r, r_dot, beta, wind)
     c_l, c_d = piece_coefficients(alpha, piece, model.nodes, model.cl, model.cd, p[P_ASPECT_RATIO],
                                   p[P_SPAN_EFFICIENCY], p[P_LIFT_FACTOR])
@@ -202,6 +198,8 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         _outputs(aux, f_r + m * r * theta_dot * theta_dot, alpha, vax, vay, beta, beta_command,
                  p[P_GENERATOR_CONSTANT] * theta_dot * theta_dot, c_l, c_d, q, 0.0, 0.0, 0.0, p)
         aux[A_ELECTRICAL_POWER] = aux[A_POWER]
+        aux[A_WIND_SPEED] = wind
+        aux[A_WIND_DIRECTION] = direction
         return
     mu = p[P_TETHER_LINE_DENSITY]
     drum_mass = p[P_DRUM_MASS]
@@ -275,3 +273,12 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
     _outputs(aux, tension, alpha, vax, vay, beta, beta_command, mechanical, c_l, c_d, q, machine, l_dot, demand, p)
     aux[A_ELECTRICAL_POWER] = electrical
     aux[A_TAUT_TENSION] = taut_tension
+    aux[A_WIND_SPEED] = wind
+    aux[A_WIND_DIRECTION] = direction
+
+
+@kernel
+def general_rhs_at(t, y, model, phase, piece, dydt, aux):
+    """``general_rhs`` compiled once and called: inlined into every stage of the integrator and every event
+    function, as the thesis's right-hand side is, it multiplied the compile time by ten (3.5 min cold)."""
+    general_rhs(t, y, model, phase, piece, dydt, aux)

@@ -253,7 +253,7 @@ def power_curve_document(*, name, description, speeds_m_s, power_W, controls=Non
         perf = {} if math.isnan(power) else {"power": {"average_cycle_power": float(power)}}
         return {"wind_speed": float(speed), "performance": perf}
 
-    from .. import __version__
+    from .._version import __version__
     tool = {
         "version": __version__,
         "schema_source": SCHEMA_SOURCE,

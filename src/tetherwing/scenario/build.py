@@ -6,10 +6,15 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..control import BridleGrid, FixedBridle, StrokePhase, TorqueMaxBridle, boom_cycles, half_cycle, reeling_sets
+import numpy as np
+
+from ..control import (AlphaTrackingBridle, BridleGrid, FixedBridle, StrokePhase, TorqueMaxBridle, boom_cycles,
+                       half_cycle, reeling_sets)
 from ..engines import SolverOptions
 from ..io import BUILTIN_POLARS, builtin_polar, read_polar_csv
-from ..models import BridleActuator, InitialState, RigidBoom, TetherLine, TetheredWing, Winch, Wind, Wing
+from ..models import (BridleActuator, ExtremeDirectionChange, ExtremeOperatingGust, InitialState, RigidBoom,
+                      TetherLine, TetheredWing, Winch, Wind, WindSeries, Wing)
+from ..wind import EDC_DURATION_S, EOG_DURATION_S, read_wind_file, turbulence_series
 from .schema import resolved
 
 rad = math.radians
@@ -56,6 +61,52 @@ def _winch(w):
                  tension_setpoint_N=w["tension_setpoint_N"] or 0.0)
 
 
+def _table_wind(w, hold):
+    times, speeds, directions = (np.asarray(w[k], dtype=float) for k in ("times_s", "speeds_m_s", "directions_deg"))
+    return WindSeries(times, speeds, np.radians(directions), hold=hold, label=w["model"])
+
+
+def _turbulent_wind(w):
+    series = turbulence_series(w["speed_m_s"], w["turbulence_intensity"], w["length_scale_m"],
+                               spectrum=w["spectrum"], duration_s=w["duration_s"], dt_s=w["dt_s"], seed=w["seed"],
+                               lateral=w["lateral"])
+    along = w["speed_m_s"] + series.u_m_s
+    return WindSeries(series.t_s, np.hypot(along, series.v_m_s), np.arctan2(series.v_m_s, along),
+                      label="turbulence")
+
+
+def _file_wind(w, base_dir):
+    path = Path(w["file"])
+    if not path.is_absolute() and base_dir is not None:
+        path = base_dir / path
+    t, speed, direction = read_wind_file(path)
+    return WindSeries(t, speed, direction, label="file")
+
+
+def _phase_law(sch, k):
+    """Phase k's bridle law: its fixed beta, or the alpha-tracking law at its target (phase 5: where given)."""
+    alpha = sch.get(f"alpha{k}_deg")
+    if sch["bridle_law"] == "alpha-tracking" and alpha is not None:
+        return AlphaTrackingBridle(rad(alpha))
+    return FixedBridle(rad(sch[f"beta{k}_deg"]))
+
+
+WIND_HISTORIES = {  # wind.model -> history (None: steady); the scenario's keys are checked in checks.py
+    "steady": lambda w, base: None,
+    "steps": lambda w, base: _table_wind(w, hold=True),
+    "ramps": lambda w, base: _table_wind(w, hold=False),
+    "eog": lambda w, base: ExtremeOperatingGust(w["speed_m_s"], w["event_start_s"], EOG_DURATION_S, w["gust_m_s"]),
+    "edc": lambda w, base: ExtremeDirectionChange(w["speed_m_s"], w["event_start_s"], EDC_DURATION_S,
+                                                  rad(w["direction_change_deg"])),
+    "turbulence": lambda w, base: _turbulent_wind(w),
+    "file": _file_wind,
+}
+
+
+def _wind(w, base_dir):
+    return Wind(w["speed_m_s"], w["density_kg_m3"], WIND_HISTORIES[w["model"]](w, base_dir))
+
+
 def build(scenario) -> Built:
     d = resolved(scenario.data)
     polar = _polar(d, scenario.base_dir)
@@ -65,7 +116,7 @@ def build(scenario) -> Built:
                 lift_slope_efficiency=d["polar"]["lift_slope_efficiency"], added_mass=w["added_mass"])
     act = d["actuator"]
     actuator = BridleActuator(act["time_constant_s"], _limit(act["max_rate_deg_s"], rad))
-    wind = Wind(d["wind"]["speed_m_s"], d["wind"]["density_kg_m3"])
+    wind = _wind(d["wind"], scenario.base_dir)
     s = d["solver"]
     solver = SolverOptions(method=s["method"], rtol=s["rtol"], atol=s["atol"], rest_theta_dot_rad_s=s["rest_theta_dot_rad_s"],
                            rest_theta_ddot_rad_s2=s["rest_theta_ddot_rad_s2"], thesis_samples=s["thesis_samples"],
@@ -79,6 +130,8 @@ def build(scenario) -> Built:
         br = d["bridle"]
         if br["law"] == "fixed":
             deploy, back = FixedBridle(rad(br["beta_deg"])), FixedBridle(rad(br["return_beta_deg"]))
+        elif br["law"] == "alpha-tracking":
+            deploy, back = AlphaTrackingBridle(rad(br["alpha_deg"])), AlphaTrackingBridle(rad(br["return_alpha_deg"]))
         else:
             grid = BridleGrid(rad(br["table_theta_min_deg"]), rad(br["table_theta_max_deg"]), br["table_theta_points"],
                               br["table_theta_dot_min_rad_s"], br["table_theta_dot_max_rad_s"],
@@ -92,12 +145,12 @@ def build(scenario) -> Built:
         system = TetheredWing(wing, wind, t["min_length_m"], _tether(t), _winch(d["winch"]), actuator)
         initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], t["initial_length_m"])
         if sch["kind"] == "half-cycle":
-            schedule = half_cycle(rad(sch["beta1_deg"]), sch["reel_speed1_m_s"], sch["theta_dot_target_rad_s"],
-                                  rad(sch["beta2_deg"]), sch["reel_speed2_m_s"], sch["theta_dot_final_rad_s"], tmax)
+            schedule = half_cycle(_phase_law(sch, 1), sch["reel_speed1_m_s"], sch["theta_dot_target_rad_s"],
+                                  _phase_law(sch, 2), sch["reel_speed2_m_s"], sch["theta_dot_final_rad_s"], tmax)
         else:
-            strokes = [StrokePhase(rad(sch[f"beta{k}_deg"]), sch[f"reel_speed{k}_m_s"], rad(sch[end]))
+            strokes = [StrokePhase(_phase_law(sch, k), sch[f"reel_speed{k}_m_s"], rad(sch[end]))
                        for k, end in enumerate(("theta_switch_deg", "theta_end_deg", "theta_switch2_deg",
                                                 "theta_end2_deg"), start=1)]
-            schedule = reeling_sets(strokes, rad(sch["beta5_deg"]), sch["reel_speed5_m_s"], sch["retraction_length_m"],
+            schedule = reeling_sets(strokes, _phase_law(sch, 5), sch["reel_speed5_m_s"], sch["retraction_length_m"],
                                     sch["cycles_per_set"], sch["sets"], tmax)
     return Built(system, schedule, initial, solver, s["engine"])

@@ -44,8 +44,89 @@ def _check_winch(w):
             raise InputError(f"winch.{key}: required for reel_out_control: {control}")
 
 
+_WIND_KEYS = {"times_s": ("steps", "ramps"), "speeds_m_s": ("steps", "ramps"), "directions_deg": ("steps", "ramps"),
+              "gust_m_s": ("eog",), "direction_change_deg": ("edc",), "turbulence_intensity": ("turbulence",),
+              "length_scale_m": ("turbulence",)}
+
+
+def _check_wind(w):
+    model = w["model"]
+    for key, models in _WIND_KEYS.items():
+        if w[key] is not None and model not in models:
+            raise InputError(f"wind.{key} is read by wind.model {' and '.join(models)} only (wind.model is {model}); "
+                             "remove it or change the model")
+    if model == "file" and not w["file"]:
+        raise InputError("wind.file: required for wind.model: file (a CSV path with columns t_s, speed_m_s and "
+                         "optionally direction_deg)")
+    if model != "file" and w["file"]:
+        raise InputError(f"wind.file is read by wind.model file only (wind.model is {model})")
+    if model not in ("steps", "ramps"):
+        return
+    for key in ("times_s", "speeds_m_s"):
+        if w[key] is None:
+            raise InputError(f"wind.{key}: required for wind.model: {model} (a list of numbers, one per time)")
+    n = len(w["times_s"])
+    for key in ("speeds_m_s", "directions_deg"):
+        if w[key] is not None and len(w[key]) != n:
+            raise InputError(f"wind.{key} has {len(w[key])} entries; expected {n}, one per entry of wind.times_s")
+    times = w["times_s"]
+    for k in range(1, n):
+        if not times[k] > times[k - 1]:
+            raise InputError(f"wind.times_s[{k}] = {times[k]:g} is not after wind.times_s[{k - 1}] = "
+                             f"{times[k - 1]:g}; the times must increase")
+
+
+def _check_reel_speeds(d):
+    """Each phase's reel speed is given once (as a speed or a reeling factor) and lands in range."""
+    sched = d.get("schedule", {})
+    for k in range(1, 6):
+        speed, factor = sched.get(f"reel_speed{k}_m_s"), sched.get(f"reeling_factor{k}")
+        if speed is not None and factor is not None:
+            raise InputError(f"schedule.reel_speed{k}_m_s and schedule.reeling_factor{k} are both set; give one "
+                             f"(set the other to null)")
+        if factor is not None and abs(factor * d["wind"]["speed_m_s"]) > 1000.0:
+            raise InputError(f"schedule.reeling_factor{k} = {factor:g} at wind.speed_m_s = "
+                             f"{d['wind']['speed_m_s']:g} is a reel speed beyond [-1000, 1000] [m s⁻¹]")
+    resolved(d)  # a phase with neither raises here, naming both keys
+
+
+def _law_keys(section, law, fixed, tracking):
+    """The first key of the law in use is set. A target angle of attack under the fixed law is an error (the law
+    was likely forgotten); bridle angles under alpha-tracking are not read (a preset's angles may stay)."""
+    used = fixed if law == "fixed" else tracking
+    if law == "fixed":
+        for key in tracking:
+            if section[key] is not None:
+                raise InputError(f"{key} is read by the alpha-tracking law only; set the law (bridle_law or "
+                                 "bridle.law: alpha-tracking) or remove the key")
+    if section[used[0]] is None:
+        raise InputError(f"{used[0]}: required for the {law} law (a finite number in [-360, 360] [deg])")
+
+
+def _check_bridle(d):
+    sched = d["schedule"]
+    if d["system"] == "rigid-boom":
+        b = d["bridle"]
+        if b["law"] != "torque-max":
+            keys = {k: b[k] for k in ("beta_deg", "return_beta_deg", "alpha_deg", "return_alpha_deg")}
+            _law_keys({"bridle." + k: v for k, v in keys.items()}, b["law"],
+                      ("bridle.beta_deg", "bridle.return_beta_deg"), ("bridle.alpha_deg", "bridle.return_alpha_deg"))
+        return
+    n = 2 if sched["kind"] == "half-cycle" else 4
+    section = {f"schedule.{k}": v for k, v in sched.items()}
+    for k in range(1, (n if n == 2 else 2) + 1):
+        _law_keys(section, sched["bridle_law"], tuple(f"schedule.beta{j}_deg" for j in range(k, n + 1, 2)),
+                  tuple(f"schedule.alpha{j}_deg" for j in range(k, n + 1, 2)))
+    if n == 4 and sched["bridle_law"] == "fixed" and sched["alpha5_deg"] is not None:
+        raise InputError("schedule.alpha5_deg is not read with the fixed law; set it to null (or change the law)")
+
+
 def check_consistency(d):
     """Raise InputError for combinations no run can satisfy, or that would take unreasonable memory or time."""
+    _check_wind(d["wind"])
+    _check_bridle(d)
+    if d["system"] == "tethered-wing":
+        _check_reel_speeds(d)
     sched = d["schedule"]
     kind = sched["kind"]
     n_phases, formula = _phase_count(d)
@@ -53,8 +134,6 @@ def check_consistency(d):
         raise InputError(f"schedule: {formula} = {n_phases} phases; at most {MAX_PHASES} phases per run")
     if d["system"] == "rigid-boom":
         b = d["bridle"]
-        if b["law"] == "fixed" and b["beta_deg"] is None:
-            raise InputError("bridle.beta_deg: required for the fixed law (a finite number in [-360, 360] [deg])")
         nodes = b["table_theta_points"] * b["table_theta_dot_points"]
         if b["law"] == "torque-max" and nodes > MAX_TABLE_NODES:
             raise InputError(f"bridle.table_theta_points x bridle.table_theta_dot_points = {nodes} nodes; at most "
@@ -101,7 +180,7 @@ def check_consistency(d):
     if (sw - end2) * (end - th0) <= 0:
         raise InputError(f"schedule.theta_end2_deg = {end2:g} cannot be reached by construction: the next cycle's "
                          f"phase 1 must run from it towards theta_switch_deg = {sw:g} in the deploy direction")
-    if sched["reel_speed5_m_s"] == 0.0:
+    if full["reel_speed5_m_s"] == 0.0:
         raise InputError("schedule.reel_speed5_m_s: the retraction phase needs a non-zero reel speed to reach "
                          "its length (a finite number in [-1000, 0) or (0, 1000] [m s⁻¹])")
     target = full["retraction_length_m"]

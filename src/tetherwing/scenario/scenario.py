@@ -4,14 +4,17 @@ from __future__ import annotations
 
 import copy
 import difflib
+from dataclasses import replace
 from pathlib import Path
 from typing import Any, Mapping
 
 from ..errors import InputError, shown
 from ..io import format_scalar, load_yaml, read_user_text
-from .schema import REQUIRED, SCHEDULES, SYSTEM_SECTIONS, TOP, Field, is_finite_number, sections_for
+from .schema import (MAX_LIST, REQUIRED, SCHEDULES, SYSTEM_SECTIONS, TOP, Field, is_finite_number, list_fields,
+                     sections_for)
 
 TOP_KEYS = {f.key: f for f in TOP}
+_ELEMENT = {f.key: replace(f, type="float", nullable=False) for f in list_fields()}  # one entry of a list key
 MAX_SCENARIO_BYTES = 2**20  # a complete scenario is about 5 kB [bytes]
 
 
@@ -32,6 +35,10 @@ def _check_value(path, f: Field, value):
         if f.nullable:
             return None
         raise InputError(f"{path}: must be set ({f.range_text()}), got null")
+    if f.type == "floats":
+        if not isinstance(value, (list, tuple)) or not 1 <= len(value) <= MAX_LIST:
+            raise InputError(f"{path}: expected {f.range_text()} [{f.unit}], got {shown(value)}")
+        return [_check_value(f"{path}[{k}]", _ELEMENT[f.key], x) for k, x in enumerate(value)]
     if f.type == "float":
         if not is_finite_number(value):
             raise InputError(f"{path}: expected {f.range_text()} [{f.unit}], got {shown(value)}")

@@ -11,8 +11,12 @@ from dataclasses import dataclass
 from typing import Any, Callable, Optional, Tuple
 
 from ..engines import DEFAULT_ENGINE, ENGINES
+from ..errors import SEED_MAX, InputError
+from ..wind import (REFERENCE_INTENSITY, edc_amplitude, eog_amplitude, extreme_speeds, kaimal_length_scales,
+                    ntm_sigma, turbulence_scale_parameter, von_karman_length_scale)
 
 REQUIRED = object()
+MAX_LIST = 100_000  # entries of a list-valued key (a wind table)
 
 
 @dataclass(frozen=True)
@@ -25,7 +29,7 @@ class Field:
     """
 
     key: str
-    type: str                 # float | int | bool | str | choice
+    type: str                 # float | int | bool | str | choice | floats (a list of numbers, each in the range)
     unit: str
     doc: str
     default: Any = REQUIRED
@@ -50,6 +54,8 @@ class Field:
         left = "(" if (self.open_low or self.low is None) else "["
         right = ")" if (self.open_high or self.high is None) else "]"
         kind = "an integer" if self.type == "int" else "a finite number"
+        if self.type == "floats":
+            return f"a list of 1 to {MAX_LIST} finite numbers, each in {left}{lo}, {hi}{right}"
         return f"{kind} in {left}{lo}, {hi}{right}"
 
 
@@ -58,12 +64,38 @@ def _f(key, unit, doc, default=REQUIRED, low=None, high=None, open_low=False, op
     return Field(key, "float", unit, doc, default, low, high, open_low, open_high, (), nullable, derived, derive)
 
 
+def _fs(key, unit, doc, low=None, high=None, derived="", derive=None):
+    return Field(key, "floats", unit, doc, None, low, high, nullable=True, derived=derived, derive=derive)
+
+
 def _i(key, doc, default=REQUIRED, low=None, high=None, nullable=False, derived=""):
     return Field(key, "int", "-", doc, default, low, high, nullable=nullable, derived=derived)
 
 
 ANGLE = dict(low=-360.0, high=360.0)
 REEL = dict(low=-1000.0, high=1000.0)
+
+REELING_FACTOR = dict(low=-5.0, high=5.0)
+
+
+def _reel_pair(k, doc, mirror=None):
+    """Phase k's reel speed and its reeling factor f = l' / V_inf (QSM's convention): give one of the two."""
+    def derive(d):
+        sch = d["schedule"]
+        factor = sch[f"reeling_factor{k}"]
+        if factor is not None:
+            return factor * d["wind"]["speed_m_s"]
+        if mirror is not None:
+            return sch[f"reel_speed{mirror}_m_s"]
+        raise InputError(f"schedule.reel_speed{k}_m_s or schedule.reeling_factor{k}: give one (a finite number in "
+                         f"[-1000, 1000] [m s⁻¹], or in [-5, 5] [-] times wind.speed_m_s)")
+    given = "reeling_factor{k} x wind.speed_m_s".format(k=k)
+    derived = given if mirror is None else f"{given}, else reel_speed{mirror}_m_s"
+    return (_f(f"reel_speed{k}_m_s", "m s⁻¹", doc, None, **REEL, nullable=True, derived=derived, derive=derive),
+            _f(f"reeling_factor{k}", "-", f"Phase {k}'s reel speed as a fraction of the wind speed, f = l' / V_inf "
+               f"(QSM's reeling factor): the schedule scales with the wind. Give this or reel_speed{k}_m_s.", None,
+               **REELING_FACTOR, nullable=True, derived="the reel speed is given"))
+
 
 # --- sections common to every system ------------------------------------------------
 TOP = (
@@ -74,10 +106,86 @@ TOP = (
     Field("notes", "str", "-", "Anything a user should know before trusting the numbers.", ""),
 )
 
+WIND_MODELS = ("steady", "steps", "ramps", "eog", "edc", "turbulence", "file")
+
+
+def _wind_only(model, value):
+    """A derived wind key: its value for the models it belongs to, else null (unused)."""
+    return lambda d: value(d) if d["wind"]["model"] in model else None
+
+
+def _iec_sigma(d):
+    w = d["wind"]
+    return ntm_sigma(w["speed_m_s"], REFERENCE_INTENSITY[w["turbulence_category"]])
+
+
+def _lambda1(d):
+    return turbulence_scale_parameter(d["wind"]["height_m"])
+
+
+def _gust(d):
+    w = d["wind"]
+    return eog_amplitude(w["speed_m_s"], _iec_sigma(d), extreme_speeds(w["iec_class"]).v_e1, w["diameter_m"],
+                         _lambda1(d))
+
+
+def _direction_change(d):
+    w = d["wind"]
+    return math.degrees(edc_amplitude(w["speed_m_s"], _iec_sigma(d), w["diameter_m"], _lambda1(d)))
+
+
+def _length_scale(d):
+    lam = _lambda1(d)
+    return kaimal_length_scales(lam)[0] if d["wind"]["spectrum"] == "kaimal" else von_karman_length_scale(lam)
+
+
 WIND = (
-    _f("speed_m_s", "m s⁻¹", "Free-stream speed V_inf.", REQUIRED, 0.01, 200.0),
+    _f("speed_m_s", "m s⁻¹", "Free-stream speed V_inf: the steady wind, the hub speed of an IEC event, the mean of "
+       "a turbulent wind; reeling factors scale with it.", REQUIRED, 0.01, 200.0),
     _f("density_kg_m3", "kg m⁻³", "Fluid density rho: 1.23 for air (Appendix A), about 1000 for water.", 1.23,
        1e-4, 2000.0),
+    Field("model", "choice", "-", "How the wind varies in time, uniform in the plane of motion: steady (the "
+          "thesis); steps or ramps through times_s, speeds_m_s, directions_deg (held, or linear between); eog, edc "
+          "(the IEC 61400-1 extreme operating gust and extreme direction change at speed_m_s); turbulence (a seeded "
+          "IEC series at speed_m_s); file (a CSV time series t_s, speed_m_s, direction_deg, linear between rows). "
+          "docs/wind.md.", "steady", choices=WIND_MODELS),
+    _fs("times_s", "s", "Times of the table (steps, ramps), increasing.", 0.0, 1e7,
+        derived="required for steps and ramps"),
+    _fs("speeds_m_s", "m s⁻¹", "Wind speed at each time (steps: from that time on).", 0.0, 200.0,
+        derived="required for steps and ramps"),
+    _fs("directions_deg", "deg", "Direction of the wind at each time, from the x axis of the plane towards y.",
+        -360.0, 360.0, derived="0 at every time (steps, ramps)",
+        derive=_wind_only(("steps", "ramps"), lambda d: [0.0] * len(d["wind"]["times_s"] or ()))),
+    Field("file", "str", "-", "CSV wind file (model file), relative to the scenario file: columns t_s, speed_m_s "
+          "and optionally direction_deg.", ""),
+    _f("event_start_s", "s", "Start of the IEC event (eog, edc).", 5.0, 0.0, 1e7),
+    Field("iec_class", "choice", "-", "IEC wind class (reference speed 50, 42.5, 37.5 m/s): sets the EOG's V_e1.",
+          "I", choices=("I", "II", "III")),
+    Field("turbulence_category", "choice", "-", "IEC turbulence category (I_ref 0.18, 0.16, 0.14, 0.12): sets the "
+          "NTM sigma_1 of the events and the default turbulence intensity.", "A", choices=("A+", "A", "B", "C")),
+    _f("height_m", "m", "Height for the IEC turbulence scale parameter Lambda_1 = 0.7 min(z, 60 m).", 100.0, 0.1,
+       1e4),
+    _f("diameter_m", "m", "Rotor diameter D of the IEC size term 1 + 0.1 D / Lambda_1; a tethered wing has no "
+       "rotor: 0 gives the single-point event.", 0.0, 0.0, 1e3),
+    _f("gust_m_s", "m s⁻¹", "EOG amplitude V_gust.", None, 0.0, 200.0, nullable=True,
+       derived="IEC: min(1.35 (V_e1 - V), 3.3 sigma_1 / (1 + 0.1 D / Lambda_1))",
+       derive=_wind_only(("eog",), _gust)),
+    _f("direction_change_deg", "deg", "EDC amplitude theta_e (sign: the sense of the change).", None, -180.0, 180.0,
+       nullable=True, derived="IEC: 4 arctan(sigma_1 / (V (1 + 0.1 D / Lambda_1)))",
+       derive=_wind_only(("edc",), _direction_change)),
+    _f("turbulence_intensity", "-", "sigma_u / V of the turbulent wind.", None, 0.0, 1.0, nullable=True,
+       derived="IEC normal turbulence model: I_ref (0.75 V + 5.6 m/s) / V",
+       derive=_wind_only(("turbulence",), lambda d: _iec_sigma(d) / d["wind"]["speed_m_s"])),
+    Field("spectrum", "choice", "-", "Turbulence spectrum (IEC Annex B).", "kaimal", choices=("kaimal", "von-karman")),
+    _f("length_scale_m", "m", "Longitudinal length scale of the spectrum.", None, 0.1, 1e5, nullable=True,
+       derived="IEC: 8.1 Lambda_1 (Kaimal), 3.5 Lambda_1 (von Karman)",
+       derive=_wind_only(("turbulence",), _length_scale)),
+    Field("lateral", "bool", "-", "Add the in-plane lateral component v (it turns the wind's direction).", False),
+    _i("seed", "Seed of the turbulence's random phases (numpy PCG64).", 0, 0, SEED_MAX),
+    _f("duration_s", "s", "Length of the turbulence series (periodic: its last sample is its first, and the wind "
+       "stays there after it).", 600.0, 1.0, 1e5),
+    _f("dt_s", "s", "Interval of the turbulence series, linear between samples; it divides duration_s.", 0.1, 1e-3,
+       100.0),
 )
 
 WING = (
@@ -152,7 +260,14 @@ BOOM_SCHEDULE = (
 
 BRIDLE = (
     Field("law", "choice", "-", "fixed: beta on the deploy stroke, its mirror on the return; torque-max: the "
-          "quasi-static law of section 2.4.", REQUIRED, choices=("fixed", "torque-max")),
+          "quasi-static law of section 2.4; alpha-tracking: beta set from the measured inflow angle so that the "
+          "angle of attack is alpha_deg on the deploy stroke, return_alpha_deg on the return.", REQUIRED,
+          choices=("fixed", "torque-max", "alpha-tracking")),
+    _f("alpha_deg", "deg", "Deploy-stroke target angle of attack (alpha-tracking).", None, **ANGLE, nullable=True,
+       derived="required for alpha-tracking"),
+    _f("return_alpha_deg", "deg", "Return-stroke target angle of attack (alpha-tracking).", None, **ANGLE,
+       nullable=True, derived="-alpha_deg",
+       derive=lambda d: None if d["bridle"]["alpha_deg"] is None else -d["bridle"]["alpha_deg"]),
     _f("beta_deg", "deg", "Deploy-stroke bridle angle (fixed law).", None, **ANGLE, nullable=True,
        derived="required for the fixed law"),
     _f("return_beta_deg", "deg", "Return-stroke bridle angle (fixed law).", None, **ANGLE, nullable=True,
@@ -168,6 +283,29 @@ BRIDLE = (
        nullable=True, derived="boom.length_m (the thesis's Figs. 2.9-2.11 fit a 5 m arm)",
        derive=lambda d: d["boom"]["length_m"]),
 )
+
+def _mirror(key):
+    return lambda d: None if d["schedule"][key] is None else -d["schedule"][key]
+
+
+BRIDLE_LAW = Field("bridle_law", "choice", "-", "fixed: each phase holds its beta; alpha-tracking: the wing "
+                   "measures its inflow angle gamma and sets beta = alpha_target + gamma, so that the angle of attack "
+                   "is the phase's target (through the actuator, with its lag and rate limit).", "fixed",
+                   choices=("fixed", "alpha-tracking"))
+
+
+def _alphas(n):
+    """Target angles of attack of phases 1..n (alpha-tracking); 3 and 4 mirror 1 and 2 like the bridle angles."""
+    out = []
+    for k in range(1, n + 1):
+        if k <= 2:
+            out.append(_f(f"alpha{k}_deg", "deg", f"Phase {k} target angle of attack (alpha-tracking).", None, **ANGLE,
+                          nullable=True, derived="required for alpha-tracking"))
+        else:
+            out.append(_f(f"alpha{k}_deg", "deg", f"Phase {k} target angle of attack.", None, **ANGLE, nullable=True,
+                          derived=f"-alpha{k - 2}_deg", derive=_mirror(f"alpha{k - 2}_deg")))
+    return out
+
 
 # --- tethered wing ----------------------------------------------------------------------
 TETHER = (
@@ -236,32 +374,42 @@ SET_SCHEDULE = (
        derive=lambda d: -d["schedule"]["theta_switch_deg"]),
     _f("theta_end2_deg", "deg", "End of phase 4.", None, **ANGLE, nullable=True, derived="-theta_end_deg",
        derive=lambda d: -d["schedule"]["theta_end_deg"]),
-    _f("beta1_deg", "deg", "Phase 1 bridle angle.", REQUIRED, **ANGLE),
-    _f("beta2_deg", "deg", "Phase 2 bridle angle.", REQUIRED, **ANGLE),
+    BRIDLE_LAW,
+    _f("beta1_deg", "deg", "Phase 1 bridle angle (fixed law; not read under alpha-tracking).", None, **ANGLE,
+       nullable=True, derived="required for the fixed law"),
+    _f("beta2_deg", "deg", "Phase 2 bridle angle.", None, **ANGLE, nullable=True, derived="required for the fixed law"),
     _f("beta3_deg", "deg", "Phase 3 bridle angle.", None, **ANGLE, nullable=True, derived="-beta1_deg",
-       derive=lambda d: -d["schedule"]["beta1_deg"]),
+       derive=_mirror("beta1_deg")),
     _f("beta4_deg", "deg", "Phase 4 bridle angle.", None, **ANGLE, nullable=True, derived="-beta2_deg",
-       derive=lambda d: -d["schedule"]["beta2_deg"]),
-    _f("beta5_deg", "deg", "Phase 5 (retraction) bridle angle.", 0.0, **ANGLE),
-    _f("reel_speed1_m_s", "m s⁻¹", "Phase 1 reel speed l' (negative: reel in; 0: constant length).", REQUIRED, **REEL),
-    _f("reel_speed2_m_s", "m s⁻¹", "Phase 2 reel speed.", REQUIRED, **REEL),
-    _f("reel_speed3_m_s", "m s⁻¹", "Phase 3 reel speed.", None, **REEL, nullable=True, derived="reel_speed1_m_s",
-       derive=lambda d: d["schedule"]["reel_speed1_m_s"]),
-    _f("reel_speed4_m_s", "m s⁻¹", "Phase 4 reel speed.", None, **REEL, nullable=True, derived="reel_speed2_m_s",
-       derive=lambda d: d["schedule"]["reel_speed2_m_s"]),
-    _f("reel_speed5_m_s", "m s⁻¹", "Phase 5 (retraction) reel speed.", REQUIRED, **REEL),
+       derive=_mirror("beta2_deg")),
+    *_alphas(4),
+    _f("beta5_deg", "deg", "Phase 5 (retraction) bridle angle (fixed; see alpha5_deg).", 0.0, **ANGLE),
+    _f("alpha5_deg", "deg", "Phase 5 (retraction) target angle of attack: with bridle_law alpha-tracking, the "
+       "retraction tracks it too.", None, **ANGLE, nullable=True, derived="beta5_deg held fixed"),
+    *_reel_pair(1, "Phase 1 reel speed l' (negative: reel in; 0: constant length)."),
+    *_reel_pair(2, "Phase 2 reel speed."),
+    *_reel_pair(3, "Phase 3 reel speed.", mirror=1),
+    *_reel_pair(4, "Phase 4 reel speed.", mirror=2),
+    *_reel_pair(5, "Phase 5 (retraction) reel speed."),
     _f("retraction_length_m", "m", "Phase 5 ends at this tether length.", None, 1e-3, 1e6,
        nullable=True, derived="tether.initial_length_m", derive=lambda d: d["tether"]["initial_length_m"]),
 )
 
 HALF_SCHEDULE = (
     Field("kind", "choice", "-", "Schedule template.", REQUIRED, choices=("half-cycle",)),
-    _f("beta1_deg", "deg", "Reel-in phase bridle angle.", REQUIRED, **ANGLE),
-    _f("reel_speed1_m_s", "m s⁻¹", "Reel-in phase reel speed (negative).", REQUIRED, **REEL),
+    BRIDLE_LAW,
+    _f("beta1_deg", "deg", "Reel-in phase bridle angle.", None, **ANGLE, nullable=True,
+       derived="required for the fixed law"),
+    _f("alpha1_deg", "deg", "Reel-in phase target angle of attack.", None, **ANGLE, nullable=True,
+       derived="required for alpha-tracking"),
+    *_reel_pair(1, "Reel-in phase reel speed (negative)."),
     _f("theta_dot_target_rad_s", "rad s⁻¹", "The reel-in phase ends when theta' reaches this.", REQUIRED,
        -100.0, 100.0),
-    _f("beta2_deg", "deg", "Reel-out phase bridle angle.", REQUIRED, **ANGLE),
-    _f("reel_speed2_m_s", "m s⁻¹", "Reel-out phase reel speed (positive).", REQUIRED, **REEL),
+    _f("beta2_deg", "deg", "Reel-out phase bridle angle.", None, **ANGLE, nullable=True,
+       derived="required for the fixed law"),
+    _f("alpha2_deg", "deg", "Reel-out phase target angle of attack.", None, **ANGLE, nullable=True,
+       derived="required for alpha-tracking"),
+    *_reel_pair(2, "Reel-out phase reel speed (positive)."),
     _f("theta_dot_final_rad_s", "rad s⁻¹", "The reel-out phase ends when theta' reaches this.", 0.0, -100.0, 100.0),
 )
 
@@ -286,6 +434,13 @@ def sections_for(system, schedule_kind):
         if name in table:
             out[name] = table[name]
     return out
+
+
+def list_fields():
+    """Every list-valued (``floats``) field of any section."""
+    every = list(COMMON_SECTIONS.values()) + [f for sec in SYSTEM_SECTIONS.values() for f in sec.values()] + \
+        [f for sch in SCHEDULES.values() for f in sch.values()]
+    return [f for fields in every for f in fields if f.type == "floats"]
 
 
 def resolved(data):

@@ -12,6 +12,7 @@ import numpy as np
 
 from ...physics import PhaseSpec, controlled_states, has_modes, rhs_at, settle_mode, switch_mode
 from ...physics.jit import allocating, kernel
+from ...physics.wind import next_knot, wind_row_at
 from ...physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_AT_REST, OUTCOME_COMPLETED,
                                OUTCOME_NON_FINITE, OUTCOME_NOT_RUN, OUTCOME_REVERSED, OUTCOME_SOLVER_FAILED,
                                OUTCOME_STEP_BUDGET,
@@ -129,7 +130,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
 
     watch = watch_for(model.kind, end_kind, end_value, ldot, sign, opts.rest_theta_dot, opts.rest_theta_ddot,
                       model.params[P_MIN_LENGTH])
-    split = splits(phase.law, opts.split_kinks)
+    split = splits(phase.law, opts.split_kinks, model)
     pc = current_segment(t, y, model, phase) if split else lookup
     rhs_at(t, y, model, phase, pc, f, work.aux)
     tension = work.aux[A_TENSION]
@@ -150,7 +151,8 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
     alpha_max = abs(alpha0)
     negative = 0.0
     n_ctrl = controlled_states(y, model, opts.n_controlled, opts.n_controlled_taut)
-    h = initial_step(t, y, f, model, phase, pc, opts.rtol, opts.atol, t_limit - t, 7, n_ctrl, work)
+    t_knot = next_knot(phase.wind, model.wind_knots)  # the wind's formula changes there: steps end on it
+    h = initial_step(t, y, f, model, phase, pc, opts.rtol, opts.atol, min(t_limit, t_knot) - t, 7, n_ctrl, work)
     n_rhs += 1
     h_last = h
     rate0 = alpha_rate(t, y, f, h, model, phase, work) if split else 0.0  # d alpha/dt at the step start
@@ -163,8 +165,30 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
     attempts = 0
     n_seg = model.nodes.shape[0] - 1
     while verdict == OUTCOME_NOT_RUN:
+        if t >= t_knot:
+            # a knot of the wind: the next formula from here on, and everything that depends on it again (a
+            # step of the wind makes alpha, the tension and theta'' jump; a taut tether may go slack)
+            phase = PhaseSpec(phase.law, phase.law_params, phase.reel_speed, phase.wind + 1)
+            t_knot = next_knot(phase.wind, model.wind_knots)
+            rhs_at(t, y, model, phase, lookup, f, work.aux)
+            n_rhs += 1
+            if settle_mode(t, y, model, phase, work.aux):
+                n_ctrl = controlled_states(y, model, opts.n_controlled, opts.n_controlled_taut)
+                if record:
+                    buf, count = push(buf, count, t, y, i)
+            t_piece = t
+            bounces = 0
+            if window_end < 0 and split:
+                pc = current_segment(t, y, model, phase)
+            rhs_at(t, y, model, phase, pc, f, work.aux)
+            n_rhs += 1
+            tension = work.aux[A_TENSION]
+            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0)
+            rate0 = alpha_rate(t, y, f, h, model, phase, work) if split else 0.0
+            continue
         # -- one step under scipy's step-size control
         t_stop = t_limit if window_end < 0 else min(window_end, t_limit)
+        t_stop = min(t_stop, t_knot)
         h_min = 10.0 * abs(np.nextafter(t, np.inf) - t)
         if h < h_min:
             verdict = OUTCOME_NON_FINITE if non_finite else OUTCOME_SOLVER_FAILED
@@ -354,8 +378,10 @@ def run_plan(model, phases, y0, opts, n_aux, record):
     count = np.int64(0)  # not the literal 0: that would compile run_phase twice
     y = y0.copy()
     t = 0.0
+    steady = model.wind_table.shape[0] == 0
     for i in range(n):
-        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i])
+        row = np.int64(-1) if steady else np.int64(wind_row_at(t, model.wind_knots))
+        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row)
         t, ok, buf, count = run_phase(i, t, y, model, phase, phases.end_kind[i], phases.end_value[i],
                                       phases.max_duration[i], opts, record, work, out_f, out_i, out_y, out_a, buf,
                                       count)
