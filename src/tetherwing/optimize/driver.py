@@ -119,7 +119,7 @@ class Evaluator:
         sys.stderr.flush()
 
 
-def run_method(method, evaluator, lower, upper, x0, budget, seed, polish):
+def run_method(method, evaluator, lower, upper, x0, budget, seed, polish, de_x0=False):
     lower, upper = np.asarray(lower, float), np.asarray(upper, float)
     d = lower.size
     span = upper - lower
@@ -128,9 +128,11 @@ def run_method(method, evaluator, lower, upper, x0, budget, seed, polish):
 
         popsize = int(min(15, max(4, budget // (d * 8))))
         maxiter = max(1, budget // (popsize * d) - 1)
+        # de_x0: x0 replaces one member of the initial population (a power curve's neighbouring optimum)
         differential_evolution(lambda x: evaluator.map([x])[0], list(zip(lower, upper)), seed=seed, popsize=popsize,
                                maxiter=maxiter, tol=1e-10, atol=0.0, init="latinhypercube", polish=False,
-                               updating="deferred", workers=lambda _f, pop: evaluator.map(list(pop)))
+                               updating="deferred", workers=lambda _f, pop: evaluator.map(list(pop)),
+                               x0=np.asarray(x0, float) if de_x0 else None)
     elif method == "cmaes":
         import cma
         if d < 2:
@@ -167,8 +169,11 @@ def _nelder_mead(evaluator, lower, upper, x0, budget):
 
 def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_W", sense="max", constraints=(),
                       method="de", budget=400, seed=0, workers=1, checkpoint=None, resume=False, polish=False,
-                      engine=None, progress=False):
-    """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum."""
+                      engine=None, progress=False, de_x0=False):
+    """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum.
+
+    ``de_x0`` seeds differential evolution's population with the scenario's own values of the keys.
+    """
     if method not in METHODS:
         raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
     require_int_in("--budget", budget, 4, MAX_BUDGET)
@@ -183,7 +188,7 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_
                  list(constraints), engine)
     ev = Evaluator(init_args, workers, cp, progress, budget)
     try:
-        run_method(method, ev, lower, upper, x0, budget, seed, polish)
+        run_method(method, ev, lower, upper, x0, budget, seed, polish, de_x0)
     finally:
         ev._report(final=True)
         ev.close()

@@ -1,0 +1,121 @@
+"""``tetherwing power-curve``: the best average power at each wind speed, and the annual energy."""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+from ..engines import ENGINES
+from ..errors import InputError
+from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_file, exclusive
+from ..optimize.power_curve import power_curve, wind_speeds
+from ..power_curve import (annual_energy, parse_rayleigh, parse_weibull, power_curve_document, read_histogram,
+                           write_power_curve_yaml)
+from ..sweep.store import _pandas, write_table
+from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
+from .optimize import _bounds
+
+
+def add_parser(sub):
+    p = sub.add_parser("power-curve", help="power curve over wind speed (re-optimised per speed) and annual energy",
+                       description="Run or optimise a preset or scenario at each wind speed of --wind START:STOP:N "
+                                   "and write the power curve (table, awesIO YAML, figure, the scenario of each "
+                                   "speed); with a wind distribution, the annual energy.")
+    p.add_argument("scenario", metavar="PRESET|FILE")
+    p.add_argument("--wind", required=True, metavar="START:STOP:N", help="wind speeds [m/s], e.g. 4:20:9")
+    p.add_argument("--vary", action="append", default=[], metavar="KEY=LO:HI",
+                   help="a control optimised at each speed, with its bounds (repeatable; none: run as given)")
+    p.add_argument("--constraint", action="append", default=[], metavar="EXPR",
+                   help="QUANTITY<=VALUE or QUANTITY>=VALUE at every speed, e.g. tension_max_N<=2000")
+    p.add_argument("--objective", default="average_power_W", help="power quantity maximised (default average_power_W)")
+    p.add_argument("--rated-power", type=float, default=None, metavar="W",
+                   help="the machine's rated power [W]: a constraint on the objective, the curve flat above it")
+    dist = p.add_mutually_exclusive_group()
+    dist.add_argument("--weibull", metavar="K,C", help="annual energy in a Weibull wind (shape k, scale c [m/s])")
+    dist.add_argument("--rayleigh", metavar="MEAN", help="annual energy in a Rayleigh wind of this mean [m/s]")
+    dist.add_argument("--wind-histogram", metavar="FILE", help="annual energy in a histogram (CSV: speed_m_s, hours)")
+    p.add_argument("--budget", type=int, default=120, help="evaluations per speed (default 120)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--out", metavar="FILE", help="table .csv or .parquet; next to it .awesio.yaml, .png, "
+                                                 ".scenarios/ and the checkpoint .points.jsonl")
+    p.add_argument("--resume", action="store_true", help="continue from the checkpoint next to --out")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    p.add_argument("--engine", default=None, choices=sorted(ENGINES))
+    p.add_argument("--quiet", action="store_true")
+    p.set_defaults(func=main)
+
+
+def _distribution(args):
+    if args.weibull:
+        return parse_weibull(args.weibull)
+    if args.rayleigh:
+        return parse_rayleigh(args.rayleigh)
+    if args.wind_histogram:
+        return read_histogram(args.wind_histogram, "--wind-histogram")
+    return None
+
+
+def _outputs(out, curve, scenario, aep, rated):
+    frame = _pandas().DataFrame(curve.rows)
+    write_table(frame, out)
+    controls = [({k: r[k] for k in curve.keys} if r["feasible"] and curve.keys else None) for r in curve.rows]
+    doc = power_curve_document(name=scenario.name or out.stem, description=f"tetherwing power curve of "
+                               f"{scenario.name or 'a scenario'} ({curve.objective})", speeds_m_s=curve.speeds_m_s,
+                               power_W=curve.power_W, controls=controls, rated_power_W=rated, aep=aep)
+    write_power_curve_yaml(out.with_suffix(".awesio.yaml"), doc)
+    from ..plotting import power_curve_figure
+    atomic_save_figure(power_curve_figure(frame, curve.keys, rated), out.with_suffix(".png"))
+    folder = out.with_suffix(".scenarios")
+    folder.mkdir(exist_ok=True)
+    for speed, sc in curve.scenarios.items():
+        data = dict(sc.data)
+        data["name"] = f"{scenario.name or 'scenario'}-{speed:g}ms"
+        data["description"] = f"power-curve point at {speed:g} m/s of {scenario.name or 'a scenario'}"
+        atomic_write_text(folder / f"{speed:g}ms.yaml", type(sc)(data, base_dir=sc.base_dir).to_yaml())
+
+
+def main(args):
+    scenario = load_with_overrides(args.scenario, args.set)
+    speeds = wind_speeds(args.wind)
+    if args.rated_power is not None and not (math.isfinite(args.rated_power) and args.rated_power > 0):
+        raise InputError(f"--rated-power: expected a finite number > 0 [W], got {args.rated_power:g}")
+    distribution = _distribution(args)
+    if args.resume and not args.out:
+        raise InputError("--resume needs --out FILE")
+    bounds = _bounds(args.vary) if args.vary else None
+    constraints = list(args.constraint)
+    if args.rated_power is not None:
+        constraints.append(f"{args.objective}<={args.rated_power!r}")
+    run = dict(bounds=bounds, objective=args.objective, constraints=constraints, budget=args.budget, seed=args.seed,
+               workers=args.workers, resume=args.resume, engine=args.engine, progress=not args.quiet)
+    out = Path(args.out) if args.out else None
+    if out is not None:
+        if os.fspath(out) == STDOUT or out.suffix not in (".csv", ".parquet"):
+            raise InputError(f"--out {args.out}: expected a .csv or .parquet file name")
+        check_output_file("--out", out, regular_only=True)
+        with exclusive(out):
+            curve = power_curve(scenario, speeds, checkpoint=out.with_suffix(".points.jsonl"), **run)
+    else:
+        curve = power_curve(scenario, speeds, **run)
+    aep = None
+    if distribution is not None:
+        aep = annual_energy(curve.speeds_m_s, curve.power_W, distribution, rated_power_W=args.rated_power)
+    if out is not None:
+        _outputs(out, curve, scenario, aep, args.rated_power)
+    print(f"{'V [m/s]':>8} {'P [W]':>12} {'Loyd [W]':>12}  " + " ".join(f"{k:>14}" for k in curve.keys))
+    for r in curve.rows:
+        p = f"{r['power_W']:12.6g}" if r["feasible"] else f"{'-':>12}"
+        extra = " ".join(f"{r[k]:14.6g}" for k in curve.keys) if r["feasible"] else f"  {r['reason']}"
+        print(f"{r['wind_speed_m_s']:8.4g} {p} {r['loyd_limit_W']:12.6g}  {extra}")
+    if aep is not None:
+        print(f"annual energy {aep.aep_Wh / 1e3:.6g} kWh in {aep.distribution}: mean power {aep.mean_power_W:.6g} W, "
+              f"capacity factor {aep.capacity_factor:.4g}"
+              + (f"; no feasible operation at {', '.join(f'{v:g}' for v in aep.missing_speeds_m_s)} m/s (zero)"
+                 if aep.missing_speeds_m_s else ""))
+    if out is not None:
+        print(f"power curve: {out} (awesIO: {out.with_suffix('.awesio.yaml')}, figure: {out.with_suffix('.png')})")
+    return EXIT_OK if all(r["feasible"] for r in curve.rows) else EXIT_INCOMPLETE
+
+

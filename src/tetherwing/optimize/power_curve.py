@@ -1,0 +1,217 @@
+"""Power curves: the best average power at each wind speed, re-optimised speed by speed.
+
+At each speed the scenario's ``wind.speed_m_s`` is set and, where keys are varied, the controls
+are optimised (differential evolution started from the neighbouring speed's optimum, then a
+Nelder-Mead polish) under the constraints; otherwise the scenario is run as it is (reel speeds
+given as reeling factors scale with the wind). Every speed gives a row, an infeasible one with
+its reason. Speeds finished are kept in a checkpoint (``OUT.points.jsonl``), so that a curve
+resumes where it stopped; the same input gives the same curve.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Dict, List
+
+from ..errors import InputError
+from ..io import atomic_write_text
+from ..scenario import Scenario
+from ..simulation import run_scenario
+from ..sweep.spec import Axis, check_axes
+from .driver import optimize_scenario
+from .quantities import QUANTITIES, Constraint, parse_constraint
+
+MAX_SPEEDS = 1000
+REPORTED = ("average_power_W", "average_power_electrical_W", "loyd_ratio", "tension_max_N", "tension_min_N",
+            "segment_duration_s", "reel_speed_max_m_s", "slack_s", "winch_limit_s")
+
+
+@dataclass
+class PowerCurve:
+    """A power curve: one row per wind speed (see ``rows``), the scenario of each feasible speed.
+
+    Attributes
+    ----------
+    rows : list of dict
+        ``wind_speed_m_s`` [m s⁻¹], ``feasible``, ``reason`` (why not), ``power_W`` (the objective's
+        value [W]; NaN where infeasible), ``loyd_limit_W`` [W], the ``REPORTED`` quantities and the
+        varied keys at the optimum.
+    keys : list of str
+        The varied keys (empty: the scenario as given at each speed).
+    objective : str
+    scenarios : dict
+        {speed: Scenario at the optimum}.
+    """
+
+    rows: List[Dict]
+    keys: List[str]
+    objective: str
+    constraints: List[str]
+    scenarios: Dict[float, Scenario] = field(default_factory=dict)
+
+    @property
+    def speeds_m_s(self):
+        return [r["wind_speed_m_s"] for r in self.rows]
+
+    @property
+    def power_W(self):
+        return [r["power_W"] for r in self.rows]
+
+    def to_pandas(self):
+        import pandas as pd
+        return pd.DataFrame(self.rows)
+
+
+def wind_speeds(text):
+    """``START:STOP:N`` as N evenly spaced speeds [m s⁻¹] (an ``--wind`` value)."""
+    parts = str(text).split(":")
+    try:
+        start, stop, n = float(parts[0]), float(parts[1]), int(parts[2])
+        if len(parts) != 3:
+            raise ValueError
+    except (ValueError, IndexError):
+        raise InputError(f"--wind {text!r}: expected START:STOP:N, e.g. --wind 4:20:9") from None
+    if not (math.isfinite(start) and math.isfinite(stop) and 0.01 <= start < stop <= 200.0):
+        raise InputError(f"--wind {text!r}: START and STOP must satisfy 0.01 <= START < STOP <= 200 [m s⁻¹]")
+    if not 2 <= n <= MAX_SPEEDS:
+        raise InputError(f"--wind {text!r}: N must be an integer in [2, {MAX_SPEEDS}]")
+    return [start + (stop - start) * k / (n - 1) for k in range(n)]
+
+
+class _Points:
+    """The checkpoint: one JSON line per finished speed, written as it finishes."""
+
+    def __init__(self, path, identity, resume):
+        self.path = path
+        self.done = {}
+        if path is None:
+            return
+        if path.exists() and resume:
+            lines = path.read_text(encoding="utf-8").splitlines()
+            if not lines or json.loads(lines[0]) != identity:
+                raise InputError(f"--resume: {path} was written for another power curve (scenario, speeds, keys or "
+                                 "options differ); remove it or drop --resume")
+            for line in lines[1:]:
+                try:
+                    rec = json.loads(line)
+                except json.JSONDecodeError:
+                    break  # a line cut by an interruption: computed again
+                self.done[rec["row"]["wind_speed_m_s"]] = rec
+            atomic_write_text(path, "\n".join([json.dumps(identity)] + [json.dumps(r) for r in self.done.values()])
+                              + "\n")
+        else:
+            atomic_write_text(path, json.dumps(identity) + "\n")
+
+    def put(self, rec):
+        self.done[rec["row"]["wind_speed_m_s"]] = rec
+        if self.path is not None:
+            with open(self.path, "a", encoding="utf-8") as fh:
+                fh.write(json.dumps(rec) + "\n")
+                fh.flush()
+
+
+def _row(speed, result, scenario, keys, values, objective, feasible, reason):
+    row = {"wind_speed_m_s": speed, "feasible": bool(feasible), "reason": reason}
+    obj = None if result is None else QUANTITIES[objective][1](result, scenario)
+    row["power_W"] = float(obj) if feasible and obj is not None else math.nan
+    row["loyd_limit_W"] = math.nan if result is None else float(result.loyd_limit_W)
+    for name in REPORTED:
+        v = None if result is None else QUANTITIES[name][1](result, scenario)
+        row[name] = math.nan if v is None else float(v)
+    for k, v in zip(keys, values):
+        row[k] = float(v)
+    return row
+
+
+def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget, seed, workers, engine, progress):
+    """(row, updates at the optimum) at one speed."""
+    try:
+        at_speed = base.with_updates({"wind.speed_m_s": speed})
+        if keys:
+            start = {k: min(max(x, lo), hi) for k, x, (lo, hi) in zip(keys, x_start, bounds)} if x_start else {}
+            at_speed = at_speed.with_updates(start) if start else at_speed
+    except InputError as exc:
+        return _row(speed, None, None, keys, [], objective, False, f"invalid scenario: {exc}"), None
+    values = []
+    if keys:
+        lower, upper = [b[0] for b in bounds], [b[1] for b in bounds]
+        opt = optimize_scenario(at_speed, keys, lower, upper, objective=objective, constraints=constraints,
+                                method="de", budget=budget, seed=seed, workers=workers, polish=True, engine=engine,
+                                progress=progress, de_x0=True)  # never worse than where it starts
+        values = list(opt.best["x"])
+        try:
+            at_speed = at_speed.with_updates(dict(zip(keys, values)))
+        except InputError as exc:
+            return _row(speed, None, None, keys, values, objective, False, f"invalid scenario: {exc}"), None
+    result = run_scenario(at_speed, engine=engine, record=False)
+    obj = QUANTITIES[objective][1](result, at_speed)
+    reason = ""
+    if not result.completed:
+        reason = result.failure.reason if result.failure is not None else "did not complete"
+    elif obj is None:
+        reason = "no complete cycle or set"
+    else:
+        for c in constraints:
+            m = c.margin(QUANTITIES[c.name][1](result, at_speed))
+            if not m >= 0:
+                reason = f"constraint {c} violated by {-m:.6g}"
+                break
+    return _row(speed, result, at_speed, keys, values, objective, not reason, reason), dict(zip(keys, values))
+
+
+def power_curve(scenario, speeds_m_s, *, bounds=None, objective="average_power_W", constraints=(), budget=120, seed=0,
+                workers=1, checkpoint=None, resume=False, engine=None, progress=False):
+    """The power curve of ``scenario`` at ``speeds_m_s`` [m s⁻¹] (see the module docstring).
+
+    Parameters
+    ----------
+    scenario : Scenario
+    speeds_m_s : sequence of float
+        Wind speeds, increasing, in [0.01, 200] m s⁻¹.
+    bounds : dict, optional
+        ``{key: (lo, hi)}`` to optimise at each speed; None runs the scenario as given.
+    objective : str
+        A quantity of ``QUANTITIES`` (W), maximised.
+    constraints : sequence of str or Constraint
+    budget : int
+        Evaluations of the differential evolution per speed (the polish adds up to a quarter).
+    checkpoint : Path, optional
+        JSON-lines file of finished speeds; ``resume`` continues from it.
+
+    Returns
+    -------
+    PowerCurve
+    """
+    speeds = [float(v) for v in speeds_m_s]
+    if not speeds or any(not (math.isfinite(v) and 0.01 <= v <= 200.0) for v in speeds) or \
+            any(b <= a for a, b in zip(speeds, speeds[1:])) or len(speeds) > MAX_SPEEDS:
+        raise InputError(f"--wind: expected 1 to {MAX_SPEEDS} increasing speeds in [0.01, 200] [m s⁻¹]")
+    if QUANTITIES.get(objective, ("",))[0] != "W":
+        raise InputError(f"--objective {objective}: expected a power quantity [W]: "
+                         + ", ".join(k for k, v in QUANTITIES.items() if v[0] == "W"))
+    cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
+    keys, box = [], []
+    if bounds:
+        axes = check_axes(scenario, [Axis(k, float(lo), float(hi)) for k, (lo, hi) in bounds.items()])
+        keys, box = [a.key for a in axes], [(a.lo, a.hi) for a in axes]
+    identity = {"scenario": scenario.data, "speeds": speeds, "keys": keys, "bounds": box, "objective": objective,
+                "constraints": [str(c) for c in cons], "budget": budget, "seed": seed, "engine": engine}
+    points = _Points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)), resume)
+    rows, scenarios, x_start = [], {}, None
+    for speed in speeds:
+        rec = points.done.get(speed)
+        if rec is None:
+            row, updates = _evaluate(speed, scenario, keys, box, x_start, objective, cons, budget, seed, workers,
+                                     engine, progress)
+            rec = {"row": row, "updates": updates}
+            points.put(rec)
+        row, updates = rec["row"], rec["updates"]
+        rows.append(row)
+        if row["feasible"]:
+            scenarios[speed] = scenario.with_updates({"wind.speed_m_s": speed, **(updates or {})})
+            if keys:
+                x_start = [updates[k] for k in keys]  # the next speed starts from this optimum
+    return PowerCurve(rows, keys, objective, [str(c) for c in cons], scenarios)
