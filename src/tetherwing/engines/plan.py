@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..physics import Model, PhaseSpec
+from ..physics import Model, PhaseSpec, model_record
 from ..physics.layout import (AUX_NAMES, N_LAW_PARAMS, N_OPTIONAL, OPTIONAL_STATES, P_MIN_LENGTH, S_BETA,
                               S_ELECTRICAL, S_LIMIT_TIME, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK,
                               S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, STATE_NAMES, SYSTEM_BOOM, QUADRATURES,
@@ -158,7 +158,7 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     for k, s_id in enumerate(extra):
         slots[s_id] = len(STATE_NAMES) + k
     knots, wind_table = system.wind.table()
-    model = Model(int(system.kind), system.parameter_vector(), polar.alpha_rad, polar.cl, polar.cd, spec, cos_t,
+    model = model_record(int(system.kind), system.parameter_vector(), polar.alpha_rad, polar.cl, polar.cd, spec, cos_t,
                   sin_t, slots, knots, wind_table)
     table = PhaseTable(
         law=np.array([ph.bridle.code for ph in phases], dtype=np.int64),

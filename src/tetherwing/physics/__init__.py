@@ -10,7 +10,7 @@ parameters are named in ``layout``; ``dynamics.rhs`` is the right-hand side.
 from .aerodynamics import aerodynamic_force, angle_of_attack, apparent_wind, flow, force_frame, inflow_angle, wing_force
 from .boom import boom_angular_acceleration, boom_inertia, generator_power, kite_torque, torque_of_force
 from .bridle import optimal_beta, table_beta, torque_table
-from .bundles import Model, PhaseSpec
+from .bundles import GeneralModel, Model, PhaseSpec, model_record
 from .dynamics import (angle_of_attack_at, angle_of_attack_tuples, derivatives_at, evaluate, free_stream, rhs, rhs_at,
                        rhs_tuples, wing_radius)
 from .laws import bridle_command
@@ -23,7 +23,7 @@ __all__ = [
     "aerodynamic_force", "angle_of_attack", "apparent_wind", "flow", "force_frame", "inflow_angle", "wing_force",
     "boom_angular_acceleration", "boom_inertia", "generator_power", "kite_torque", "torque_of_force",
     "optimal_beta", "table_beta", "torque_table",
-    "Model", "PhaseSpec",
+    "GeneralModel", "Model", "PhaseSpec", "model_record",
     "angle_of_attack_at", "angle_of_attack_tuples", "derivatives_at", "evaluate", "free_stream", "rhs", "rhs_at",
     "rhs_tuples", "wing_radius",
     "bridle_command",

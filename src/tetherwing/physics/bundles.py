@@ -9,6 +9,8 @@ points rebuild the named records inside compiled code.
 
 from collections import namedtuple
 
+from .layout import P_EFFECTS
+
 Model = namedtuple("Model", (
     "kind",        # SYSTEM_BOOM or SYSTEM_TETHER (layout)
     "params",      # float64[N_PARAMS], slots P_* (layout)
@@ -22,6 +24,18 @@ Model = namedtuple("Model", (
     "wind_knots",  # float64[n]: times where the free stream's formula changes [s] (empty: steady)
     "wind_table",  # float64[n + 1, N_WIND_COLUMNS]: the formula between the knots (layout, physics.wind)
 ))
+
+# The same record for a run with an effect beyond the thesis on (layout.P_EFFECTS > 0). numba types a
+# named tuple by its class, so the engine is compiled once per class and a thesis run (a Model) never
+# compiles the general right-hand side (physics.realistic): that halves the cold start of `run rrs`.
+GeneralModel = namedtuple("GeneralModel", Model._fields)
+
+
+def model_record(*fields):
+    """``Model`` of ``fields``, or ``GeneralModel`` where the parameters switch an effect on."""
+    params = fields[Model._fields.index("params")]
+    return (GeneralModel if params[P_EFFECTS] > 0.0 else Model)(*fields)
+
 
 PhaseSpec = namedtuple("PhaseSpec", (
     "law",         # bridle law code LAW_* (layout)

@@ -6,9 +6,11 @@ are the records of ``bundles``; ``piece`` is the polar segment of the smooth pie
 integrated (-1: look it up at each call).
 """
 
+from numba.extending import overload
+
 from .aerodynamics import flow, wing_force
 from .boom import boom_angular_acceleration, generator_power, torque_of_force
-from .bundles import Model, PhaseSpec
+from .bundles import GeneralModel, Model, PhaseSpec
 from .jit import inlined, kernel
 from .laws import bridle_command
 from .layout import (A_ALPHA, A_BETA, A_BETA_COMMAND, A_DRAG, A_DRAG_COEFFICIENT, A_ELECTRICAL_POWER, A_LIFT,
@@ -87,7 +89,7 @@ def rhs(t, y, model, phase, piece, dydt, aux):
     same function compiled once for every other caller.
     """
     if model.params[P_EFFECTS] > 0.0:
-        general_rhs_at(t, y, model, phase, piece, dydt, aux)
+        general_part(t, y, model, phase, piece, dydt, aux)
         return
     beta = bridle_command(t, y, model, phase)
     r, r_dot = wing_radius(model.kind, y[Y_LENGTH], phase.reel_speed, model.params)
@@ -120,6 +122,18 @@ def rhs(t, y, model, phase, piece, dydt, aux):
     aux[A_WIND_DIRECTION] = direction
 
 
+def general_part(t, y, model, phase, piece, dydt, aux):
+    """``general_rhs_at`` for a ``GeneralModel``, nothing for a ``Model`` (compiled code only, see ``bundles``)."""
+    raise TypeError("general_part is compiled code only")
+
+
+@overload(general_part, jit_options={"_nrt": False, "error_model": "numpy"})
+def _general_part(t, y, model, phase, piece, dydt, aux):
+    if getattr(model, "instance_class", None) is GeneralModel:
+        return lambda t, y, model, phase, piece, dydt, aux: general_rhs_at(t, y, model, phase, piece, dydt, aux)
+    return lambda t, y, model, phase, piece, dydt, aux: None  # a Model never has P_EFFECTS > 0 (model_record)
+
+
 @kernel
 def rhs_at(t, y, model, phase, piece, dydt, aux):
     """``rhs`` compiled once (see ``rhs``)."""
@@ -144,7 +158,10 @@ def angle_of_attack_at(t, y, model, phase):
 @kernel
 def rhs_tuples(t, y, model_tuple, phase_tuple, piece, dydt, aux):
     """``rhs`` with ``tuple(model)`` and ``tuple(phase)``."""
-    rhs(t, y, Model(*model_tuple), PhaseSpec(*phase_tuple), piece, dydt, aux)
+    if model_tuple[1][P_EFFECTS] > 0.0:
+        rhs(t, y, GeneralModel(*model_tuple), PhaseSpec(*phase_tuple), piece, dydt, aux)
+    else:
+        rhs(t, y, Model(*model_tuple), PhaseSpec(*phase_tuple), piece, dydt, aux)
 
 
 @kernel

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from ...physics import rhs
+from ...physics import rhs, rhs_at
 from ...physics.jit import inlined, kernel
 from ..dop853_tableau import A, B, C, D, E3, E5, N_STAGES, N_STAGES_EXTENDED
 
@@ -34,16 +34,21 @@ def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
     n = y.shape[0]
     for i in range(n):
         K[0, i] = f[i]
-    for s in range(1, N_STAGES):
-        stage_state(s, y, h, K, work.ytmp)
-        rhs(t + C[s] * h, work.ytmp, model, phase, piece, K[s], work.aux)
     y_new = work.y1
-    for i in range(n):
-        acc = 0.0
-        for j in range(N_STAGES):
-            acc += B[j] * K[j, i]
-        y_new[i] = y[i] + h * acc
-    rhs(t + h, y_new, model, phase, piece, K[N_STAGES], work.aux1)
+    # one call site of the inlined right-hand side (each site is a copy to compile): stages 1..12, then the
+    # new state's derivative into K[13] (FSAL) with its outputs in aux1
+    for s in range(1, N_STAGES + 1):
+        if s < N_STAGES:
+            stage_state(s, y, h, K, work.ytmp)
+            at, point, aux = t + C[s] * h, work.ytmp, work.aux
+        else:
+            for i in range(n):
+                acc = 0.0
+                for j in range(N_STAGES):
+                    acc += B[j] * K[j, i]
+                y_new[i] = y[i] + h * acc
+            at, point, aux = t + h, y_new, work.aux1
+        rhs(at, point, model, phase, piece, K[s], aux)
     for i in range(n):
         work.f1[i] = K[N_STAGES, i]
     e5 = 0.0
@@ -69,7 +74,7 @@ def dense_setup(t, h, y, model, phase, piece, work):
     F = work.F
     for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
         stage_state(s, y, h, K, work.ytmp)
-        rhs(t + C[s] * h, work.ytmp, model, phase, piece, K[s], work.aux)
+        rhs_at(t + C[s] * h, work.ytmp, model, phase, piece, K[s], work.aux)  # called: only where events need it
     f = K[0]
     f_new = work.f1
     y_new = work.y1
@@ -120,7 +125,7 @@ def initial_step(t, y, f, model, phase, piece, rtol, atol, t_span, order, n_cont
     ytmp, ftmp = work.ytmp, work.ftmp
     for i in range(y.shape[0]):
         ytmp[i] = y[i] + h0 * f[i]
-    rhs(t + h0, ytmp, model, phase, piece, ftmp, work.aux)
+    rhs_at(t + h0, ytmp, model, phase, piece, ftmp, work.aux)
     d2 = 0.0
     for i in range(n):
         scale = atol + abs(y[i]) * rtol
