@@ -9,7 +9,7 @@ Quick use::
     res.to_pandas(); res.plot("figures/")
 """
 
-__version__ = "0.1.0"
+from ._version import __version__
 
 from .compile_cache import install as _install_compile_cache
 

@@ -152,6 +152,10 @@ class Result:
         Loyd's crosswind limit for this wing and wind [W].
     timeseries : dict of ndarray or None
         Named signals (see ``to_pandas``).
+    scenario : Scenario or None
+        The scenario it was run from (``run_scenario``), for the metadata of its time series.
+    sample_dt_s : float or None
+        The fixed output interval of the time series [s], None for the solver's own instants.
     """
 
     name: str
@@ -171,6 +175,8 @@ class Result:
     solver: Dict[str, float] = field(default_factory=dict)
     timeseries: Optional[Dict[str, np.ndarray]] = None
     effects: Dict[str, bool] = field(default_factory=dict)
+    scenario: Optional[object] = None
+    sample_dt_s: Optional[float] = None
 
     # -- headline numbers ----------------------------------------------------
     @property
@@ -290,12 +296,26 @@ class Result:
     def to_json(self, **kw):
         return json.dumps(json_ready(self.to_dict()), **kw)
 
+    def metadata(self):
+        """What a time series file carries beside its columns: package version, scenario (YAML), metric, engine."""
+        from ._version import __version__
+        return {"tetherwing_version": __version__, "scenario_name": self.name,
+                "scenario_yaml": None if self.scenario is None else self.scenario.to_yaml(), "system": self.system,
+                "metric": self.metric, "engine": self.engine, "rtol": self.solver.get("rtol"),
+                "atol": self.solver.get("atol"), "sample_dt_s": self.sample_dt_s}
+
     def to_pandas(self):
-        """Time series as a DataFrame, one row per sample, columns with units in their names."""
+        """Time series as a DataFrame, one row per sample, columns with units in their names; ``phase_name`` beside
+        ``phase``, and ``DataFrame.attrs`` = ``metadata()``."""
         import pandas as pd
         if self.timeseries is None:
             raise ValueError("this result was run with record=False and has no time series")
-        return pd.DataFrame(self.timeseries)
+        frame = pd.DataFrame(self.timeseries)
+        names = [p.name for p in self.phases]
+        frame.insert(frame.columns.get_loc("phase") + 1, "phase_name",
+                     [names[i] if 0 <= i < len(names) else "" for i in frame["phase"]])
+        frame.attrs.update(self.metadata())
+        return frame
 
     def phases_frame(self):
         """Phase records as a DataFrame."""

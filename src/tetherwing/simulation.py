@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -14,9 +15,11 @@ from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SP
                              S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH,
                              Y_THETA, Y_THETA_DOT)
 from .results import METRICS, Failure, PhaseRecord, Result, SegmentRecord, TensionSummary
+from .sampling import DENSE_POINTS, check_dt, resample
 
 
-def simulate(system, schedule, initial, *, engine=None, metric="accurate", solver=None, record=True, name=""):
+def simulate(system, schedule, initial, *, engine=None, metric="accurate", solver=None, record=True, name="",
+             sample_dt=None):
     """Run ``schedule`` on ``system`` from ``initial``.
 
     Parameters
@@ -32,6 +35,10 @@ def simulate(system, schedule, initial, *, engine=None, metric="accurate", solve
     solver : SolverOptions
     record : bool
         Keep the time series (needed for plots, CSV and ``to_pandas``).
+    sample_dt : float, optional
+        Sample the time series at ``t0 + k sample_dt`` [s] instead of the solver's own instants (implies
+        ``record``): the engine's dense output, evaluated exactly (``tetherwing.sampling``); the
+        integration and every number of the result are the same.
 
     Returns
     -------
@@ -40,20 +47,28 @@ def simulate(system, schedule, initial, *, engine=None, metric="accurate", solve
     if metric not in METRICS:
         raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {metric!r}")
     solver = solver or SolverOptions()
+    if sample_dt is not None:
+        sample_dt = check_dt(sample_dt, "sample_dt")
+        record = True  # the inner samples do not change the steps: the dense output is set up for every step
+        solver = dataclasses.replace(solver, dense_points=DENSE_POINTS)
     eng = get_engine(engine)
     plan = build_plan(system, schedule, initial, solver)
     out = eng.run(plan, record=record)
-    return assemble(system, schedule, plan, out, engine=eng.name, metric=metric, name=name, record=record)
+    return assemble(system, schedule, plan, out, engine=eng.name, metric=metric, name=name, record=record,
+                    sample_dt=sample_dt)
 
 
-def run_scenario(scenario, *, engine=None, metric="accurate", record=True):
-    """Simulate a Scenario (see ``tetherwing.load``); ``engine`` overrides ``solver.engine``."""
+def run_scenario(scenario, *, engine=None, metric="accurate", record=True, sample_dt=None):
+    """Simulate a Scenario (see ``tetherwing.load``); ``engine`` overrides ``solver.engine``; ``sample_dt`` as for
+    ``simulate``."""
     built = scenario.build()
-    return simulate(built.system, built.schedule, built.initial, engine=engine or built.engine, metric=metric,
-                    solver=built.solver, record=record, name=scenario.name)
+    result = simulate(built.system, built.schedule, built.initial, engine=engine or built.engine, metric=metric,
+                      solver=built.solver, record=record, name=scenario.name, sample_dt=sample_dt)
+    result.scenario = scenario
+    return result
 
 
-def assemble(system, schedule, plan, out, *, engine, metric, name="", record=True):
+def assemble(system, schedule, plan, out, *, engine, metric, name="", record=True, sample_dt=None):
     """Turn an engine's per-phase arrays into a Result."""
     phases = []
     failure = None
@@ -100,7 +115,10 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
         tension=tension, solver=solver, effects=effects_of(system),
     )
     if record and out.samples_t is not None:
-        result.timeseries = timeseries(plan, out)
+        if sample_dt is not None:
+            out = resample(out, sample_dt, plan.run.dense_points)
+        result.timeseries = timeseries(plan, out, schedule)
+        result.sample_dt_s = sample_dt
     return result
 
 
@@ -178,7 +196,7 @@ def _failure(i, ph, code, out, plan):
                    length_m=float(y[Y_LENGTH]), stall=stall, cycle=ph.cycle, set=ph.set)
 
 
-def timeseries(plan, out):
+def timeseries(plan, out, schedule=None):
     """Named signals at the recorded samples: the state, and the right-hand side's auxiliary outputs there."""
     t = np.ascontiguousarray(out.samples_t, dtype=float)
     y = np.ascontiguousarray(out.samples_y, dtype=float)
@@ -205,4 +223,26 @@ def timeseries(plan, out):
             series[name] = aux[:, k]
     for k, name in enumerate(plan.state_names[len(STATE_NAMES):], start=len(STATE_NAMES)):
         series[name] = y[:, k]
+    series.update(_derived(series, ph, schedule))
     return series
+
+
+def _derived(series, ph, schedule):
+    """Set and cycle numbers (0 where a phase belongs to none, as the boom's lead-in), where the wing is and the
+    apparent wind as a vector. Its direction is theta - beta + alpha: alpha = beta - gamma, and gamma = theta - psi
+    (physics.aerodynamics.inflow_angle: the sign of (v_a x u_r).k), psi the direction of v_a; drag points along
+    it, lift along k x it."""
+    out = {}
+    if schedule is not None:
+        out["set"] = np.array([schedule.phases[i].set or 0 for i in range(len(schedule.phases))],
+                              dtype=np.int64)[ph] if ph.size else np.zeros(0, dtype=np.int64)
+        out["cycle"] = np.array([schedule.phases[i].cycle or 0 for i in range(len(schedule.phases))],
+                                dtype=np.int64)[ph] if ph.size else np.zeros(0, dtype=np.int64)
+    theta = series["theta_rad"]
+    r = series.get("radius_m", series["length_m"])  # the wing's distance (the tether length while taut)
+    out["x_m"] = r * np.cos(theta)
+    out["y_m"] = r * np.sin(theta)
+    wind = theta + np.radians(series["alpha_deg"] - series["beta_deg"])
+    out["apparent_wind_x_m_s"] = series["apparent_wind_m_s"] * np.cos(wind)
+    out["apparent_wind_y_m_s"] = series["apparent_wind_m_s"] * np.sin(wind)
+    return out

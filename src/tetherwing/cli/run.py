@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import argparse
 from pathlib import Path
 
 from ..engines import ENGINES
-from ..io import atomic_write_text, check_output_dir, check_output_file
+from ..errors import InputError
+from ..io import check_output_dir, check_timeseries_output, write_timeseries
 from ..results import METRICS
+from ..sampling import MAX_DT_S, MIN_DT_S, check_dt
 from ..simulation import run_scenario
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides, output_name, report_stream
 from .text_report import summary
@@ -24,29 +27,51 @@ def add_parser(sub):
     p.add_argument("--engine", default=None, choices=sorted(ENGINES), help="integration engine (overrides solver.engine)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of the table")
     p.add_argument("--plots", metavar="DIR", help="write PNG figures to DIR")
-    p.add_argument("--csv", metavar="FILE", help="write the time series to FILE ('-': standard output, the summary "
-                                                 "then goes to standard error)")
-    p.set_defaults(func=main)
+    p.add_argument("--timeseries", "--csv", metavar="FILE", action=_Named, dest="timeseries",
+                   help="write the time series to FILE, in the format its suffix names: .csv (metadata in "
+                        "FILE.meta.json), .parquet, .arrow or .feather (metadata in the schema); '-': CSV on standard "
+                        "output, the summary then goes to standard error. --csv is the same option")
+    p.add_argument("--dt", metavar="SECONDS", help="sample the time series (and the figures) every SECONDS from the "
+                                                   "integrator's dense output, exact to its tolerance "
+                                                   f"[{MIN_DT_S:g}, {MAX_DT_S:g}]; default: the solver's own instants")
+    p.set_defaults(func=main, timeseries_flag="--timeseries")
     return p
+
+
+class _Named(argparse.Action):
+    """Store the value and which spelling gave it (``--csv`` or ``--timeseries``), for the messages."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, values)
+        setattr(namespace, "timeseries_flag", option_string)
 
 
 def main(args):
     scenario = load_with_overrides(args.scenario, args.set, args.engine)
-    if args.csv is not None:
-        check_output_file("--csv", args.csv, stdout_ok=True)
+    out = args.timeseries
+    if out is not None:
+        check_timeseries_output(args.timeseries_flag, out)
     if args.plots is not None:
         check_output_dir("--plots", args.plots)
-    report = report_stream(args.csv)  # standard output carries the CSV alone
-    record = bool(args.plots or args.csv)
-    result = run_scenario(scenario, metric=args.metric, record=record)
+    dt = None
+    if args.dt is not None:
+        dt = check_dt(args.dt, "--dt")
+        if out is None and args.plots is None:
+            raise InputError("--dt: samples the time series of --timeseries FILE or the figures of --plots DIR; "
+                             "give one of them")
+    report = report_stream(out)  # standard output carries the CSV alone
+    record = bool(args.plots or out)
+    result = run_scenario(scenario, metric=args.metric, record=record, sample_dt=dt)
     if args.json:
         print(result.to_json(indent=2), file=report)
     else:
         print(summary(result, scenario), file=report)
-    if args.csv:
-        atomic_write_text(args.csv, result.to_pandas().to_csv(index=False))
+    if out:
+        frame = result.to_pandas()
+        written = write_timeseries(frame, out, frame.attrs, flag=args.timeseries_flag)
         if not args.json:
-            print(f"time series: {output_name(args.csv)}", file=report)
+            side = f" (metadata in {written[1]})" if len(written) > 1 else ""
+            print(f"time series: {output_name(out)}, {len(frame)} rows{side}", file=report)
     if args.plots:
         paths = result.plot(Path(args.plots))
         if not args.json:
