@@ -255,3 +255,28 @@ def test_points_are_generated_lazily_with_the_values_of_a_full_draw():
     assert drawn == [dict(zip("abc", map(float, row))) for row in whole]
     huge = grid_points([Axis("a", 0.0, 1.0, 10**6)])
     assert next(huge) == {"a": 0.0}  # a generator: the million points are not drawn
+
+
+def test_list_columns_are_arrow_lists(tmp_path):
+    """Per-phase energies and durations are list<double> in Parquet (also in a part of invalid points only, whose
+    lists are all empty) and JSON arrays in CSV; both read back as the lists the sweep returned."""
+    import json
+
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from tetherwing.sweep.rows import LIST_COLUMNS
+    vary = {"wing.mass_kg": (-1.0, 1.0, 2), "beta1_deg": (0.0, 10.0, 2)}
+    out = tmp_path / "l.parquet"
+    df = tw.sweep(BASE, vary, out=out, chunk=2)  # the first chunk holds the two invalid points only
+    schema = pq.read_schema(out)
+    for col in LIST_COLUMNS:
+        assert schema.field(col).type == pa.list_(pa.float64()), col
+    assert df["phase_energies_J"].iloc[0] == [] and len(df["phase_energies_J"].iloc[3]) == 2
+    direct = tw.run(BASE.with_updates({"wing.mass_kg": 1.0, "beta1_deg": 10.0}), record=False)
+    assert df["phase_energies_J"].iloc[3] == [p.energy_J for p in direct.phases]
+    tw.sweep(BASE, vary, out=tmp_path / "l.csv")
+    back = read_table(tmp_path / "l.csv")
+    pd.testing.assert_frame_equal(back[list(LIST_COLUMNS)], df[list(LIST_COLUMNS)])
+    raw = pd.read_csv(tmp_path / "l.csv")
+    assert json.loads(raw["phase_durations_s"].iloc[3]) == df["phase_durations_s"].iloc[3]

@@ -11,6 +11,7 @@ from ..engines import ENGINES
 from ..errors import InputError
 from ..io import atomic_save_figure, check_output_file
 from ..sweep import EXECUTORS, make_spec, parse_vary, read_table, run_sweep
+from ..sweep.store import csv_text
 from .common import EXIT_OK, load_with_overrides
 
 
@@ -61,7 +62,7 @@ def sweep_main(args):
         print(f"{len(frame)} points ({ok} completed, {len(frame) - ok} not) in {args.out}; "
               f"{frame.attrs['computed']} computed by this run")
     else:
-        frame.to_csv(sys.stdout, index=False)
+        sys.stdout.write(csv_text(frame))
     return EXIT_OK
 
 

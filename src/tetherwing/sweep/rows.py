@@ -16,6 +16,9 @@ RESULT_COLUMNS = (
     "tension_min_N", "tension_max_N", "negative_tension_s", "average_power_electrical_W", "slack_s", "snaps",
     "snap_loss_J", "winch_limit_s", "steps", "rhs_evaluations",
 )
+# list-valued columns (per cycle or set, per phase): Arrow lists of float64 in Parquet, JSON arrays in CSV;
+# NaN where a cycle or set has no average power
+LIST_COLUMNS = ("segment_durations_s", "segment_powers_W", "phase_energies_J", "phase_durations_s")
 
 _BASE = {}
 
@@ -50,10 +53,10 @@ def result_row(result):
         "segments_completed": sum(s.completed for s in result.segments),
         "segment_duration_s": float("nan") if last is None else last.duration_s,
         "segment_energy_J": float("nan") if last is None else last.energy_J,
-        "segment_durations_s": json.dumps([s.duration_s for s in result.segments]),
-        "segment_powers_W": json.dumps([s.average_power_accurate_W for s in result.segments]),
-        "phase_energies_J": json.dumps([p.energy_J for p in result.phases]),
-        "phase_durations_s": json.dumps([p.duration_s for p in result.phases]),
+        "segment_durations_s": [float(s.duration_s) for s in result.segments],
+        "segment_powers_W": [_nan(s.average_power_accurate_W) for s in result.segments],
+        "phase_energies_J": [float(p.energy_J) for p in result.phases],
+        "phase_durations_s": [float(p.duration_s) for p in result.phases],
         "tension_min_N": float("nan") if ten is None else ten.min_N,
         "tension_max_N": float("nan") if ten is None else ten.max_N,
         "negative_tension_s": float("nan") if ten is None else ten.negative_duration_s,
@@ -70,8 +73,8 @@ def result_row(result):
 def invalid_row(message):
     row = {c: float("nan") for c in RESULT_COLUMNS}
     row.update(completed=False, failure_reason="invalid", failure_stall="", failure_phase=-1,
-               failure_message=message, segments_completed=0, segment_durations_s="[]", segment_powers_W="[]",
-               phase_energies_J="[]", phase_durations_s="[]", snaps=0, steps=0, rhs_evaluations=0)
+               failure_message=message, segments_completed=0, snaps=0, steps=0, rhs_evaluations=0,
+               **{c: [] for c in LIST_COLUMNS})
     return row
 
 

@@ -4,7 +4,9 @@ Each finished chunk of points is written as its own Parquet part file (temporary
 fsync, rename) in ``OUT.parts/``; a manifest records the sweep's digest. The output file
 (Parquet or CSV by extension) is written, atomically too, from the parts when the sweep
 ends, and carries the digest itself (Parquet: schema metadata; CSV: the sidecar
-``OUT.sweep.json``, so that the CSV stays a plain table for every reader). ``--resume`` into
+``OUT.sweep.json``, so that the CSV stays a plain table for every reader). The list-valued columns
+(``rows.LIST_COLUMNS``) are Arrow lists of float64 in Parquet and JSON arrays in CSV; read back, they are
+Python lists of floats either way. ``--resume`` into
 an output of another sweep, or into one whose identity is unknown, is refused. A sweep killed
 at any moment, SIGKILL included, leaves only whole part files: on ``--resume`` their points
 are skipped, and the merge keeps each point once.
@@ -14,11 +16,13 @@ from __future__ import annotations
 
 import io
 import json
+import math
 import shutil
 from pathlib import Path
 
 from ..errors import InputError
 from ..io import MAX_TABLE_BYTES, atomic_write_bytes, atomic_write_text, read_user_bytes
+from .rows import LIST_COLUMNS
 
 FORMATS = (".parquet", ".csv")
 IDENTITY_KEY = b"tetherwing.sweep"  # Parquet schema metadata: {"digest": ..., "points": ...}
@@ -52,12 +56,43 @@ def read_table(path, what=None):
         raise InputError(f"{what}: the file is empty; expected a sweep table")
     try:
         if path.suffix == ".csv":
-            return pd.read_csv(io.BytesIO(data), keep_default_na=False, na_values=["", "nan", "NaN"])
-        return pd.read_parquet(io.BytesIO(data))
+            frame = pd.read_csv(io.BytesIO(data), keep_default_na=False, na_values=["", "nan", "NaN"])
+            for col in _lists(frame):
+                frame[col] = [[math.nan if v is None else float(v) for v in json.loads(cell)] for cell in frame[col]]
+            return frame
+        frame = pd.read_parquet(io.BytesIO(data))
+        for col in _lists(frame):
+            frame[col] = [[float(v) for v in cell] for cell in frame[col]]
+        return frame
     except Exception:  # pandas and pyarrow raise many kinds for malformed bytes; none may quote them
         kind = "CSV" if path.suffix == ".csv" else "Parquet"
         raise InputError(f"{what}: not a readable {kind} table; expected a sweep written by tetherwing sweep") \
             from None
+
+
+def _lists(frame):
+    return [c for c in LIST_COLUMNS if c in frame.columns]
+
+
+def csv_text(frame):
+    """The sweep as CSV text: list columns as JSON arrays (null for NaN), so that any reader can parse them."""
+    out = frame.copy()
+    for col in _lists(out):
+        out[col] = [json.dumps([None if isinstance(v, float) and math.isnan(v) else float(v) for v in cell])
+                    for cell in out[col]]
+    return out.to_csv(index=False)
+
+
+def arrow_table(frame):
+    """The sweep as an Arrow table: list columns typed list<float64> (an all-empty part would be list<null>)."""
+    import pyarrow as pa
+
+    table = pa.Table.from_pandas(frame, preserve_index=False)
+    for col in _lists(frame):
+        k = table.schema.get_field_index(col)
+        values = pa.array([[float(v) for v in cell] for cell in frame[col]], type=pa.list_(pa.float64()))
+        table = table.set_column(k, pa.field(col, values.type), values)
+    return table
 
 
 def identity_of(path):
@@ -85,12 +120,11 @@ def write_table(frame, path, identity=None):
     if path.suffix == ".csv":
         if identity is not None:  # first: a kill between the two writes leaves the parts to resume from
             atomic_write_text(sidecar(path), json.dumps(identity))
-        atomic_write_text(path, frame.to_csv(index=False))
+        atomic_write_text(path, csv_text(frame))
         return
-    import pyarrow as pa
     import pyarrow.parquet as pq
 
-    table = pa.Table.from_pandas(frame, preserve_index=False)
+    table = arrow_table(frame)
     if identity is not None:
         table = table.replace_schema_metadata({**(table.schema.metadata or {}),
                                                IDENTITY_KEY: json.dumps(identity).encode()})
@@ -149,8 +183,10 @@ class Store:
         return out
 
     def write_part(self, rows):
+        import pyarrow.parquet as pq
+
         buf = io.BytesIO()
-        _pandas().DataFrame(rows).to_parquet(buf, index=False)
+        pq.write_table(arrow_table(_pandas().DataFrame(rows)), buf)
         while (self.parts / f"part-{self._n:06d}.parquet").exists():
             self._n += 1
         atomic_write_bytes(self.parts / f"part-{self._n:06d}.parquet", buf.getvalue())
