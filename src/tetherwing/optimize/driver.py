@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 import math
-import sys
-import time
 from dataclasses import dataclass, field
 from typing import Dict, List
 
 import numpy as np
 
 from ..errors import SEED_MAX, InputError, max_workers, require_int_in
+from ..progress import progress_bar
 from ..sweep.workers import worker_pool
 from .evaluation import Checkpoint, _init, identity, score_many
 
@@ -64,8 +63,7 @@ class Evaluator:
         self.history = []
         self.computed = 0
         self.budget = budget
-        self.progress = progress
-        self.t_last = 0.0
+        self.bar = progress_bar(total=budget, desc="optimize", unit="evaluation", enabled=progress)
         self.pool = None
         if workers > 1:
             self.pool = worker_pool(workers, _init, init_args)
@@ -74,6 +72,7 @@ class Evaluator:
             _init(*init_args)
 
     def close(self):
+        self.bar.close()
         if self.pool is not None:
             self.pool.shutdown()
 
@@ -102,21 +101,18 @@ class Evaluator:
             self.computed += len(todo)
             recs = [r if r is not None else self.checkpoint.get(x) for r, x in zip(recs, xs)]
         self.history.extend(recs)
-        self._report()
+        self._report(len(recs))
         return [r["score"] for r in recs]
 
-    def _report(self, final=False):
-        now = time.monotonic()
-        if not self.progress or (not final and now - self.t_last < 0.5):
-            return
-        self.t_last = now
+    def _report(self, n):
+        """Count ``n`` more evaluations on the bar, with the best objective so far beside it."""
         b = self.best()
         shown = "-" if b is None or b["objective"] is None else f"{b['objective']:.6g}"
         state = "" if b is None else (" (feasible)" if b["feasible"] else " (infeasible)")
-        sys.stderr.write(f"\roptimize: {len(self.history)}/{self.budget} evaluations, best {shown}{state}   ")
-        if final:
-            sys.stderr.write("\n")
-        sys.stderr.flush()
+        self.bar.set_postfix_str(f"best {shown}{state}", refresh=False)
+        if self.bar.total is not None and self.bar.n + n > self.bar.total:
+            self.bar.total = self.bar.n + n  # a polish, or the last generation, goes past the budget
+        self.bar.update(n)
 
 
 def run_method(method, evaluator, lower, upper, x0, budget, seed, polish):
@@ -185,7 +181,6 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_
     try:
         run_method(method, ev, lower, upper, x0, budget, seed, polish)
     finally:
-        ev._report(final=True)
         ev.close()
         cp.close()
     best = ev.best()

@@ -2,48 +2,18 @@
 
 from __future__ import annotations
 
-import math
 import os
-import sys
-import time
 from concurrent import futures
 
 from ..errors import InputError, max_workers, require_int_in, shown
 from ..io import STDOUT, check_output_file, exclusive
+from ..progress import progress_bar
 from .rows import RESULT_COLUMNS, evaluate_chunk
 from .spec import MAX_POINTS, SweepSpec
 from .store import Store, _pandas
 from .workers import worker_pool
 
 EXECUTORS = ("local", "dask")
-
-
-class Progress:
-    """Points done, rate and time left, on stderr (at most twice a second)."""
-
-    def __init__(self, total, done, enabled=True, stream=sys.stderr):
-        self.total, self.done, self.start_done = total, done, done
-        self.enabled = enabled
-        self.stream = stream
-        self.t0 = self.last = time.monotonic()
-        self.tty = getattr(stream, "isatty", lambda: False)()
-
-    def update(self, n, final=False):
-        self.done += n
-        now = time.monotonic()
-        if not self.enabled or (not final and now - self.last < (0.5 if self.tty else 5.0)):
-            return
-        self.last = now
-        rate = (self.done - self.start_done) / max(now - self.t0, 1e-9)
-        left = (self.total - self.done) / rate if rate > 0 else math.inf
-        eta = "-" if not math.isfinite(left) else f"{left:.0f} s"
-        line = (f"sweep: {self.done}/{self.total} points ({100.0 * self.done / max(self.total, 1):.1f} %), "
-                f"{rate:.1f} points/s, {eta} left")
-        if self.tty:
-            self.stream.write("\r" + line + ("\n" if final else ""))
-        else:
-            self.stream.write(line + "\n")
-        self.stream.flush()
 
 
 def _chunks(items, size):
@@ -114,7 +84,7 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
 def _run(scenario, spec, store, total, columns, workers, executor, scheduler, chunk, progress):
     done = store.done() if store else set()
     todo = ((i, p) for i, p in enumerate(spec.points()) if i not in done)
-    bar = Progress(total, len(done), progress)
+    bar = progress_bar(total=total, desc="sweep", unit="point", enabled=progress, initial=len(done))
     rows = []
     computed = 0
 
@@ -129,16 +99,16 @@ def _run(scenario, spec, store, total, columns, workers, executor, scheduler, ch
 
     args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, spec.engine)
     batches = _chunks(todo, chunk)
-    if executor == "dask":
-        _run_dask(batches, args, scheduler, take)
-    elif workers == 1:
-        for batch in batches:
-            take(evaluate_chunk(*args, batch))
-    else:
-        with worker_pool(workers) as pool:
-            _pipeline(lambda batch: pool.submit(evaluate_chunk, *args, batch), futures.wait, batches, take,
-                      2 * workers)
-    bar.update(0, final=True)
+    with bar:
+        if executor == "dask":
+            _run_dask(batches, args, scheduler, take)
+        elif workers == 1:
+            for batch in batches:
+                take(evaluate_chunk(*args, batch))
+        else:
+            with worker_pool(workers) as pool:
+                _pipeline(lambda batch: pool.submit(evaluate_chunk, *args, batch), futures.wait, batches, take,
+                          2 * workers)
     if store:
         frame = store.finalize(columns)
     else:
