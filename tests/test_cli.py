@@ -115,7 +115,7 @@ def test_plots_and_csv(tmp_path, capsys):
     assert main(["run", "rrs", "--set", "sets=1", "--plots", str(tmp_path / "figs"), "--csv",
                  str(tmp_path / "ts.csv")]) == 0
     pngs = sorted(p.name for p in (tmp_path / "figs").glob("*.png"))
-    assert "rrs_phase_plane.png" in pngs and "rrs_tension.png" in pngs and len(pngs) == 12
+    assert "rrs_phase_plane.png" in pngs and "rrs_tension.png" in pngs and "rrs_alpha.png" in pngs and len(pngs) == 13
     header = (tmp_path / "ts.csv").read_text().splitlines()[0]
     for col in ("t_s", "theta_deg", "theta_dot_rad_s", "length_m", "beta_deg", "power_W", "tension_N",
                 "apparent_wind_m_s"):

@@ -280,3 +280,24 @@ def test_list_columns_are_arrow_lists(tmp_path):
     pd.testing.assert_frame_equal(back[list(LIST_COLUMNS)], df[list(LIST_COLUMNS)])
     raw = pd.read_csv(tmp_path / "l.csv")
     assert json.loads(raw["phase_durations_s"].iloc[3]) == df["phase_durations_s"].iloc[3]
+
+
+def test_plot_sweep_marks_failures_by_reason_and_draws_no_empty_series():
+    from tetherwing.plotting import sweep_figure
+    frame = pd.DataFrame({
+        "point": range(8), "a": [1.0, 2.0, 3.0, 4.0] * 2, "b": [0.0] * 4 + [1.0] * 4,
+        "completed": [True, True, False, False] + [False] * 4,
+        "failure_reason": ["", "", "stalled", "time_limit", "stalled", "stalled", "invalid", "stalled"],
+        "failure_stall": ["", "", "reversed", "", "at_rest", "reversed", "", "reversed"],
+        "average_power_W": [5.0, 6.0] + [np.nan] * 6})
+    fig = sweep_figure(frame, "a", "b")
+    labels = [t.get_text() for leg in fig.legends for t in leg.get_texts()]
+    assert sorted(labels) == sorted(["b [-] = 0", "stalled (reversed) (3)", "stalled (at rest) (1)", "time_limit (1)",
+                                     "invalid (1)"])
+    main_ax, strip = fig.axes
+    assert len(main_ax.lines) == 1 and list(main_ax.lines[0].get_ydata()) == [5.0, 6.0]  # b = 1: nothing drawn
+    markers = {ln.get_label(): ln.get_marker() for ln in strip.lines}
+    assert len(set(markers.values())) == 4  # one marker per reason
+    assert sorted(x for ln in strip.lines for x in ln.get_xdata()) == [1.0, 2.0, 3.0, 3.0, 4.0, 4.0]
+    done = frame.assign(completed=True, failure_reason="", average_power_W=1.0)
+    assert len(sweep_figure(done, "a").axes) == 1  # no strip where every point completed

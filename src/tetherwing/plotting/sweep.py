@@ -1,6 +1,9 @@
 """Figures of sweeps: curves against one key (one line per value of another), or a 2D map.
 
-Failed points are marked (red x), never dropped: where a stroke fails is part of the answer.
+Failed points are marked, never dropped: where a stroke fails is part of the answer. Each reason
+(``failure_reason``, with the kind of stall) has its own marker and a legend entry with its count; on
+curves they sit in a strip under the axes, one row per reason (they have no value to be drawn at), on a
+map in their cells. Series with no completed point are not drawn, so the legend lists none.
 """
 
 from __future__ import annotations
@@ -10,6 +13,14 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from ..errors import InputError, shown
+from .labels import axis_label
+
+# marker and colour per reason of failure, in this order; others cycle through the rest
+FAILURE_STYLES = (("stalled (reversed)", "v", "tab:red"), ("stalled (at rest)", "o", "tab:orange"),
+                  ("time_limit", "s", "tab:purple"), ("tether_length", "^", "tab:brown"),
+                  ("unreachable", "D", "tab:pink"), ("non_finite", "*", "k"), ("solver_failed", "P", "tab:gray"),
+                  ("step_budget", "X", "tab:olive"), ("invalid", "x", "tab:cyan"))
+_SPARE = (("h", "tab:green"), ("p", "tab:blue"), ("d", "0.3"), ("<", "tab:red"), (">", "tab:purple"))
 
 UNITS = {"average_power_W": "Average power [W]", "average_power_thesis_W": "Average power, thesis metric [W]",
          "segment_duration_s": "Cycle or set time [s]", "segment_energy_J": "Energy per cycle or set [J]",
@@ -32,14 +43,61 @@ def _column(frame, key, flag):
 
 
 def _label(col):
-    if col in UNITS:
-        return UNITS[col]
-    name = col.split(".")[-1]
-    for suffix, unit in (("_deg", "deg"), ("_m_s", "m/s"), ("_rad_s", "rad/s"), ("_N_m_s", "N m s"), ("_kg", "kg"),
-                         ("_m", "m"), ("_s", "s"), ("_W", "W"), ("_J", "J"), ("_N", "N")):
-        if name.endswith(suffix):
-            return f"{name[: -len(suffix)]} [{unit}]"
-    return name
+    return UNITS[col] if col in UNITS else axis_label(col)
+
+
+def failure_reasons(frame):
+    """The reason each row did not complete ("" where it did): ``failure_reason`` with the kind of stall, or a
+    phase scan's ``outcome``."""
+    done = frame["completed"].astype(bool).to_numpy()
+    if "failure_reason" in frame.columns:
+        reason = frame["failure_reason"].fillna("").astype(str).to_numpy()
+        stall = frame["failure_stall"].fillna("").astype(str).to_numpy() if "failure_stall" in frame.columns \
+            else np.full(len(frame), "")
+        text = np.array([f"{r} ({s.replace('_', ' ')})" if r == "stalled" and s else (r or "did not complete")
+                         for r, s in zip(reason, stall)], dtype=object)
+    elif "outcome" in frame.columns:
+        text = frame["outcome"].fillna("did not complete").astype(str).to_numpy(dtype=object)
+    else:
+        text = np.full(len(frame), "did not complete", dtype=object)
+    text[done] = ""
+    return text
+
+
+def failure_style(reasons):
+    """reason -> (marker, colour) for the reasons present, in a fixed order."""
+    known = {r: (m, c) for r, m, c in FAILURE_STYLES}
+    out, spare = {}, iter(_SPARE * 4)
+    for r in sorted(set(reasons) - {""}, key=lambda r: ([k for k, _, _ in FAILURE_STYLES] + [r]).index(r)):
+        out[r] = known.get(r) or next(spare)
+    return out
+
+
+def failure_axes(fig, frame):
+    """(main axes, strip axes or None): a strip under the main axes, sharing x, where some rows did not
+    complete, one row of the strip per reason."""
+    n = len(failure_style(failure_reasons(frame)))
+    if not n:
+        return fig.add_subplot(), None
+    ax, strip = fig.subplots(2, 1, sharex=True, height_ratios=[1.0, 0.05 + 0.055 * n])
+    return ax, strip
+
+
+def failure_strip(strip, frame, x):
+    """Mark the rows of ``frame`` that did not complete on ``strip``, a row per reason; the legend handles."""
+    reasons = failure_reasons(frame)
+    styles = failure_style(reasons)
+    handles = []
+    for row, (reason, (marker, colour)) in enumerate(styles.items()):
+        pick = reasons == reason
+        handles += strip.plot(frame.loc[pick, x], np.full(int(pick.sum()), row), marker, color=colour, ms=5,
+                              mew=1.2, mfc="none" if marker not in ("x", "+", "*") else colour, ls="none",
+                              label=f"{reason} ({int(pick.sum())})")
+    strip.set_ylim(-0.7, len(styles) - 0.3)
+    strip.set_yticks([])
+    strip.set_ylabel("did not\ncomplete", fontsize=7, rotation=0, ha="right", va="center")
+    strip.grid(True, axis="x", alpha=0.3)
+    return handles
 
 
 def sweep_figure(frame, x, y=None, z="average_power_W", heatmap=False):
@@ -48,10 +106,10 @@ def sweep_figure(frame, x, y=None, z="average_power_W", heatmap=False):
     yc = _column(frame, y, "--y") if y else None
     zc = _column(frame, z, "--z")
     ok = frame["completed"].astype(bool)
-    fig = Figure(figsize=(6.6, 4.4))
+    fig = Figure(figsize=(7.6, 4.8), layout="constrained")
     FigureCanvasAgg(fig)
-    ax = fig.add_subplot()
     if heatmap:
+        ax, strip = fig.add_subplot(), None
         if yc is None:
             raise InputError("--map needs --y KEY")
         xs = np.unique(frame[xc])
@@ -61,27 +119,35 @@ def sweep_figure(frame, x, y=None, z="average_power_W", heatmap=False):
             grid[np.searchsorted(ys, row[yc]), np.searchsorted(xs, row[xc])] = row[zc]
         mesh = ax.pcolormesh(xs, ys, grid, shading="nearest", cmap="viridis")
         fig.colorbar(mesh, ax=ax, label=_label(zc))
-        bad = frame[~ok]
-        if len(bad):
-            ax.plot(bad[xc], bad[yc], "x", color="tab:red", ms=4, label=f"did not complete ({len(bad)})")
-            ax.legend(loc="best", fontsize=8)
+        reasons = failure_reasons(frame)
+        handles = []
+        for reason, (marker, colour) in failure_style(reasons).items():
+            pick = reasons == reason
+            handles += ax.plot(frame.loc[pick, xc], frame.loc[pick, yc], marker, color=colour, ms=5, ls="none",
+                               mfc="none" if marker not in ("x", "+", "*") else colour,
+                               label=f"{reason} ({int(pick.sum())})")
+        if handles:
+            fig.legend(handles=handles, loc="outside lower center", ncol=min(len(handles), 3), fontsize=7,
+                       frameon=False, title="did not complete", title_fontsize=7)
         ax.set_ylabel(_label(yc))
     else:
+        ax, strip = failure_axes(fig, frame)
         groups = [(None, frame)] if yc is None else list(frame.groupby(yc, sort=True))
+        handles = []
         for value, part in groups:
             part = part.sort_values(xc)
             good = part[part["completed"].astype(bool)]
+            if good.empty:
+                continue  # no completed point: no line, and no empty entry in the legend
             label = None if value is None else f"{_label(yc)} = {value:g}"
-            ax.plot(good[xc], good[zc], ".-", lw=1, label=label)
-        bad = frame[~ok]
-        if len(bad):
-            floor = np.nanmin(frame.loc[ok, zc]) if ok.any() else 0.0
-            ax.plot(bad[xc], np.full(len(bad), floor), "x", color="tab:red", ms=5,
-                    label=f"did not complete ({len(bad)})")
+            handles += ax.plot(good[xc], good[zc], ".-", lw=1, label=label)
+        if yc is None:
+            handles = []
+        if strip is not None:
+            handles += failure_strip(strip, frame, xc)
         ax.set_ylabel(_label(zc))
-        if yc is not None or len(bad):
-            ax.legend(loc="best", fontsize=8)
-    ax.set_xlabel(_label(xc))
+        if handles:
+            fig.legend(handles=handles, loc="outside right upper", fontsize=7, frameon=False)
+    (strip if strip is not None else ax).set_xlabel(_label(xc))
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
     return fig
