@@ -7,10 +7,11 @@ import sys
 
 from .. import __version__
 from ..errors import InputError
-from . import analyze, bench, bridle, catalog, optimize, reproduce, run, sweep
+from . import analyze, animate, bench, bridle, catalog, optimize, reproduce, run, sweep
 from .common import fail
 
-COMMANDS = (run.add_parser, catalog.add_parsers, bridle.add_parser, sweep.add_parsers, bench.add_parser, reproduce.add_parser, optimize.add_parser, analyze.add_parser)
+COMMANDS = (run.add_parser, catalog.add_parsers, bridle.add_parser, sweep.add_parsers, bench.add_parser, reproduce.add_parser, optimize.add_parser, analyze.add_parser,
+            animate.add_parser)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -33,7 +34,7 @@ def build_parser():
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
-    if args.command in ("run", "sweep", "optimize", "analyze", "reproduce", "bench"):
+    if args.command in ("run", "sweep", "optimize", "analyze", "reproduce", "bench", "animate"):
         from ..engines.compiled import is_compiled
         if not is_compiled():
             print("tetherwing: compiling the engine on first use (about 20 s; cached for later runs)", file=sys.stderr)
