@@ -57,7 +57,9 @@ def failure_reasons(frame):
         text = np.array([f"{r} ({s.replace('_', ' ')})" if r == "stalled" and s else (r or "did not complete")
                          for r, s in zip(reason, stall)], dtype=object)
     elif "outcome" in frame.columns:
-        text = frame["outcome"].fillna("did not complete").astype(str).to_numpy(dtype=object)
+        # a phase scan's "stalled:reversed" is the same reason as a run's stalled with stall "reversed"
+        text = np.array([f"stalled ({o.split(':', 1)[1].replace('_', ' ')})" if o.startswith("stalled:") else o
+                         for o in frame["outcome"].fillna("did not complete").astype(str)], dtype=object)
     else:
         text = np.full(len(frame), "did not complete", dtype=object)
     text[done] = ""
