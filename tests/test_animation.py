@@ -13,7 +13,6 @@ import pytest
 
 import tetherwing as tw
 from conftest import require
-from tetherwing.cli.animate import end_of
 from tetherwing.cli.main import main
 from tetherwing.plotting import animation as anim
 
@@ -24,7 +23,7 @@ SMALL = ["--max-frames", "24", "--dpi", "40"]
 def _animator(preset, frames=24, dpi=40, sets=1):
     scenario = tw.load_preset(preset)
     traces = tw.run(scenario, record=True)
-    plan = anim.timing(traces.phases[0].t_start_s, end_of(traces, sets), None, anim.DEFAULT_FPS, frames)
+    plan = anim.timing(traces.phases[0].t_start_s, anim.end_of(traces, sets), None, anim.DEFAULT_FPS, frames)
     motion = tw.run(scenario, sample_dt=plan.dt_s / anim.FINE)
     return anim.Animator(motion, traces, plan, dpi=dpi)
 

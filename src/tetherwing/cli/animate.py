@@ -72,16 +72,8 @@ def _speed(text):
     return value
 
 
-def end_of(result, sets):
-    """The end of the first ``sets`` cycles or sets (all of the run where it has fewer, or ``sets`` is None)."""
-    t_end = result.phases[-1].t_end_s if result.phases else 0.0
-    if sets is None or sets >= len(result.segments):
-        return t_end
-    return result.segments[sets - 1].t_end_s
-
-
 def main(args):
-    from ..plotting.animation import FINE, Animator, animation_bytes, animation_format, ffmpeg_exe, timing
+    from ..plotting.animation import FINE, Animator, animation_bytes, animation_format, end_of, ffmpeg_exe, timing
 
     kind = animation_format("--out", args.out)
     check_output_file("--out", args.out)

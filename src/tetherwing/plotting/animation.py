@@ -351,12 +351,32 @@ def html_fragment(animator, uid="tw-anim", caption=""):
             f"</label></div>{cap}<script>{script}</script></figure>")
 
 
-def html_page(animator, title=None, caption=""):
-    """A whole self-contained HTML page holding ``html_fragment``."""
+def html_page(animator, title=None, caption="", uid="tw-anim"):
+    """A whole self-contained HTML page holding ``html_fragment`` between the markers that ``fragment_of`` finds."""
     title = html.escape(title or f"tetherwing: {animator.title}")
     return ("<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + title + "</title><style>"
             "body{font-family:sans-serif;margin:1.5em}" + _STYLE + "</style></head><body><h1 style=\"font-size:"
-            "1.2em\">" + title + "</h1>" + html_fragment(animator, caption=caption) + "</body></html>\n")
+            "1.2em\">" + title + "</h1>" + BEGIN + html_fragment(animator, uid=uid, caption=caption) + END +
+            "</body></html>\n")
+
+
+BEGIN, END = "<!--tw-anim-->", "<!--/tw-anim-->"
+
+
+def fragment_of(page):
+    """The animation element of a page that ``html_page`` wrote (for a report that embeds it)."""
+    a, b = page.find(BEGIN), page.find(END)
+    if a < 0 or b < a:
+        raise ValueError("not an animation page of tetherwing animate")
+    return page[a + len(BEGIN):b]
+
+
+def end_of(result, sets):
+    """The end of the first ``sets`` cycles or sets (all of the run where it has fewer, or ``sets`` is None)."""
+    t_end = result.phases[-1].t_end_s if result.phases else 0.0
+    if sets is None or sets >= len(result.segments):
+        return t_end
+    return result.segments[sets - 1].t_end_s
 
 
 STYLE = _STYLE  # for pages that embed fragments (the reproduction report)
