@@ -70,7 +70,58 @@ def test_page_is_self_contained(report):
     out, items, _ = report
     page = (out / "report.html").read_text()
     assert not re.search(r'(src|href)="(https?:)?//', page)
-    assert page.count('src="data:image/png;base64,') == sum(len(it.figures) for it in items)
+    n_anim = sum(len(it.animations) for it in items)
+    assert page.count('src="data:image/png;base64,') == sum(len(it.figures) for it in items) + n_anim
+    assert "<link" not in page and "<script src" not in page
+
+
+def test_page_embeds_the_animations_of_the_rrs_and_the_boom(report):
+    out, items, _ = report
+    page = (out / "report.html").read_text()
+    by_id = {it.id: it for it in items}
+    assert by_id["fig-4.20-4.25"].animations == ["anim-rrs.html"]
+    assert by_id["fig-2.7-2.8"].animations == ["anim-boom-fixed.html"]
+    ids = re.findall(r'<figure class="tw-anim" id="([^"]+)"', page)
+    assert sorted(ids) == ["anim-anim-boom-fixed", "anim-anim-rrs"]  # one player each, distinct ids for the script
+    assert page.count('input type="range"') == 2
+    for name in ("anim-rrs.html", "anim-boom-fixed.html"):  # also as pages of their own, linked from the Markdown
+        assert (out / name).read_text().startswith("<!DOCTYPE html>")
+        assert f"]({name})" in (out / "report.md").read_text()
+
+
+def test_page_shows_no_literal_backticks_nor_key_names_on_axes(report):
+    out, items, _ = report
+    page = (out / "report.html").read_text()
+    text = re.sub(r"<script>.*?</script>", "", page, flags=re.S)
+    assert "`" not in text
+    assert "<code>tetherwing reproduce --quick</code>" in page
+    for it in items:  # titles name symbols, not scenario keys
+        assert not re.search(r"\b\w+_(deg|m_s|s)\b", it.title), it.title
+
+
+def test_scan_figures_mark_failures_by_reason_and_overlay_the_thesis():
+    import pandas as pd
+
+    from tetherwing.reproduce.common import lines_figure
+
+    frame = pd.DataFrame({"beta1_deg": [30.0, 40.0, 50.0, 60.0, 70.0],
+                          "completed": [False, False, True, True, False],
+                          "failure_reason": ["stalled", "time_limit", "", "", "stalled"],
+                          "failure_stall": ["reversed", "", "", "", "reversed"],
+                          "average_power_W": [None, None, 600.0, 700.0, None],
+                          "average_power_thesis_W": [None, None, None, None, None]})
+    fig = lines_figure(frame, "beta1_deg", ["average_power_W", "average_power_thesis_W"],
+                       ["accurate", "thesis metric"], None, "t", thesis=[(65.0, 1050.0, "thesis: 1.05 kW at 65°")])
+    ax, strip = fig.axes
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    # no empty series (the thesis metric has no value), one entry per reason with its count, the thesis's point
+    assert labels == ["accurate", "thesis: 1.05 kW at 65°", "stalled (reversed) (2)", "time_limit (1)"]
+    assert ax.get_xlabel() == "" and strip.get_xlabel() == "$\\beta_1$ [°]"
+    assert ax.get_ylabel() == "average power $\\bar P$ [W]"
+    # the failed points are in the strip, none on the power axes' floor
+    assert [len(line.get_xdata()) for line in ax.get_lines()] == [2, 1]
+    markers = {line.get_label(): line.get_marker() for line in strip.get_lines()}
+    assert markers["stalled (reversed) (2)"] != markers["time_limit (1)"]
 
 
 @pytest.mark.browser
@@ -85,5 +136,6 @@ def test_page_opens_in_headless_chromium(report, tmp_path):
     assert r.returncode == 0, r.stderr[-2000:]
     dom = r.stdout
     assert 'id="headline"' in dom
-    assert dom.count("<img") == sum(len(it.figures) for it in items)
+    assert dom.count("<img") == sum(len(it.figures) + len(it.animations) for it in items)
+    assert dom.count('data-playing="1"') == 2  # both animations started
     assert "RRS (Tables 4.3/4.4)" in dom

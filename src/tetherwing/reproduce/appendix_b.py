@@ -15,16 +15,15 @@ def _best(frame, column, largest=True):
     return ok.loc[ok[column].idxmax() if largest else ok[column].idxmin()]
 
 
-def _scan_item(ctx, fig_id, title, thesis, system, start, betas, speeds, end, x_label="Beta [deg]", ours_fn=None,
-               columns=(("average_power_W", "Average power [W]"), ("time_s", "Time [s]"),
-                        ("theta_dot_end_rad_s", "Angular velocity at the end [rad/s]"))):
+def _scan_item(ctx, fig_id, title, thesis, system, start, betas, speeds, end, x_label=None, ours_fn=None,
+               columns=(("average_power_W", None), ("time_s", None), ("theta_dot_end_rad_s", None))):
     frame = phase_scan(system, start, betas, speeds, end)
     name = f"fig-{fig_id}"
     ctx.save_csv(frame, name + ".csv")
     figs = []
     for col, ylabel in columns:
         f = f"{name}-{col}.png"
-        ctx.save_fig(lines_figure(frame, "beta_deg", [col], ["reel speed [m/s]"], ylabel, f"Fig. {fig_id}: {title}",
+        ctx.save_fig(lines_figure(frame, "beta_deg", [col], ["reel speed {:g} m/s"], ylabel, f"Fig. {fig_id}: {title}",
                                   x_label, group="reel_speed_m_s"), f)
         figs.append(f)
     return Item(f"fig-{fig_id}", f"Fig. {fig_id}: {title}", thesis, ours_fn(frame), figures=figs, data=[name + ".csv"])
@@ -48,7 +47,7 @@ def items(ctx):
                           "beta 0-180 deg; near 80 deg theta' at the end is high (about 0.2 rad/s) and the phase is "
                           "quickest: beta = 80 deg chosen", system, state(-55.0, 0.0, 200.0),
                           np.arange(0.0, 180.01, step), [0.0], ThetaReaches(rad(-10.0)), ours_fn=b1_ours,
-                          columns=(("time_s", "Time [s]"), ("theta_dot_end_rad_s", "Angular velocity at the end [rad/s]"))))
+                          columns=(("time_s", None), ("theta_dot_end_rad_s", None))))
 
     def b2_ours(frame):
         b = _best(frame, "average_power_W")
@@ -70,7 +69,7 @@ def items(ctx):
                           "fastest at -69 deg; theta' = -0.2 rad/s at the end for -81 deg; -80 deg chosen",
                           system, state(55.0, 0.2, 220.0), np.arange(-180.0, 0.01, step), [0.0],
                           ThetaReaches(rad(10.0)), ours_fn=b5_ours,
-                          columns=(("time_s", "Time [s]"), ("theta_dot_end_rad_s", "Angular velocity at the end [rad/s]"))))
+                          columns=(("time_s", None), ("theta_dot_end_rad_s", None))))
     out.append(_scan_item(ctx, "B.6-B.8", "CLRS phase 4 (reel-out) from Table B.5 to theta = -55 deg",
                           "beta -98 deg and reel-out 4 m/s maximise the average power (Table B.5 gives theta = 55 deg, "
                           "though phase 4 starts at theta_switch2 = 10 deg)", system, state(55.0, -0.2, 220.0),

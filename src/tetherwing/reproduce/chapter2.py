@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 from ..physics import kite_torque
 from ..plotting import bridle_table_figure
 from ..scenario import load_preset
-from .common import Item, fmt_w, histories, lines_figure, pct, peak, run, scan
+from .common import Item, axis_label, fmt_w, histories, lines_figure, pct, peak, run, scan
 
 
 def items(ctx):
@@ -33,8 +33,9 @@ def items(ctx):
     failing = f25.loc[~f25["completed"].astype(bool), "beta_deg"]
     ctx.save_csv(f25, "fig-2.5.csv")
     ctx.save_fig(lines_figure(f25, "beta_deg", ["average_power_W", "average_power_thesis_W"],
-                              ["accurate", "thesis metric"], "Average power [W]",
-                              "Fig. 2.5: average power against beta, k_gen = 4800 N m s", "Beta [deg]"), "fig-2.5.png")
+                              ["accurate", "thesis metric"], None,
+                              "Fig. 2.5: average power against β, k_gen = 4800 N m s",
+                              thesis=[(52.0, 5.8, "thesis: peak 5.8 W at 52°")]), "fig-2.5.png")
     out.append(Item(
         "fig-2.5", "Fig. 2.5: average power against beta (k_gen = 4800 N m s)",
         "beta 30-90 deg, peak 5.8 W at 52 deg; 'At beta <= 48 the system failed to complete one cycle'",
@@ -43,7 +44,7 @@ def items(ctx):
 
     out.append(_kgen_item(ctx, "boom-fixed", "2.6", np.arange(0.0, 9000.1, ctx.n(100.0, 500.0)), ctx.n(4, 2),
                           "average power against k_gen (beta = 52 deg)",
-                          "k_gen 0-9000 N m s, peak at 4800 N m s (5.8 W); flatter above the peak than below", 4800.0))
+                          "k_gen 0-9000 N m s, peak at 4800 N m s (5.8 W); flatter above the peak than below", 4800.0, 5.8))
 
     long_fixed = run("boom-fixed", record=True, cycles=5)
     figs = histories(ctx, long_fixed, "fig-2.7-2.8", ["theta", "theta_dot", "phase_plane"])
@@ -54,7 +55,9 @@ def items(ctx):
         "periodic motion after a transient over 0-600 s; theta between -50 and 50 deg; theta' axis +-0.05 rad/s "
         "in Fig. 2.7b but +-3 rad/s in Fig. 2.8",
         f"periodic after the first cycle (cycle powers {_powers(long_fixed)}); max |theta'| = {tdot:.4f} rad/s, "
-        "which fits Fig. 2.7b's axis, not Fig. 2.8's", figures=figs, data=["fig-2.7-2.8.csv"]))
+        "which fits Fig. 2.7b's axis, not Fig. 2.8's", figures=figs, data=["fig-2.7-2.8.csv"],
+        animations=[ctx.save_animation(long_fixed, "anim-boom-fixed.html",
+                                       "Rigid boom, fixed beta = 52 deg: the start and the first cycle")]))
 
     long_var = run("boom-variable", record=True, cycles=5)
     out.append(_torque_item(ctx))
@@ -72,7 +75,7 @@ def items(ctx):
 
     out.append(_kgen_item(ctx, "boom-variable", "2.15", np.arange(1000.0, 10000.1, ctx.n(250.0, 1500.0)),
                           ctx.n(3, 2), "variable beta, average power against k_gen",
-                          "k_gen 0-10000 N m s, optimum 4700 N m s, 7.6 W", 4700.0))
+                          "k_gen 0-10000 N m s, optimum 4700 N m s, 7.6 W", 4700.0, 7.6))
 
     pf, pv = fixed.average_power_W, var.average_power_W
     out.append(Item(
@@ -85,14 +88,16 @@ def items(ctx):
     return out
 
 
-def _kgen_item(ctx, preset, fig_id, ks, cycles, title, thesis, thesis_k):
+def _kgen_item(ctx, preset, fig_id, ks, cycles, title, thesis, thesis_k, thesis_p=None):
     """A scan of the generator constant (Figs. 2.6 and 2.15)."""
     frame = scan(preset, "generator_constant_N_m_s", ks, {"cycles": cycles})
     k, pk = peak(frame, "generator_constant_N_m_s")
     name = f"fig-{fig_id}"
     ctx.save_csv(frame, name + ".csv")
-    ctx.save_fig(lines_figure(frame, "generator_constant_N_m_s", ["average_power_W"], ["accurate"], "Average power [W]",
-                              f"Fig. {fig_id}: {title}", "Generator constant [N m s]"), name + ".png")
+    quoted = [(thesis_k, thesis_p, f"thesis: peak {thesis_p:g} W at {thesis_k:g} N m s")] if thesis_p else \
+        [(thesis_k, None, f"thesis: peak at {thesis_k:g} N m s")]
+    ctx.save_fig(lines_figure(frame, "generator_constant_N_m_s", ["average_power_W"], ["accurate"], None,
+                              f"Fig. {fig_id}: {title}", thesis=quoted), name + ".png")
     return Item(name, f"Fig. {fig_id}: {title}", thesis, f"peak {fmt_w(pk)} at k_gen = {k:g} N m s",
                 f"peak location {k - thesis_k:+g} N m s", figures=[name + ".png"], data=[name + ".csv"])
 
@@ -134,8 +139,8 @@ def _torque_item(ctx):
     ax = fig.add_subplot()
     for arm, part in frame.groupby("arm_m"):
         ax.plot(part["beta_deg"], part["torque_N_m"], lw=1, label=f"arm {arm:g} m")
-    ax.set_xlabel("Beta angle [deg]")
-    ax.set_ylabel("Torque [N m]")
+    ax.set_xlabel(axis_label("beta_deg"))
+    ax.set_ylabel(r"torque $\tau_{kite}$ [N m]")
     ax.set_title("Fig. 2.9: torque against beta at theta = 0, theta' = 0", fontsize=9)
     ax.legend(fontsize=8)
     ax.grid(True, alpha=0.3)

@@ -17,12 +17,12 @@ def items(ctx):
     frame["reel_in_m_s"] = -frame["reel_speed_m_s"]
     ctx.save_csv(frame, "fig-3.2-3.4.csv")
     names = []
-    for col, ylab, fig_id in (("time_s", "Time [s]", "3.2"), ("energy_J", "Energy [J]", "3.3"),
-                              ("average_power_W", "Average power [W]", "3.4")):
+    for col, ylab, fig_id in (("time_s", None, "3.2"), ("energy_J", None, "3.3"),
+                              ("average_power_W", None, "3.4")):
         name = f"fig-{fig_id}.png"
-        ctx.save_fig(lines_figure(frame, "beta_deg", [col], ["reel-in [m/s]"], ylab,
-                                  f"Fig. {fig_id}: reel-in phase to theta' = 1.5 rad/s (l = 5 m, V = 5 m/s)",
-                                  "Beta [deg]", group="reel_in_m_s"), name)
+        ctx.save_fig(lines_figure(frame, "beta_deg", [col], ["reel-in {:g} m/s"], ylab,
+                                  f"Fig. {fig_id}: reel-in phase to θ̇ = 1.5 rad/s (l = 5 m, V∞ = 5 m/s)",
+                                  group="reel_in_m_s"), name)
         names.append(name)
     ok = frame[frame["completed"].astype(bool)]
     small = ok[ok.beta_deg <= 40]

@@ -9,6 +9,7 @@ import pandas as pd
 
 from ..scenario import load_preset
 from ..sweep.rows import result_row
+from ..plotting.labels import symbol, text_label
 from .common import Item, fmt_w, histories, lines_figure, pct, peak, run, scan
 
 CLRS_KEYS = ("beta1_deg", "beta2_deg", "theta_switch_deg", "reel_speed2_m_s")
@@ -82,6 +83,15 @@ def _tuned_preset_point():
     return {k: sc.get(k) for k in CLRS_KEYS}
 
 
+def _quoted(key, x, power_W=None):
+    """The thesis's quoted maximum of a scan of ``key``, for ``lines_figure(thesis=...)``."""
+    unit = text_label(key).rsplit("[", 1)[1].rstrip("]")
+    where = f"{x:g} {unit}".replace(" °", "°")
+    if power_W is None:
+        return (x, None, f"thesis: maximum at {where}")
+    return (x, power_W, f"thesis: {fmt_w(power_W)} at {where}")
+
+
 def clrs_items(ctx):
     out = []
     pub = run("clrs")
@@ -127,21 +137,24 @@ def clrs_items(ctx):
         figures=figs))
 
     base = {k: shipped[k] for k in CLRS_KEYS}
-    scans = (("4.14", "beta1_deg", np.arange(50.0, 90.01, ctx.n(1.0, 4.0)), "69 deg, 530 W; points only for 65-75 deg"),
-             ("4.15", "theta_switch_deg", np.arange(-50.0, 50.01, ctx.n(2.0, 10.0)), "-34 deg"),
-             ("4.16", "beta2_deg", np.arange(85.0, 110.01, ctx.n(0.5, 2.5)), "96 deg"),
-             ("4.17", "reel_speed2_m_s", np.arange(4.5, 6.51, ctx.n(0.1, 0.5)), "5 m/s"))
-    for fig_id, key, values, claim in scans:
+    # the thesis's quoted maxima (x, and the power where it quotes one), overlaid on the curves
+    scans = (("4.14", "beta1_deg", np.arange(50.0, 90.01, ctx.n(1.0, 4.0)), "69 deg, 530 W; points only for 65-75 deg",
+              (69.0, 530.0)),
+             ("4.15", "theta_switch_deg", np.arange(-50.0, 50.01, ctx.n(2.0, 10.0)), "-34 deg", (-34.0, None)),
+             ("4.16", "beta2_deg", np.arange(85.0, 110.01, ctx.n(0.5, 2.5)), "96 deg", (96.0, None)),
+             ("4.17", "reel_speed2_m_s", np.arange(4.5, 6.51, ctx.n(0.1, 0.5)), "5 m/s", (5.0, None)))
+    for fig_id, key, values, claim, (qx, qy) in scans:
         rows = _grid_runs([{**base, key: float(v)} for v in values])
         frame = pd.DataFrame(rows)
         name = f"fig-{fig_id}"
         ctx.save_csv(frame, name + ".csv")
-        ctx.save_fig(lines_figure(frame, key, ["average_power_W"], ["accurate"], "Average power [W]",
-                                  f"Fig. {fig_id}: CLRS, {key} (others at clrs-tuned)", key), name + ".png")
+        ctx.save_fig(lines_figure(frame, key, ["average_power_W"], ["accurate"], None,
+                                  f"Fig. {fig_id}: CLRS, {text_label(key)} (others at clrs-tuned)",
+                                  thesis=[_quoted(key, qx, qy)]), name + ".png")
         at, pk = peak(frame, key)
         n_ok = int(frame.completed.sum())
         out.append(Item(
-            f"fig-{fig_id}", f"Fig. {fig_id}: CLRS sensitivity to {key}",
+            f"fig-{fig_id}", f"Fig. {fig_id}: CLRS sensitivity to {symbol(key, text=True)}",
             f"local maximum at {claim}",
             f"around clrs-tuned: {n_ok} of {len(frame)} values complete; peak {fmt_w(pk)} at {at}" if pk is not None
             else f"none of {len(frame)} values completes",
@@ -173,19 +186,25 @@ def rrs_items(ctx):
         f"l {np.min(r.timeseries['length_m']):.0f}-{np.max(r.timeseries['length_m']):.0f} m; theta' "
         f"{np.min(r.timeseries['theta_dot_rad_s']):.3f} to {np.max(r.timeseries['theta_dot_rad_s']):.3f} rad/s; "
         f"power {np.min(r.timeseries['power_W']):.0f} to {np.max(r.timeseries['power_W']):.0f} W",
-        figures=figs))
-    scans = (("4.26", "beta1_deg", np.arange(30.0, 90.01, ctx.n(1.0, 5.0)), {"beta3_deg": None}, "65 deg, 1.05 kW"),
-             ("4.27", "beta2_deg", np.arange(75.0, 110.01, ctx.n(0.5, 2.5)), {"beta4_deg": None}, "96 deg"),
-             ("4.28", "reel_in_m_s", np.arange(1.0, 20.01, ctx.n(0.5, 2.0)), {}, "12 m/s"),
-             ("4.29", "reel_speed2_m_s", np.arange(4.0, 7.01, ctx.n(0.1, 0.5)), {"reel_speed4_m_s": None}, "5 m/s"),
-             ("4.30", "theta_switch_deg", np.arange(-54.0, -40.0 + 1e-9, ctx.n(0.5, 2.0)), {}, "-45 deg"))
-    for fig_id, key, values, mirror, claim in scans:
+        figures=figs, animations=[ctx.save_animation(r, "anim-rrs.html", "RRS (Tables 4.3/4.4): the first set")]))
+    scans = (("4.26", "beta1_deg", np.arange(30.0, 90.01, ctx.n(1.0, 5.0)), {"beta3_deg": None}, "65 deg, 1.05 kW",
+              (65.0, 1050.0)),
+             ("4.27", "beta2_deg", np.arange(75.0, 110.01, ctx.n(0.5, 2.5)), {"beta4_deg": None}, "96 deg",
+              (96.0, None)),
+             ("4.28", "reel_in_m_s", np.arange(1.0, 20.01, ctx.n(0.5, 2.0)), {}, "12 m/s", (12.0, None)),
+             ("4.29", "reel_speed2_m_s", np.arange(4.0, 7.01, ctx.n(0.1, 0.5)), {"reel_speed4_m_s": None}, "5 m/s",
+              (5.0, None)),
+             ("4.30", "theta_switch_deg", np.arange(-54.0, -40.0 + 1e-9, ctx.n(0.5, 2.0)), {}, "-45 deg",
+              (-45.0, None)))
+    for fig_id, key, values, mirror, claim, (qx, qy) in scans:
         name = f"fig-{fig_id}"
         if key == "reel_in_m_s":
             rows = []  # the return stroke reels in at the same rate (A.4.1): vary both
             for v in values:
                 q = run("rrs", reel_speed1_m_s=-float(v), reel_speed3_m_s=-float(v))
                 rows.append({"reel_in_m_s": float(v), "completed": q.completed,
+                             "failure_reason": "" if q.failure is None else q.failure.reason,
+                             "failure_stall": "" if q.failure is None or q.failure.stall is None else q.failure.stall,
                              "average_power_W": q.average_power("accurate"),
                              "average_power_thesis_W": q.average_power("thesis")})
             frame = pd.DataFrame(rows)
@@ -193,12 +212,12 @@ def rrs_items(ctx):
             frame = scan("rrs", key, values, mirror)
         ctx.save_csv(frame, name + ".csv")
         ctx.save_fig(lines_figure(frame, key, ["average_power_W", "average_power_thesis_W"],
-                                  ["accurate", "thesis metric"], "Average power [W]",
-                                  f"Fig. {fig_id}: RRS, {key}", key), name + ".png")
+                                  ["accurate", "thesis metric"], None, f"Fig. {fig_id}: RRS, {text_label(key)}",
+                                  thesis=[_quoted(key, qx, qy)]), name + ".png")
         at, pk = peak(frame, key)
         at_th, pk_th = peak(frame, key, "average_power_thesis_W")
         out.append(Item(
-            f"fig-{fig_id}", f"Fig. {fig_id}: RRS sensitivity to {key}", f"local maximum at {claim}",
+            f"fig-{fig_id}", f"Fig. {fig_id}: RRS sensitivity to {symbol(key, text=True)}", f"local maximum at {claim}",
             f"{int(frame.completed.sum())} of {len(frame)} complete; accurate peak {fmt_w(pk)} at {at:g}; "
             f"thesis-metric peak {fmt_w(pk_th)} at {at_th:g}" if pk is not None else "none completes",
             figures=[name + ".png"], data=[name + ".csv"], metric="both"))

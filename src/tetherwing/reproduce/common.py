@@ -18,6 +18,7 @@ from ..control import FixedBridle, LengthReaches, Phase, Schedule, Segment, Thet
 from ..io import atomic_save_figure, atomic_write_text
 from ..models import InitialState
 from ..plotting import write_result_figures
+from ..plotting.labels import axis_label, text_label
 from ..scenario import load_preset
 from ..simulation import run_scenario, simulate
 from ..sweep.rows import result_row
@@ -39,6 +40,7 @@ class Item:
     figures: List[str] = field(default_factory=list)
     data: List[str] = field(default_factory=list)
     notes: str = ""
+    animations: List[str] = field(default_factory=list)  # self-contained animation pages, embedded in the HTML
 
 
 @dataclass
@@ -61,6 +63,19 @@ class Context:
 
     def save_fig(self, fig, name):
         atomic_save_figure(fig, self.path(name), dpi=100)
+        return name
+
+    def save_animation(self, result, name, title, sets=1):
+        """The HTML animation (``tetherwing animate``) of the first ``sets`` sets or cycles of ``result`` (a run
+        with its time series) as ``name``: 120 frames at most, 640 x 288 pixels, about 2 s."""
+        from ..plotting import animation
+
+        plan = animation.timing(result.phases[0].t_start_s, animation.end_of(result, sets), None,
+                                animation.DEFAULT_FPS, 120)
+        motion = run_scenario(result.scenario, engine=ENGINE, sample_dt=plan.dt_s / animation.FINE)
+        animator = animation.Animator(motion, result, plan, dpi=64, title=title)
+        uid = "anim-" + "".join(c if c.isalnum() else "-" for c in Path(name).stem)
+        atomic_write_text(self.path(name), animation.html_page(animator, title=title, uid=uid))
         return name
 
 
@@ -93,7 +108,7 @@ def pct(ours, thesis):
     return f"{100.0 * (ours / thesis - 1.0):+.1f} %"
 
 
-SCAN_COLUMNS = ("completed", "failure_reason", "average_power_W", "average_power_thesis_W", "segment_duration_s")
+SCAN_COLUMNS = ("completed", "failure_reason", "failure_stall", "average_power_W", "average_power_thesis_W", "segment_duration_s")
 
 
 def scan(preset, key, values, extra=None):
@@ -138,30 +153,43 @@ def phase_scan(system, start, betas_deg, speeds, end):
     return pd.DataFrame(rows)
 
 
-def lines_figure(frame, x, ys, labels, ylabel, title, xlabel=None, group=None):
-    """Curves of columns ``ys`` (or one column grouped by ``group``) against ``x``; failed points marked."""
-    fig = Figure(figsize=(6.4, 4.2))
+def lines_figure(frame, x, ys, labels, ylabel, title, xlabel=None, group=None, thesis=()):
+    """Curves of columns ``ys`` (or one column grouped by ``group``) against ``x``, axes labelled with symbols and
+    units (``plotting.labels``); rows that did not complete are marked by reason in a strip under the axes (they
+    have no value to be drawn at); series with no completed point are left out of the legend. ``thesis``: the
+    values the thesis quotes, (x, y or None, label) each, drawn as a star (or a dotted line where only x is
+    quoted)."""
+    from ..plotting.sweep import failure_axes, failure_strip
+
+    fig = Figure(figsize=(6.4, 4.2), layout="constrained")
     FigureCanvasAgg(fig)
-    ax = fig.add_subplot()
+    ax, strip = failure_axes(fig, frame)
     ok = frame["completed"].astype(bool)
     if group is None:
-        for col, lab in zip(ys, labels):
-            part = frame[ok]
-            ax.plot(part[x], part[col], ".-", lw=1, ms=3, label=lab)
+        series = [(frame[ok], col, lab) for col, lab in zip(ys, labels)]
     else:
-        for value, part in frame.groupby(group, sort=True):
-            part = part[part["completed"].astype(bool)]
-            ax.plot(part[x], part[ys[0]], ".-", lw=1, ms=3, label=f"{labels[0]} {value:g}")
-    bad = frame[~ok]
-    if len(bad):
-        floor = float(np.nanmin(frame.loc[ok, ys[0]])) if ok.any() else 0.0
-        ax.plot(bad[x], np.full(len(bad), floor), "x", color="tab:red", ms=4, label=f"did not complete ({len(bad)})")
-    ax.set_xlabel(xlabel or x)
-    ax.set_ylabel(ylabel)
+        name = labels[0] if "{" in labels[0] else labels[0] + " {:g}"
+        series = [(part[part["completed"].astype(bool)], ys[0], name.format(value))
+                  for value, part in frame.groupby(group, sort=True)]
+    for part, col, lab in series:
+        values = part[col].astype(float)
+        if values.notna().any():
+            ax.plot(part[x], values, ".-", lw=1, ms=3, label=lab)
+    for tx, ty, lab in thesis:
+        if ty is None:
+            ax.axvline(tx, color="k", ls=":", lw=1.2, label=lab, zorder=4)
+        else:
+            ax.plot([tx], [ty], "*", color="k", ms=11, mfc="gold", ls="none", label=lab, zorder=5)
+    handles = failure_strip(strip, frame, x) if strip is not None else []
+    (strip or ax).set_xlabel(xlabel or axis_label(x))
+    if strip is not None:
+        ax.tick_params(labelbottom=False)
+    ax.set_ylabel(ylabel or axis_label(ys[0]))
     ax.set_title(title, fontsize=9)
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
+    got, names = ax.get_legend_handles_labels()
+    if got or handles:
+        ax.legend(handles=got + handles, fontsize=7, loc="best")
     return fig
 
 
@@ -170,5 +198,5 @@ def state(theta_deg, theta_dot, length):
 
 
 __all__ = ["Context", "ENGINE", "Item", "LengthReaches", "ThetaDotReaches", "ThetaReaches", "fmt_w", "histories",
-           "lines_figure", "one_phase", "peak", "pct", "phase_scan", "rad", "run", "scan", "state"]
+           "axis_label", "lines_figure", "one_phase", "text_label", "peak", "pct", "phase_scan", "rad", "run", "scan", "state"]
 
