@@ -27,16 +27,27 @@ META_PREFIX = "tetherwing."
 
 
 def timeseries_format(flag, path):
-    """The format of a time series file by its suffix (``-``: CSV on standard output), or an InputError."""
+    """The format of a time series file by its suffix (``-``, a device or a FIFO: CSV), or an InputError."""
     text = os.fspath(path)
     if text == STDOUT:
         return "csv"
     suffix = Path(text).suffix.lower()
+    if suffix not in FORMATS and _stream(text):
+        return "csv"  # a device or a FIFO (/dev/full, a pipe to a reader) takes CSV, as standard output does
     if suffix not in FORMATS:
         shown = repr(suffix) if suffix else "no suffix"
         raise InputError(f"{flag} {text}: {shown} is not a time series format; expected a file name ending in "
                          ".csv, .parquet, .arrow or .feather (or - for CSV on standard output)")
     return FORMATS[suffix]
+
+
+def _stream(path):
+    """Whether ``path`` is a character device or a FIFO (written in place, never renamed over)."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return False
+    return stat.S_ISCHR(mode) or stat.S_ISFIFO(mode)
 
 
 def sidecar(path):
