@@ -255,3 +255,49 @@ def test_points_are_generated_lazily_with_the_values_of_a_full_draw():
     assert drawn == [dict(zip("abc", map(float, row))) for row in whole]
     huge = grid_points([Axis("a", 0.0, 1.0, 10**6)])
     assert next(huge) == {"a": 0.0}  # a generator: the million points are not drawn
+
+
+def test_list_columns_are_arrow_lists(tmp_path):
+    """Per-phase energies and durations are list<double> in Parquet (also in a part of invalid points only, whose
+    lists are all empty) and JSON arrays in CSV; both read back as the lists the sweep returned."""
+    import json
+
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from tetherwing.sweep.rows import LIST_COLUMNS
+    vary = {"wing.mass_kg": (-1.0, 1.0, 2), "beta1_deg": (0.0, 10.0, 2)}
+    out = tmp_path / "l.parquet"
+    df = tw.sweep(BASE, vary, out=out, chunk=2)  # the first chunk holds the two invalid points only
+    schema = pq.read_schema(out)
+    for col in LIST_COLUMNS:
+        assert schema.field(col).type == pa.list_(pa.float64()), col
+    assert df["phase_energies_J"].iloc[0] == [] and len(df["phase_energies_J"].iloc[3]) == 2
+    direct = tw.run(BASE.with_updates({"wing.mass_kg": 1.0, "beta1_deg": 10.0}), record=False)
+    assert df["phase_energies_J"].iloc[3] == [p.energy_J for p in direct.phases]
+    tw.sweep(BASE, vary, out=tmp_path / "l.csv")
+    back = read_table(tmp_path / "l.csv")
+    pd.testing.assert_frame_equal(back[list(LIST_COLUMNS)], df[list(LIST_COLUMNS)])
+    raw = pd.read_csv(tmp_path / "l.csv")
+    assert json.loads(raw["phase_durations_s"].iloc[3]) == df["phase_durations_s"].iloc[3]
+
+
+def test_plot_sweep_marks_failures_by_reason_and_draws_no_empty_series():
+    from tetherwing.plotting import sweep_figure
+    frame = pd.DataFrame({
+        "point": range(8), "a": [1.0, 2.0, 3.0, 4.0] * 2, "b": [0.0] * 4 + [1.0] * 4,
+        "completed": [True, True, False, False] + [False] * 4,
+        "failure_reason": ["", "", "stalled", "time_limit", "stalled", "stalled", "invalid", "stalled"],
+        "failure_stall": ["", "", "reversed", "", "at_rest", "reversed", "", "reversed"],
+        "average_power_W": [5.0, 6.0] + [np.nan] * 6})
+    fig = sweep_figure(frame, "a", "b")
+    labels = [t.get_text() for leg in fig.legends for t in leg.get_texts()]
+    assert sorted(labels) == sorted(["b [-] = 0", "stalled (reversed) (3)", "stalled (at rest) (1)", "time_limit (1)",
+                                     "invalid (1)"])
+    main_ax, strip = fig.axes
+    assert len(main_ax.lines) == 1 and list(main_ax.lines[0].get_ydata()) == [5.0, 6.0]  # b = 1: nothing drawn
+    markers = {ln.get_label(): ln.get_marker() for ln in strip.lines}
+    assert len(set(markers.values())) == 4  # one marker per reason
+    assert sorted(x for ln in strip.lines for x in ln.get_xdata()) == [1.0, 2.0, 3.0, 3.0, 4.0, 4.0]
+    done = frame.assign(completed=True, failure_reason="", average_power_W=1.0)
+    assert len(sweep_figure(done, "a").axes) == 1  # no strip where every point completed
