@@ -10,7 +10,7 @@ EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
 @pytest.mark.parametrize("name,needle", [
-    ("quick_api.py", "completed: True"),
+    ("quick_api.py", "completed: True - engine: compiled"),  # the engine its comment names
     ("custom_schedule.py", "completed: True"),
     ("bridle_table.py", "beta* at theta = 0, theta' = 0: 45.00 deg"),
 ])
