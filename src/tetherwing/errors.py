@@ -9,6 +9,17 @@ class InputError(ValueError):
     """Bad input: a one-line message that names the parameter and the accepted range."""
 
 
+class MainGuardError(RuntimeError):
+    """Worker processes asked for at the top level of a script that has no ``if __name__ == "__main__":`` guard.
+
+    The pools start their workers with ``spawn``, which re-runs the main script in every worker
+    before it can work; unguarded, each worker would reach the same call and start workers of its
+    own. A RuntimeError, as multiprocessing's own for this mistake, and not an InputError: it is a
+    mistake in the calling program, not in a value, and the sweep and the optimiser turn an
+    InputError of one point into a failed row, which must not happen to this one.
+    """
+
+
 def require_int_at_least(name, value, low):
     """Raise InputError unless ``value`` is an integer >= ``low``."""
     if not isinstance(value, int) or isinstance(value, bool) or value < low:
