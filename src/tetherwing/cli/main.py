@@ -7,10 +7,11 @@ import sys
 
 from .. import __version__
 from ..errors import InputError
-from . import analyze, bench, bridle, catalog, optimize, reproduce, run, sweep
+from . import analyze, bench, bridle, catalog, optimize, reproduce, run, schema, sweep
 from .common import fail
 
-COMMANDS = (run.add_parser, catalog.add_parsers, bridle.add_parser, sweep.add_parsers, bench.add_parser, reproduce.add_parser, optimize.add_parser, analyze.add_parser)
+COMMANDS = (run.add_parser, catalog.add_parsers, bridle.add_parser, sweep.add_parsers, bench.add_parser, reproduce.add_parser, optimize.add_parser, analyze.add_parser,
+            schema.add_parser)
 
 
 class _Parser(argparse.ArgumentParser):
