@@ -7,7 +7,7 @@ whether null (derived) is accepted; unknown keys are refused (``additionalProper
 the sections of each system and schedule kind are chosen by ``system`` and ``schedule.kind``
 (``if``/``then``). The cross-key rules (``scenario/checks.py``: the fixed law needs ``beta_deg``, end
 conditions the schedule can reach, ...) are tetherwing's own: a file the schema accepts can still be
-refused by ``tetherwing run``, never the reverse.
+refused by ``tetherwing run``.
 """
 
 from __future__ import annotations
