@@ -1,6 +1,10 @@
-"""The torque-maximising bridle law of section 2.4: compute, export and plot its table.
+"""
+The torque-maximising bridle table
+==================================
 
-Run: python examples/bridle_table.py [output-dir]
+The torque-maximising bridle law of section 2.4: compute, export and plot its table.
+
+Run: ``python examples/bridle_table.py [output-dir]``
 """
 
 import math
@@ -21,6 +25,6 @@ frame.to_csv(out / "bridle_table_deploy.csv", index=False)
 i0 = abs(table.theta_rad).argmin()
 j0 = abs(table.theta_dot_rad_s).argmin()
 print(f"beta* at theta = 0, theta' = 0: {math.degrees(table.beta_rad[i0, j0]):.2f} deg")
-fig = bridle_table_figure(table)
+fig = bridle_table_figure(table)                 # a Figure (the gallery shows it)
 fig.savefig(out / "bridle_table_deploy.png", dpi=110)
 print(f"{len(frame)} nodes written to {out}")

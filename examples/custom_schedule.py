@@ -1,8 +1,13 @@
-"""Build a system and a schedule in Python, without a scenario file.
+"""
+A system and a schedule built in Python
+=======================================
+
+Build a system and a schedule in Python, without a scenario file.
 
 A tethered wing that reels out at a constant bridle angle from theta = -45 deg
 until theta = 40 deg, then reels in until the tether is back at 180 m.
-Run: python examples/custom_schedule.py
+
+Run: ``python examples/custom_schedule.py``
 """
 
 import math

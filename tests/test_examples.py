@@ -13,6 +13,10 @@ EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
     ("quick_api.py", "completed: True - engine: compiled"),  # the engine its comment names
     ("custom_schedule.py", "completed: True"),
     ("bridle_table.py", "beta* at theta = 0, theta' = 0: 45.00 deg"),
+    # the gallery's examples (the docs build runs them too): the README's numbers
+    ("plot_run_a_preset.py", "last cycle: 5.383 W (accurate), 5.383 W (thesis metric)"),
+    ("plot_compare_metrics.py", "N =   7000: accurate   717.69 W, thesis metric   923.88 W"),
+    ("plot_sweep.py", "65.0       True                      706.905"),  # beta1 of Table 4.4, 1 set
 ])
 def test_example_runs(name, needle, tmp_path):
     r = subprocess.run([sys.executable, str(EXAMPLES / name), str(tmp_path)], capture_output=True, text=True,
