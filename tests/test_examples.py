@@ -23,3 +23,17 @@ def test_example_runs(name, needle, tmp_path):
                        timeout=600, cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert needle in r.stdout
+
+
+def test_notebooks_are_stored_without_outputs():
+    """The tutorial is executed in CI and by the docs build; the repository holds only its source."""
+    import json
+
+    notebooks = sorted((EXAMPLES / "notebooks").glob("*.ipynb"))
+    assert notebooks, "examples/notebooks/ holds no notebook"
+    for path in notebooks:
+        cells = json.loads(path.read_text(encoding="utf-8"))["cells"]
+        code = [c for c in cells if c["cell_type"] == "code"]
+        assert code, path.name
+        stored = [i for i, c in enumerate(code) if c.get("outputs") or c.get("execution_count") is not None]
+        assert not stored, f"{path.name}: code cells {stored} hold outputs; clear them before committing"
