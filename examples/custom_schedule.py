@@ -33,3 +33,4 @@ for ph in result.phases:
           f"l = {ph.length_end_m:.2f} m")
 if result.completed:
     print(f"average power: {result.average_power_W:.1f} W")
+overview = result.plot()                        # one overview Figure (shown in the documentation's gallery)
