@@ -1,8 +1,13 @@
-"""Build a system and a schedule in Python, without a scenario file.
+"""
+A system and a schedule built in Python
+=======================================
+
+Build a system and a schedule in Python, without a scenario file.
 
 A tethered wing that reels out at a constant bridle angle from theta = -45 deg
 until theta = 40 deg, then reels in until the tether is back at 180 m.
-Run: python examples/custom_schedule.py
+
+Run: ``python examples/custom_schedule.py``
 """
 
 import math
@@ -28,3 +33,4 @@ for ph in result.phases:
           f"l = {ph.length_end_m:.2f} m")
 if result.completed:
     print(f"average power: {result.average_power_W:.1f} W")
+overview = result.plot()                        # one overview Figure (shown in the documentation's gallery)

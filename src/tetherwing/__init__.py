@@ -15,8 +15,8 @@ from .compile_cache import install as _install_compile_cache
 
 _install_compile_cache()  # before any compiled function is decorated (see compile_cache)
 
-from .control import (BridleGrid, FixedBridle, LengthReaches, Phase, Schedule, StrokePhase, ThetaDotReaches,
-                      ThetaReaches, TorqueMaxBridle, boom_cycles, half_cycle, reeling_sets)
+from .control import (AlphaTrackingBridle, BridleGrid, FixedBridle, LengthReaches, Phase, Schedule, StrokePhase,
+                      ThetaDotReaches, ThetaReaches, TorqueMaxBridle, boom_cycles, half_cycle, reeling_sets)
 from .engines import ENGINES, SolverOptions
 from .errors import InputError
 from .io import builtin_polar, read_polar_csv
@@ -27,14 +27,18 @@ from .simulation import run_scenario, simulate
 from .sweep import sweep
 from .optimize import optimize
 from .analysis import analyze
+from .analysis.robustness import robustness
+from .optimize.power_curve import power_curve
 
 run = run_scenario
 
 __all__ = [
-    "BridleGrid", "ENGINES", "Failure", "FixedBridle", "InitialState", "InputError", "LengthReaches", "Phase",
+    "AlphaTrackingBridle", "BridleGrid", "ENGINES", "Failure", "FixedBridle", "InitialState", "InputError",
+    "LengthReaches", "Phase",
     "PhaseRecord", "Polar", "Result", "RigidBoom", "Scenario", "Schedule", "SegmentRecord", "SolverOptions",
     "StrokePhase", "TetheredWing", "ThetaDotReaches", "ThetaReaches", "TorqueMaxBridle", "Wind", "Wing",
     "boom_cycles", "builtin_polar", "half_cycle", "load", "load_preset", "load_scenario", "preset_names",
-    "analyze", "optimize", "read_polar_csv", "reeling_sets", "run", "run_scenario", "simulate", "sweep",
+    "analyze", "optimize", "power_curve", "read_polar_csv", "robustness", "reeling_sets", "run", "run_scenario",
+    "simulate", "sweep",
     "__version__",
 ]
