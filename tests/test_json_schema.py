@@ -91,7 +91,7 @@ INVALID = [
     ("another system's schedule kind", lambda: _with(_boom(), "schedule.kind", "set"), "is not one of"),
     ("unknown system", lambda: _with(_rrs(), "system", "balloon"), "is not one of"),
     ("null for a key that is not derived", lambda: _with(_rrs(), "wind.speed_m_s", None), "is not of type"),
-    ("a required key left out", lambda: _without(_rrs(), "schedule.beta1_deg"), "is a required property"),
+    ("a required key left out", lambda: _without(_rrs(), "schedule.theta_switch_deg"), "is a required property"),
     ("a required section left out", lambda: _without(_boom(), "boom"), "is a required property"),
     ("a section that is not a mapping", lambda: _with(_rrs(), "tether", [1, 2]), "is not of type"),
 ]

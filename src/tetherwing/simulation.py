@@ -133,7 +133,8 @@ def effects_of(system):
             "tether_drag": bool(tether is not None and tether.diameter_m > 0 and tether.drag_coefficient > 0),
             "tether_mass": bool(tether is not None and tether.line_density_kg_m > 0),
             "winch": bool(winch is not None and not winch.neutral),
-            "actuator": not system.actuator.neutral, "added_mass": bool(system.wing.added_mass)}
+            "actuator": not system.actuator.neutral, "added_mass": bool(system.wing.added_mass),
+            "varying_wind": not system.wind.steady}
 
 
 def _state_change(plan, out, i, slot):

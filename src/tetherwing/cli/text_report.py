@@ -35,6 +35,8 @@ def summary(result, scenario=None, max_phase_rows=13):
         f = result.failure
         lines.append(f"  failure at t = {f.t_s:.6g} s: theta = {f.theta_deg:.6g} deg, theta' = {f.theta_dot_rad_s:.6g} "
                      f"rad/s, l = {f.length_m:.6g} m (reason: {f.reason}{'/' + f.stall if f.stall else ''})")
+    if result.effects.get("varying_wind"):
+        lines.append(f"wind: {result.wind}; Loyd's limit at the run's mean wind speed, {result.loyd_wind_m_s:.6g} m/s")
     other = "thesis" if result.metric == "accurate" else "accurate"
     seg = result.last_complete_segment()
     kind = result.segment_kind

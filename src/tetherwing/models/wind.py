@@ -31,7 +31,18 @@ class WindHistory:
     name = "steady"
 
     def table(self):
-        """(knots float64[n] [s], rows float64[n + 1, N_WIND_COLUMNS]); (empty, empty) for a steady wind."""
+        """(knots float64[n] [s], rows float64[n + 1, N_WIND_COLUMNS]); (empty, empty) for a steady wind.
+
+        Built once per object (``_build_table``) and kept: a turbulent series has thousands of knots,
+        and every ``at`` and the engines' plan read it.
+        """
+        cached = self.__dict__.get("_table")
+        if cached is None:
+            cached = self._build_table()  # writable: numba would compile the engine again for read-only arrays
+            object.__setattr__(self, "_table", cached)  # frozen dataclasses: a cache, not a field
+        return cached
+
+    def _build_table(self):
         raise NotImplementedError
 
     def at(self, t_s):
@@ -52,12 +63,11 @@ class WindHistory:
         if rows.shape[0] == 1 and rows[0, W_KIND] == WIND_LINEAR and rows[0, W_B] == 0.0:
             return float(rows[0, W_A])  # constant: exactly its value
         edges = np.concatenate([[t0_s], knots[(knots > t0_s) & (knots < t1_s)], [t1_s]])
-        total = 0.0
-        for a, b in zip(edges[:-1], edges[1:]):
-            mid, half = 0.5 * (a + b), 0.5 * (b - a)
-            # nodes strictly inside (a, b): each interval's own formula, not the next one's at a knot
-            total += half * float(np.dot(_GAUSS_W, self.at(mid + half * _GAUSS_X)[0]))
-        return total / (t1_s - t0_s)
+        mid, half = 0.5 * (edges[:-1] + edges[1:]), 0.5 * (edges[1:] - edges[:-1])
+        # nodes strictly inside each (a, b): each interval's own formula, not the next one's at a knot
+        nodes = mid[:, None] + half[:, None] * _GAUSS_X[None, :]
+        speed = self.at(nodes.ravel())[0].reshape(nodes.shape)
+        return float(np.sum(half * (speed @ _GAUSS_W))) / (t1_s - t0_s)
 
     def describe(self):
         return self.name
@@ -70,7 +80,7 @@ class SteadyWind(WindHistory):
     speed_m_s: float
     name = "steady"
 
-    def table(self):
+    def _build_table(self):
         return np.zeros(0), np.zeros((0, N_WIND_COLUMNS))
 
     def describe(self):
@@ -104,7 +114,7 @@ class WindSeries(WindHistory):
     def name(self):
         return self.label
 
-    def table(self):
+    def _build_table(self):
         t, v, phi = (np.asarray(x, dtype=float) for x in (self.t_s, self.speed_m_s, self.direction_rad))
         rows = [_row(WIND_LINEAR, t[0], v[0], 0.0, phi[0], 0.0)]
         for k in range(1, t.size):
@@ -131,7 +141,7 @@ class ExtremeOperatingGust(WindHistory):
     gust_m_s: float
     name = "eog"
 
-    def table(self):
+    def _build_table(self):
         steady = _row(WIND_LINEAR, 0.0, self.speed_m_s)
         gust = _row(WIND_EOG, self.start_s, self.speed_m_s, self.gust_m_s, self.duration_s, 0.0)
         return np.array([self.start_s, self.start_s + self.duration_s]), np.array([steady, gust, steady])
@@ -150,7 +160,7 @@ class ExtremeDirectionChange(WindHistory):
     change_rad: float
     name = "edc"
 
-    def table(self):
+    def _build_table(self):
         before = _row(WIND_LINEAR, 0.0, self.speed_m_s)
         change = _row(WIND_EDC, self.start_s, self.speed_m_s, self.change_rad, self.duration_s, 0.0)
         after = _row(WIND_LINEAR, 0.0, self.speed_m_s, 0.0, self.change_rad, 0.0)

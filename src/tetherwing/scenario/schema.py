@@ -75,7 +75,7 @@ def _i(key, doc, default=REQUIRED, low=None, high=None, nullable=False, derived=
 ANGLE = dict(low=-360.0, high=360.0)
 REEL = dict(low=-1000.0, high=1000.0)
 
-REELING_FACTOR = dict(low=-5.0, high=5.0)
+REELING_FACTOR = dict(low=-100.0, high=100.0)  # the thesis retracts at -200 m/s in a 10 m/s wind: f = -20
 
 
 def _reel_pair(k, doc, mirror=None):
@@ -88,7 +88,7 @@ def _reel_pair(k, doc, mirror=None):
         if mirror is not None:
             return sch[f"reel_speed{mirror}_m_s"]
         raise InputError(f"schedule.reel_speed{k}_m_s or schedule.reeling_factor{k}: give one (a finite number in "
-                         f"[-1000, 1000] [m s⁻¹], or in [-5, 5] [-] times wind.speed_m_s)")
+                         f"[-1000, 1000] [m s⁻¹], or in [-100, 100] [-] times wind.speed_m_s)")
     given = "reeling_factor{k} x wind.speed_m_s".format(k=k)
     derived = given if mirror is None else f"{given}, else reel_speed{mirror}_m_s"
     return (_f(f"reel_speed{k}_m_s", "m s⁻¹", doc, None, **REEL, nullable=True, derived=derived, derive=derive),
