@@ -44,6 +44,13 @@ def draw_value(rng, f):
         return str(rng.choice(f.choices))
     if f.nullable and rng.random() < 0.15:
         return None
+    if f.type == "floats":  # a list of 1-4 values in range; times increasing more often than not
+        n = int(rng.integers(1, 5))
+        lo, hi = (f.low if f.low is not None else -1e6), (f.high if f.high is not None else 1e6)
+        values = [float(lo + (hi - lo) * rng.random()) for _ in range(n)]
+        return sorted(values) if rng.random() < 0.8 else values
+    if f.type == "str":
+        return str(rng.choice(["", "wind.csv", "x" * int(rng.integers(1, 300))]))
     lo = f.low if f.low is not None else -1e6
     hi = f.high if f.high is not None else 1e6
     lo = float(np.nextafter(lo, np.inf)) if f.open_low else lo

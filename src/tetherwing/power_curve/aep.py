@@ -118,8 +118,27 @@ def _zero_missing(p):
     return np.where(np.isnan(p), 0.0, p)
 
 
+class _ExponentialTail:
+    """What a distribution with P(V > v) = exp(-x(v)) shares: its cdf and interval masses from ``_x``.
+
+    Each distribution writes its own x(v) (and its density and moments in its own closed forms).
+    """
+
+    def cdf(self, v):
+        """Probability that the wind speed is at most ``v`` [-]."""
+        return np.where(np.isnan(v), np.nan, -np.expm1(-self._x(v)))[()]
+
+    def interval_mass(self, a, b):
+        """Probability of a < V <= b [-], for 0 <= a <= b (b may be inf)."""
+        xa, xb = self._x(a), self._x(b)
+        with np.errstate(invalid="ignore"):
+            # exp(-xa) (1 - exp(-(xb - xa))): no cancellation in either tail
+            gap = np.where(np.isinf(xb), np.inf, xb - xa)
+        return np.exp(-xa) * -np.expm1(-gap)
+
+
 @dataclass(frozen=True)
-class Weibull:
+class Weibull(_ExponentialTail):
     """Weibull distribution of wind speeds, f(v) = (k/c) (v/c)^(k-1) exp(-(v/c)^k) for v >= 0.
 
     Parameters
@@ -156,18 +175,6 @@ class Weibull:
         f = np.where(v > 0, f, np.where(v == 0, at_zero, 0.0))
         return np.where(np.isnan(v), np.nan, f)[()]
 
-    def cdf(self, v):
-        """Probability that the wind speed is at most ``v`` [-]."""
-        return np.where(np.isnan(v), np.nan, -np.expm1(-self._x(v)))[()]
-
-    def interval_mass(self, a, b):
-        """Probability of a < V <= b [-], for 0 <= a <= b (b may be inf)."""
-        xa, xb = self._x(a), self._x(b)
-        with np.errstate(invalid="ignore"):
-            # exp(-xa) (1 - exp(-(xb - xa))): no cancellation in either tail
-            gap = np.where(np.isinf(xb), np.inf, xb - xa)
-        return np.exp(-xa) * -np.expm1(-gap)
-
     def interval_moment(self, a, b):
         """First moment ∫_a^b v f(v) dv [m s⁻¹], for 0 <= a <= b (b may be inf)."""
         s = 1.0 + 1.0 / self.k
@@ -184,7 +191,7 @@ class Weibull:
 
 
 @dataclass(frozen=True)
-class Rayleigh:
+class Rayleigh(_ExponentialTail):
     """Rayleigh distribution of wind speeds with mean ``mean_m_s``: the Weibull with k = 2, c = 2 mean / √π.
 
     Written with its own closed forms, f(v) = (π v / 2 m²) exp(-π v² / 4 m²), so that it checks
@@ -225,17 +232,6 @@ class Rayleigh:
         v = np.asarray(v, dtype=float)
         f = np.where(v > 0, v / self.sigma_m_s ** 2 * np.exp(-self._x(v)), 0.0)
         return np.where(np.isnan(v), np.nan, f)[()]
-
-    def cdf(self, v):
-        """Probability that the wind speed is at most ``v`` [-]."""
-        return np.where(np.isnan(v), np.nan, -np.expm1(-self._x(v)))[()]
-
-    def interval_mass(self, a, b):
-        """Probability of a < V <= b [-], for 0 <= a <= b (b may be inf)."""
-        xa, xb = self._x(a), self._x(b)
-        with np.errstate(invalid="ignore"):
-            gap = np.where(np.isinf(xb), np.inf, xb - xa)
-        return np.exp(-xa) * -np.expm1(-gap)
 
     def interval_moment(self, a, b):
         """First moment ∫_a^b v f(v) dv [m s⁻¹], for 0 <= a <= b (b may be inf).
