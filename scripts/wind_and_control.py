@@ -80,6 +80,31 @@ def curve_table(budget, workers):
               f" <!-- {time.perf_counter() - t0:.0f} s -->")
 
 
+def realistic_curve(budget, workers):
+    """The realistic RRS's electrical power curve: its tuned schedule as reeling factors, re-optimised per speed
+    under the constraints it was tuned with."""
+    base = tw.load_preset("rrs-realistic-tuned")
+    v = base.get("wind.speed_m_s")
+    factors = {}
+    for k in (1, 2, 5):
+        factors[f"reel_speed{k}_m_s"] = None
+        factors[f"reeling_factor{k}"] = base.get(f"reel_speed{k}_m_s") / v
+    sc = base.with_updates(factors)
+    speeds = [4.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0]
+    cons = ["tension_max_N<=600", "length_min_m>=10", "length_max_m<=400"]
+    print("\n| rrs-realistic-tuned, electrical | controls optimised per speed | "
+          + " | ".join(f"{x:g} m/s" for x in speeds) + " | AEP [kWh] |")
+    print("|---|---|" + "---|" * len(speeds) + "---|")
+    for bounds in (None, {"beta1_deg": (0.0, 90.0), "beta2_deg": (40.0, 110.0), "reeling_factor1": (-1.0, -0.01),
+                          "reeling_factor2": (0.01, 0.6)}):
+        curve = power_curve(sc, speeds, bounds=bounds, budget=budget, workers=workers, constraints=cons,
+                            objective="average_power_electrical_W")
+        aep = annual_energy(curve.speeds_m_s, curve.power_W, Weibull(2.0, 8.0))
+        cells = [f"{r['power_W']:.4g}" if r["feasible"] else f"- ({r['reason'].split(':')[0]})" for r in curve.rows]
+        print(f"| reeling factors {factors} | {', '.join(bounds) if bounds else 'none'} | " + " | ".join(cells)
+              + f" | {aep.aep_Wh / 1e3:.5g} |")
+
+
 def robustness_table(seeds, workers):
     print("\n| scenario | steady [W] | I | seeds | completed | mean [W] | std [W] | p5 [W] | p95 [W] | mean/steady |")
     print("|---|---|---|---|---|---|---|---|---|---|")
@@ -98,12 +123,14 @@ def main():
     ap.add_argument("--budget", type=int, default=120)
     ap.add_argument("--seeds", type=int, default=200)
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--only", choices=("tracking", "curve", "robustness"))
+    ap.add_argument("--only", choices=("tracking", "curve", "realistic", "robustness"))
     a = ap.parse_args()
     if a.only in (None, "tracking"):
         tracking_table(a.budget, a.workers)
     if a.only in (None, "curve"):
         curve_table(a.budget, a.workers)
+    if a.only in (None, "realistic"):
+        realistic_curve(a.budget, a.workers)
     if a.only in (None, "robustness"):
         robustness_table(a.seeds, a.workers)
 
