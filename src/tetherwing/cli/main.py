@@ -39,7 +39,7 @@ def main(argv=None):
                         "animate"):
         from ..engines.compiled import is_compiled
         if not is_compiled():
-            print("tetherwing: compiling the engine on first use (about 20 s; cached for later runs)", file=sys.stderr)
+            print("tetherwing: compiling the engine on first use (about a minute; cached for later runs)", file=sys.stderr)
     try:
         return args.func(args)
     except InputError as exc:
