@@ -114,7 +114,7 @@ def _check_bridle(d):
         return
     n = 2 if sched["kind"] == "half-cycle" else 4
     section = {f"schedule.{k}": v for k, v in sched.items()}
-    for k in range(1, (n if n == 2 else 2) + 1):
+    for k in (1, 2):  # the reel-in and reel-out strokes; 3 and 4 mirror them
         _law_keys(section, sched["bridle_law"], tuple(f"schedule.beta{j}_deg" for j in range(k, n + 1, 2)),
                   tuple(f"schedule.alpha{j}_deg" for j in range(k, n + 1, 2)))
     if n == 4 and sched["bridle_law"] == "fixed" and sched["alpha5_deg"] is not None:
