@@ -139,7 +139,7 @@ CASES = [
     ("set-1e400", ["run", "rrs", "--set", "beta1_deg=1e400"], 2, "schedule.beta1_deg"),
     ("set-huge-int", ["run", "rrs", "--set", "beta1_deg=" + "9" * 30], 2, "--set beta1_deg"),
     ("set-negative-zero-mass", ["run", "rrs", "--set", "wing.mass_kg=-0.0"], 2, "wing.mass_kg"),
-    ("set-list", ["run", "rrs", "--set", "beta1_deg=[1, 2]"], 2, "--set beta1_deg"),
+    ("set-list", ["run", "rrs", "--set", "beta1_deg=[1, 2]"], 2, "schedule.beta1_deg: expected a finite number"),
     ("set-mapping", ["run", "rrs", "--set", "beta1_deg={a: 1}"], 2, "--set beta1_deg"),
     ("set-tag", ["run", "rrs", "--set", "beta1_deg=!!binary aGk="], 2, "--set beta1_deg"),
     ("set-alias", ["run", "rrs", "--set", "beta1_deg=*a"], 2, "--set beta1_deg"),

@@ -125,3 +125,13 @@ def test_robustness_counts_seeds_and_compares_with_the_steady_wind():
 def test_zero_intensity_turbulence_is_the_steady_wind():
     res = robustness(RRS, turbulence_intensity=0.0, seeds=2)
     assert res.frame["average_power_W"].tolist() == [res.steady_power_W] * 2
+
+
+@pytest.mark.parametrize("vary, message", [
+    ({"beta2_deg": (100.0, 90.0)}, "LO < HI"),
+    ({"beta2_deg": (90.0, math.inf)}, "finite"),
+    ({"wind.speed_m_s": (5.0, 6.0)}, "the power curve's axis"),
+])
+def test_power_curve_refuses_bad_bounds_in_one_line(vary, message):
+    with pytest.raises(tw.InputError, match=message):
+        power_curve(RRS, [9.0, 10.0], bounds=vary)

@@ -203,3 +203,14 @@ def test_loyd_limit_uses_the_mean_wind_and_says_so():
     steady = tw.run(RRS.with_updates(SHORT), record=False)
     assert r.loyd_limit_W == pytest.approx(steady.loyd_limit_W * (mean / 10.0) ** 3, rel=1e-12)
     assert math.isfinite(r.loyd_limit_W)
+
+
+def test_list_keys_round_trip_through_the_scenario_file_and_set():
+    s = RRS.with_updates({"wind.model": "steps", "wind.times_s": [0.0, 5.5], "wind.speeds_m_s": [10.0, 11.25]})
+    again = scenario_from_text(s.to_yaml())
+    assert again.data == s.data
+    from tetherwing.cli.common import load_with_overrides
+    via_cli = load_with_overrides("rrs", ["wind.model=steps", "wind.times_s=[0, 5.5]", "wind.speeds_m_s=[10, 11.25]"])
+    assert via_cli.data["wind"] == s.data["wind"]
+    with pytest.raises(InputError, match="nested list"):
+        load_with_overrides("rrs", ["wind.times_s=[[0, 1]]"])

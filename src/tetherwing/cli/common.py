@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 
 from ..errors import InputError
-from ..io import STDOUT, parse_scalar
+from ..io import STDOUT, parse_value
 from ..scenario import load
 
 EXIT_OK = 0
@@ -20,7 +20,7 @@ def parse_assignments(items, flag="--set"):
         key, sep, value = item.partition("=")
         if not sep or not key.strip():
             raise InputError(f"{flag} {item!r}: expected KEY=VALUE, e.g. {flag} schedule.beta1_deg=60")
-        out[key.strip()] = parse_scalar(value.strip(), origin=f"{flag} {key.strip()}")
+        out[key.strip()] = parse_value(value.strip(), origin=f"{flag} {key.strip()}")
     return out
 
 

@@ -6,9 +6,10 @@ from .outputs import STDOUT, check_output_dir, check_output_file
 from .polars import BUILTIN_POLARS, builtin_polar, parse_polar_csv, read_polar_csv
 from .reading import MAX_TABLE_BYTES, MAX_TEXT_BYTES, read_user_bytes, read_user_text
 from .timeseries import check_timeseries_output, read_timeseries, timeseries_format, write_timeseries
-from .yaml_text import format_scalar, load_yaml, parse_scalar
+from .yaml_text import format_scalar, format_value, load_yaml, parse_scalar, parse_value
 
 __all__ = ["BUILTIN_POLARS", "MAX_TABLE_BYTES", "MAX_TEXT_BYTES", "STDOUT", "atomic_save_figure", "atomic_write_bytes",
            "atomic_write_text", "builtin_polar", "check_output_dir", "check_output_file", "check_timeseries_output",
-           "exclusive", "format_scalar", "load_yaml", "lock_path", "parse_polar_csv", "parse_scalar", "read_polar_csv",
+           "exclusive", "format_scalar", "format_value", "load_yaml", "lock_path", "parse_polar_csv", "parse_scalar",
+           "parse_value", "read_polar_csv",
            "read_timeseries", "read_user_bytes", "read_user_text", "timeseries_format", "write_timeseries"]

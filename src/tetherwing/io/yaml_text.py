@@ -166,6 +166,24 @@ def parse_scalar(text, origin="value"):
     return value
 
 
+def parse_value(text, origin="value"):
+    """A command-line value: a YAML scalar (``parse_scalar``) or a flow list of scalars like ``[0, 10, 20]``."""
+    value = load_yaml(text, origin=origin)
+    if isinstance(value, list) and not any(isinstance(x, (dict, list)) for x in value):
+        return value
+    if isinstance(value, (dict, list)):
+        raise InputError(f"{origin}: expected a single value (a number, true/false, null or text) or a list of "
+                         f"them like [0, 10], got a {'section' if isinstance(value, dict) else 'nested list'}")
+    return value
+
+
+def format_value(value):
+    """YAML text of a scalar, or of a list of scalars as a flow list, that round-trips exactly."""
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(format_scalar(x) for x in value) + "]"
+    return format_scalar(value)
+
+
 def format_scalar(value):
     """YAML text of a scalar that round-trips exactly."""
     if value is None:

@@ -195,7 +195,13 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective="average_power_W
     cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
     keys, box = [], []
     if bounds:
+        for key, (lo, hi) in bounds.items():
+            if not (math.isfinite(float(lo)) and math.isfinite(float(hi)) and float(lo) < float(hi)):
+                raise InputError(f"--vary {key}: LO and HI must be finite numbers with LO < HI, got "
+                                 f"{float(lo):g}:{float(hi):g}")
         axes = check_axes(scenario, [Axis(k, float(lo), float(hi)) for k, (lo, hi) in bounds.items()])
+        if any(a.key == "wind.speed_m_s" for a in axes):
+            raise InputError("--vary wind.speed_m_s: the wind speed is the power curve's axis (--wind), not a control")
         keys, box = [a.key for a in axes], [(a.lo, a.hi) for a in axes]
     identity = {"scenario": scenario.data, "speeds": speeds, "keys": keys, "bounds": box, "objective": objective,
                 "constraints": [str(c) for c in cons], "budget": budget, "seed": seed, "engine": engine}

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ..errors import InputError, shown
-from ..io import format_scalar, load_yaml, read_user_text
+from ..io import format_value, load_yaml, read_user_text
 from .schema import (MAX_LIST, REQUIRED, SCHEDULES, SYSTEM_SECTIONS, TOP, Field, is_finite_number, list_fields,
                      sections_for)
 
@@ -209,13 +209,13 @@ class Scenario:
                  "# Every key with its unit and meaning; null means derived, as its comment says.",
                  "# SI units inside; degrees only in keys ending _deg."]
         for f in TOP:
-            lines.append(f"{f.key}: {format_scalar(self.data[f.key])}")
+            lines.append(f"{f.key}: {format_value(self.data[f.key])}")
         for sec, fields in self.sections().items():
             lines.append("")
             lines.append(f"{sec}:")
-            width = max(len(f.key) + len(format_scalar(self.data[sec][f.key])) for f in fields) + 4
+            width = max(len(f.key) + len(format_value(self.data[sec][f.key])) for f in fields) + 4
             for f in fields:
-                value = format_scalar(self.data[sec][f.key])
+                value = format_value(self.data[sec][f.key])
                 entry = f"  {f.key}: {value}"
                 unit = "" if f.unit == "-" else f"[{f.unit}] "
                 extra = f" null = {f.derived}." if f.derived else ""
