@@ -1,7 +1,6 @@
 """`tetherwing animate`: what the frames draw (the chord at the wing's angle of attack, the forces, the tether or
 boom), the three formats read back, the HTML page in headless Chromium, and the command's one-line errors."""
 
-import io
 import math
 import re
 import shutil

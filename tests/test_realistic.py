@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 import tetherwing as tw
 from tetherwing.control import FixedBridle, Phase, Schedule, Segment, ThetaReaches
 from tetherwing.engines import build_plan
-from tetherwing.models import BridleActuator, TetherLine, Winch
+from tetherwing.models import TetherLine, Winch
 from tetherwing.physics import rhs_tuples
 from tetherwing.physics.layout import A_TAUT_TENSION, P_EFFECTS, S_RADIUS
 

@@ -10,7 +10,6 @@ import sys
 import textwrap
 import time
 
-import pytest
 
 from tetherwing.errors import MainGuardError
 from tetherwing.sweep.workers import check_main_guard

@@ -4,7 +4,6 @@ Truth: statements in the thesis text (quoted). The regression values of this imp
 (every preset, compiled engine) are pinned in test_pinned_values.py.
 """
 
-import pytest
 
 import tetherwing as tw
 
