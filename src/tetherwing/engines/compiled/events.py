@@ -8,8 +8,8 @@ import numpy as np
 
 from ...physics import angle_of_attack_at, mode_residual, rhs_at
 from ...physics.jit import kernel
-from ...physics.layout import A_TENSION, Y_THETA_DOT
-from ..rules import (EDGE_TOL, detector_crossed, end_crossed, end_residual_at, floor_residual, hidden_dip,
+from ...physics.layout import A_ALPHA, A_TENSION, Y_THETA_DOT
+from ..rules import (EDGE_TOL, detector_crossed, edges_of, end_crossed, end_residual_at, floor_residual, hidden_dip,
                      reversal_residual, rest_residual_at, segment_edges)
 from .dop853 import dense_eval, dense_setup
 from .work import N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REST, R_REV, R_TENSION
@@ -40,15 +40,21 @@ def _residual(k, t, y, model, phase, piece, watch, work):
 
 
 @kernel
-def residuals(t, y, f, aux, model, phase, piece, watch, split, out):
+def residuals(t, y, f, aux, model, phase, piece, watch, split, out, aux_at_t):
     """Every watched residual at (t, y) into ``out`` (1.0 in the slots not watched); f, aux: the
-    right-hand side's derivative and outputs there."""
+    right-hand side's derivative and outputs there. The piece edges come from its alpha, aux[A_ALPHA] (the
+    right-hand side computes it exactly as ``angle_of_attack_at`` does, from the same flow), unless
+    ``aux_at_t`` is False: aux was evaluated at a time that differs from t by rounding (a step's end
+    moved onto t_stop), and alpha is evaluated at t again."""
     out[R_END] = end_residual_at(watch, y)
     out[R_REV] = reversal_residual(watch, y) if watch.reversal else 1.0
     out[R_REST] = rest_residual_at(watch, y, f[Y_THETA_DOT]) if watch.rest else 1.0
     out[R_FLOOR] = floor_residual(watch, y) if watch.floor else 1.0
     if split:
-        out[R_EDGE], out[R_EDGE + 1] = segment_edges(t, y, model, phase, piece)
+        if aux_at_t:
+            out[R_EDGE], out[R_EDGE + 1] = edges_of(aux[A_ALPHA], model.nodes, piece)
+        else:
+            out[R_EDGE], out[R_EDGE + 1] = segment_edges(t, y, model, phase, piece)
     else:
         out[R_EDGE] = 1.0
         out[R_EDGE + 1] = 1.0
@@ -148,10 +154,19 @@ def alpha_rate(t, y, f, h, model, phase, work):
     eps = 1e-6 * h
     if not eps > 0.0:
         return 0.0
+    return alpha_rate_from(angle_of_attack_at(t, y, model, phase), t, y, f, h, model, phase, work)
+
+
+@kernel
+def alpha_rate_from(alpha, t, y, f, h, model, phase, work):
+    """``alpha_rate`` where alpha at (t, y) is known (the right-hand side's output there)."""
+    eps = 1e-6 * h
+    if not eps > 0.0:
+        return 0.0
     ytmp = work.ytmp
     for i in range(y.shape[0]):
         ytmp[i] = y[i] + eps * f[i]
-    return (angle_of_attack_at(t + eps, ytmp, model, phase) - angle_of_attack_at(t, y, model, phase)) / eps
+    return (angle_of_attack_at(t + eps, ytmp, model, phase) - alpha) / eps
 
 
 @kernel

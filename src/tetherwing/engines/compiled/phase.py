@@ -23,7 +23,7 @@ from ..output import (F_ALPHA_MAX, F_ENERGY, F_ENERGY_THESIS, F_NEGATIVE_S, F_T_
                       F_TENSION_MIN, I_OUTCOME, I_RHS, I_STEPS, PHASE_FLOATS, PHASE_INTS)
 from ..rules import current_segment, enters, next_segment, rule_before_edge, splits, start_check, watch_for
 from .dop853 import dense_eval, dense_setup, finite, initial_step, step
-from .events import EPS, alpha_rate, first_event, locate, residuals
+from .events import EPS, alpha_rate, alpha_rate_from, first_event, locate, residuals
 from .measures import tension_range, thesis_samples
 from .record import new_buffer, push, trimmed
 from .work import N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REV, R_TENSION, allocate
@@ -61,21 +61,22 @@ def _close(i, t, y, energy0, verdict, n_steps, n_rhs, out_f, out_i, out_y):
 @kernel
 def _cut(hit, t, t1, t_cut, h, y, model, phase, piece, work):
     """The state at the cut into work.ycut, work.fcut, work.auxcut: on the dense output where an
-    event lies inside the step, else the step's end. Returns (the cut time, evaluations)."""
+    event lies inside the step, else the step's end. Returns (the cut time, evaluations, whether
+    auxcut was evaluated at the cut time itself: the step's end may differ from t + h by rounding)."""
     if hit >= 0 and t_cut < t1:
         dense_eval((t_cut - t) / h, y, work.F, work.ycut)
         rhs_at(t_cut, work.ycut, model, phase, piece, work.fcut, work.auxcut)
-        return t_cut, 1
+        return t_cut, 1, True
     _copy(work.y1, work.ycut)
     _copy(work.f1, work.fcut)
     _copy(work.aux1, work.auxcut)
-    return t1, 0
+    return t1, 0, t1 == t + h
 
 
 @kernel
-def _edge_tie(t_cut, model, phase, piece, watch, split, work):
+def _edge_tie(t_cut, model, phase, piece, watch, split, cut_exact, work):
     """Residual slot of a rule that fired with the piece edge just reached, or -1 (rules.rule_before_edge)."""
-    residuals(t_cut, work.ycut, work.fcut, work.auxcut, model, phase, piece, watch, split, work.rc)
+    residuals(t_cut, work.ycut, work.fcut, work.auxcut, model, phase, piece, watch, split, work.rc, cut_exact)
     r0, rc = work.r0, work.rc
     code = rule_before_edge(watch, r0[R_END], rc[R_END], r0[R_REV], rc[R_REV], r0[R_FLOOR], rc[R_FLOOR])
     for k in range(R_EDGE):
@@ -136,7 +137,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
     tension = work.aux[A_TENSION]
     n_rhs += 1
     modes = has_modes(model)
-    residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0)
+    residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
     watch_tension = model.kind == SYSTEM_TETHER
     t_limit = t + max_duration
     # thesis metric: trapezoid on linspace(t_start, thesis_t_final, thesis_samples) before the end, then the end
@@ -183,7 +184,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             rhs_at(t, y, model, phase, pc, f, work.aux)
             n_rhs += 1
             tension = work.aux[A_TENSION]
-            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0)
+            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
             rate0 = alpha_rate(t, y, f, h, model, phase, work) if split else 0.0
             continue
         # -- one step under scipy's step-size control
@@ -221,15 +222,21 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         h_next = h * factor
         rejected = False
         # -- events inside the step, and the state where it is cut
-        residuals(t1, work.y1, work.f1, work.aux1, model, phase, pc, watch, split, work.r1)
-        rate1 = alpha_rate(t1, work.y1, work.f1, h_used, model, phase, work) if split else 0.0
+        end_exact = t1 == t + h_used  # aux1 is at t1 (else t1 was moved onto t_stop by rounding)
+        residuals(t1, work.y1, work.f1, work.aux1, model, phase, pc, watch, split, work.r1, end_exact)
+        if not split:
+            rate1 = 0.0
+        elif end_exact:
+            rate1 = alpha_rate_from(work.aux1[A_ALPHA], t1, work.y1, work.f1, h_used, model, phase, work)
+        else:
+            rate1 = alpha_rate(t1, work.y1, work.f1, h_used, model, phase, work)
         hit, t_cut, have_dense, ne = first_event(t, t1, h_used, y, model, phase, pc, watch, split, modes, rate0,
                                                  rate1, work)
         n_rhs += ne
-        t_cut, nc = _cut(hit, t, t1, t_cut, h_used, y, model, phase, pc, work)
+        t_cut, nc, cut_exact = _cut(hit, t, t1, t_cut, h_used, y, model, phase, pc, work)
         n_rhs += nc
         if hit >= R_EDGE:
-            tie = _edge_tie(t_cut, model, phase, pc, watch, split, work)
+            tie = _edge_tie(t_cut, model, phase, pc, watch, split, cut_exact, work)
             if tie >= 0:
                 hit = tie
         tension_cut = work.auxcut[A_TENSION]
@@ -293,7 +300,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             rhs_at(t, y, model, phase, pc, f, work.aux)
             n_rhs += 1
             tension = work.aux[A_TENSION]
-            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0)
+            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
             for k in range(R_MODE, N_RES):  # the mode just entered starts on its boundary
                 work.r0[k] = max(work.r0[k], 0.0)
             if record:
@@ -314,14 +321,21 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
                 split = False
                 window_end = min(t_limit, t + 4.0 * h_last)
                 entry = -1
-            elif enters(edge, alpha_rate(t, y, f, h_used, model, phase, work)):
-                pc = next_segment(pc, edge, n_seg)
-                entry = R_EDGE + (edge ^ 1)
+                rate_here = 0.0
             else:
-                # alpha touched the node and is already moving back: stay on this piece (the touch went less
-                # than EDGE_TOL past the node), so that no zero-length piece is taken
-                entry = hit
-            residuals(t, y, f, work.auxcut, model, phase, pc, watch, split, work.r0)
+                # d alpha/dt on the node, once: whether alpha moves on, and the next step's rate0
+                if cut_exact:
+                    rate_here = alpha_rate_from(work.auxcut[A_ALPHA], t, y, f, h_used, model, phase, work)
+                else:
+                    rate_here = alpha_rate(t, y, f, h_used, model, phase, work)
+                if enters(edge, rate_here):
+                    pc = next_segment(pc, edge, n_seg)
+                    entry = R_EDGE + (edge ^ 1)
+                else:
+                    # alpha touched the node and is already moving back: stay on this piece (the touch went
+                    # less than EDGE_TOL past the node), so that no zero-length piece is taken
+                    entry = hit
+            residuals(t, y, f, work.auxcut, model, phase, pc, watch, split, work.r0, cut_exact)
             h = h_next
             if entry >= 0:
                 work.r0[entry] = max(work.r0[entry], 0.0)
@@ -329,7 +343,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
                 # alpha crosses the polar's nodes at a slowly changing rate, so the next piece lasts about
                 # as long as the last one: a step a little longer ends just past the next node
                 h = min(h_next, 1.25 * piece_length)
-            rate0 = alpha_rate(t, y, f, h_used, model, phase, work) if split else 0.0
+            rate0 = rate_here if split else 0.0
             continue
         t = t_cut
         _copy(work.f1, f)
@@ -344,7 +358,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             t_piece = t
             rhs_at(t, y, model, phase, pc, f, work.aux)
             n_rhs += 1
-            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0)
+            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
             rate0 = alpha_rate(t, y, f, h, model, phase, work)
         elif t >= t_limit:
             verdict = OUTCOME_TIME_LIMIT
