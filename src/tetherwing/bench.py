@@ -3,9 +3,11 @@
 For each case the engines run a ladder of tolerances; each engine is timed at the loosest
 tolerance whose average power is within ``accuracy`` (relative) of a tight reference (scipy
 DOP853, rtol = atol = 1e-12). The figures printed: wall time per simulation (median of
-repeats), the scipy/compiled ratio, right-hand-side evaluations, steps, simulated seconds
-per wall second; also the ratio against scipy DOP853 at rtol 1e-6, and the time to a first
-result in a fresh process with an empty and with a filled compilation cache.
+repeats, with the min and max of the repeats), the scipy/compiled ratio, right-hand-side
+evaluations, steps, simulated seconds per wall second; also the ratio against scipy DOP853 at
+rtol 1e-6, and the time to a first result in a fresh process from interpreter start: with an
+empty compilation cache (cold start, once: it compiles the engine) and with a filled one (warm
+start, repeated; ``--quick`` times the warm start only, on the cache in use).
 """
 
 from __future__ import annotations
@@ -40,6 +42,9 @@ class Timing:
     rhs_evaluations: int
     steps: int
     simulated_s: float
+    wall_min_s: float = float("nan")
+    wall_max_s: float = float("nan")
+    repeats: int = 1
 
     @property
     def sim_per_wall(self):
@@ -47,7 +52,7 @@ class Timing:
 
 
 def _measure(built, engine, tol, repeats, min_time=0.2):
-    """Median wall time of ``engine.run`` on the plan at ``tol`` (at least ``repeats`` runs)."""
+    """Wall times of ``engine.run`` on the plan at ``tol`` (at least ``repeats`` runs): (output, median, times)."""
     opts = SolverOptions(rtol=tol, atol=tol, split_kinks=built.solver.split_kinks)
     plan = build_plan(built.system, built.schedule, built.initial, opts)
     eng = get_engine(engine)
@@ -58,7 +63,7 @@ def _measure(built, engine, tol, repeats, min_time=0.2):
         t0 = time.perf_counter()
         eng.run(plan, record=False)
         times.append(time.perf_counter() - t0)
-    return out, float(np.median(times))
+    return out, float(np.median(times)), times
 
 
 def _score(out):
@@ -85,33 +90,35 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
     ratios = {}
     for name, updates in cases:
         built = load_preset(name).with_updates(updates).build()
-        ref_out, _ = _measure(built, "scipy", 1e-12, 1, 0.0)
+        ref_out, _, _ = _measure(built, "scipy", 1e-12, 1, 0.0)
         ref = _metric(built, ref_out)
         picked = {}
         for engine in ("compiled", "scipy"):
             for tol in ladder:
-                out, wall = _measure(built, engine, tol, 1 if engine == "scipy" else repeats,
-                                     0.0 if engine == "scipy" else 0.2)
+                out, wall, times = _measure(built, engine, tol, 1 if engine == "scipy" else repeats,
+                                            0.0 if engine == "scipy" else 0.2)
                 same = np.array_equal(out.outcome, ref_out.outcome)
                 err = abs(_metric(built, out) / ref - 1.0)
                 if same and err <= accuracy:
                     if engine == "scipy" and repeats > 1:
-                        out, wall = _measure(built, engine, tol, min(repeats, 3), 0.0)
+                        out, wall, times = _measure(built, engine, tol, min(repeats, 3), 0.0)
                     picked[engine] = Timing(name, engine, tol, err, wall, int(out.n_rhs.sum()),
-                                            int(out.n_steps.sum()), _score(out)[1])
+                                            int(out.n_steps.sum()), _score(out)[1], float(min(times)),
+                                            float(max(times)), len(times))
                     break
-        loose_out, loose_wall = _measure(built, "scipy", 1e-6, 1, 0.0)
+        loose_out, loose_wall, _ = _measure(built, "scipy", 1e-6, 1, 0.0)
         for t in picked.values():
             rows.append(t)
         if "compiled" in picked and "scipy" in picked:
             ratios[name] = {"matched": picked["scipy"].wall_s / picked["compiled"].wall_s,
                             "vs_scipy_rtol_1e-6": loose_wall / picked["compiled"].wall_s,
                             "scipy_rtol_1e-6_wall_s": loose_wall}
-    log(f"{'case':<11} {'engine':<9} {'rtol':>7} {'|dP/P|':>9} {'wall/sim':>11} {'RHS evals':>10} {'steps':>7} "
-        f"{'sim s/wall s':>13}")
+    log(f"{'case':<19} {'engine':<9} {'rtol':>7} {'|dP/P|':>9} {'wall/sim (median)':>18} {'min-max over repeats':>29} "
+        f"{'RHS evals':>10} {'steps':>7} {'sim s/wall s':>13}")
     for t in rows:
-        log(f"{t.case:<11} {t.engine:<9} {t.rtol:>7.0e} {t.error:>9.1e} {_fmt(t.wall_s):>11} {t.rhs_evaluations:>10d} "
-            f"{t.steps:>7d} {t.sim_per_wall:>13.4g}")
+        spread = f"{_fmt(t.wall_min_s)}-{_fmt(t.wall_max_s)} ({t.repeats}x)"
+        log(f"{t.case:<19} {t.engine:<9} {t.rtol:>7.0e} {t.error:>9.1e} {_fmt(t.wall_s):>18} {spread:>29} "
+            f"{t.rhs_evaluations:>10d} {t.steps:>7d} {t.sim_per_wall:>13.4g}")
     for name, r in ratios.items():
         log(f"{name}: scipy/compiled at matched accuracy {r['matched']:.0f}x; scipy DOP853 at rtol 1e-6 "
             f"({_fmt(r['scipy_rtol_1e-6_wall_s'])}) / compiled {r['vs_scipy_rtol_1e-6']:.0f}x")
@@ -122,7 +129,7 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
         log(f"rrs-realistic-tuned (every effect on) costs {a.wall_s / b.wall_s:.2f}x rrs per simulation "
             f"({_fmt(a.wall_s)} against {_fmt(b.wall_s)}; {a.rhs_evaluations} against {b.rhs_evaluations} RHS "
             f"evaluations)")
-    starts = {} if quick else startup_times(log)
+    starts = startup_times(log, cold=not quick)
     through = sweep_throughput(40 if quick else 600, 2, log)
     return {"accuracy": accuracy, "timings": [dict(asdict(t), sim_per_wall=t.sim_per_wall) for t in rows],
             "ratios": ratios, "startup": starts, "sweep": through}
@@ -168,23 +175,47 @@ def _fmt(seconds):
     return f"{seconds * 1e3:.3f} ms" if seconds < 1 else f"{seconds:.3f} s"
 
 
-def startup_times(log=print):
-    """Time to a first compiled result in fresh processes: empty cache (cold), then filled (warm)."""
+def _first_result(env):
+    """(seconds from interpreter start, seconds after it) to a first rrs result in a new process."""
     code = ("import time; t0 = time.perf_counter(); import tetherwing as tw; "
             "r = tw.run(tw.load_preset('rrs'), engine='compiled', record=False); "
             "print(time.perf_counter() - t0)")
+    t0 = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise RuntimeError(proc.stderr.strip().splitlines()[-1])
+    return wall, float(proc.stdout.strip())
+
+
+def _range(values):
+    return {"min": float(min(values)), "median": float(np.median(values)), "max": float(max(values)),
+            "runs": len(values)}
+
+
+def startup_times(log=print, cold=True, warm_repeats=3):
+    """Time to a first compiled result in fresh processes, from interpreter start.
+
+    ``cold``: once with an empty compilation cache (it compiles the engine: about a minute), then
+    ``warm_repeats`` times with that cache filled; without ``cold``, the warm start only, on the cache
+    this process uses (filled by the runs before). Returns min, median and max of each.
+    """
     out = {}
     with tempfile.TemporaryDirectory(prefix="tetherwing-numba-") as cache:
-        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
-        for label in ("cold", "warm"):
-            t0 = time.perf_counter()
-            proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
-            wall = time.perf_counter() - t0
-            if proc.returncode != 0:
-                raise RuntimeError(proc.stderr.strip().splitlines()[-1])
-            out[label] = {"process_s": wall, "in_process_s": float(proc.stdout.strip())}
-            log(f"first rrs result in a new process, {label} cache: {wall:.2f} s (from interpreter start; "
-                f"{out[label]['in_process_s']:.2f} s after it)")
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache) if cold else dict(os.environ)
+        runs = {"cold": [_first_result(env)]} if cold else {}
+        runs["warm"] = [_first_result(env) for _ in range(warm_repeats)]
+    for label, values in runs.items():
+        out[label] = {"process_s": _range([v[0] for v in values]), "in_process_s": _range([v[1] for v in values])}
+        p, q = out[label]["process_s"], out[label]["in_process_s"]
+        what = "empty cache" if label == "cold" else "filled cache"
+        if len(values) == 1:
+            log(f"{label} start, first rrs result in a new process, {what}: {p['median']:.2f} s from interpreter "
+                f"start ({q['median']:.2f} s after it)")
+        else:
+            log(f"{label} start, first rrs result in a new process, {what} ({len(values)} runs, min-median-max): "
+                f"{p['min']:.2f}-{p['median']:.2f}-{p['max']:.2f} s from interpreter start "
+                f"({q['min']:.2f}-{q['median']:.2f}-{q['max']:.2f} s after it)")
     return out
 
 

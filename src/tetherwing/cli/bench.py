@@ -12,7 +12,9 @@ def add_parser(sub):
                                    "the loosest tolerance within --accuracy of scipy DOP853 at rtol 1e-12.")
     p.add_argument("--repeats", type=int, default=7, help="timed repeats per compiled case (median)")
     p.add_argument("--accuracy", type=float, default=1e-6, help="|dP/P| each engine must reach")
-    p.add_argument("--quick", action="store_true", help="rrs only, a coarse tolerance ladder, no start-up timing")
+    p.add_argument("--quick", action="store_true",
+                   help="rrs and rrs-realistic-tuned only, a coarse tolerance ladder, a 40-point sweep, the warm start "
+                        "only (no cold start)")
     p.add_argument("--json", action="store_true", help="also print the figures as JSON")
     p.set_defaults(func=main)
 
