@@ -87,7 +87,7 @@ def _sample_count(duration, dt):
     n = round(ratio) if ratio < 2 * MAX_SAMPLES else 2 * MAX_SAMPLES  # (a tiny dt makes ratio inf)
     if n + 1 > MAX_SAMPLES:
         raise InputError(f"wind.dt_s = {dt:g}: wind.duration_s / wind.dt_s = {ratio:.6g} would give more than "
-                         f"{MAX_SAMPLES} samples; expected wind.dt_s >= {duration / (MAX_SAMPLES - 1):g} [s]")
+                         f"{MAX_SAMPLES} samples; expected wind.dt_s >= {duration / (MAX_SAMPLES - 1):.9g} [s]")
     if abs(n - ratio) > 1e-9 * ratio:
         raise InputError(f"wind.dt_s = {dt:g}: expected a divisor of wind.duration_s = {duration:g} "
                          f"(duration / dt = {ratio:.9g} is not an integer)")
