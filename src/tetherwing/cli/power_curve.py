@@ -9,9 +9,9 @@ from pathlib import Path
 from ..engines import ENGINES
 from ..errors import InputError
 from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_file, exclusive
-from ..optimize.power_curve import power_curve, wind_speeds
-from ..power_curve import (annual_energy, parse_rayleigh, parse_weibull, power_curve_document, read_histogram,
-                           write_power_curve_yaml)
+from ..optimize.power_curve import DEFAULT_OBJECTIVE, power_curve, wind_speeds
+from ..power_curve import (annual_energy, cut_in_speed, parse_rayleigh, parse_weibull, power_curve_document,
+                           rated_point, read_histogram, write_power_curve_yaml)
 from ..sweep.store import _pandas, write_table
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
 from .optimize import _bounds
@@ -28,7 +28,8 @@ def add_parser(sub):
                    help="a control optimised at each speed, with its bounds (repeatable; none: run as given)")
     p.add_argument("--constraint", action="append", default=[], metavar="EXPR",
                    help="QUANTITY<=VALUE or QUANTITY>=VALUE at every speed, e.g. tension_max_N<=2000")
-    p.add_argument("--objective", default="average_power_W", help="power quantity maximised (default average_power_W)")
+    p.add_argument("--objective", default=DEFAULT_OBJECTIVE,
+                   help=f"power quantity maximised (default {DEFAULT_OBJECTIVE}: electrical where a winch is modelled)")
     p.add_argument("--rated-power", type=float, default=None, metavar="W",
                    help="the machine's rated power [W]: a constraint on the objective, the curve flat above it")
     dist = p.add_mutually_exclusive_group()
@@ -109,6 +110,11 @@ def main(args):
         p = f"{r['power_W']:12.6g}" if r["feasible"] else f"{'-':>12}"
         extra = " ".join(f"{r[k]:14.6g}" for k in curve.keys) if r["feasible"] else f"  {r['reason']}"
         print(f"{r['wind_speed_m_s']:8.4g} {p} {r['loyd_limit_W']:12.6g}  {extra}")
+    if any(r["feasible"] for r in curve.rows):
+        rated = rated_point(curve.speeds_m_s, curve.power_W, args.rated_power)
+        cut_in = cut_in_speed(curve.speeds_m_s, curve.power_W)
+        print(f"cut-in {'-' if cut_in is None else f'{cut_in:.4g} m/s'}, rated wind speed "
+              f"{'-' if rated.speed_m_s is None else f'{rated.speed_m_s:.4g} m/s'}, rated power {rated.power_W:.6g} W")
     if aep is not None:
         print(f"annual energy {aep.aep_Wh / 1e3:.6g} kWh in {aep.distribution}: mean power {aep.mean_power_W:.6g} W, "
               f"capacity factor {aep.capacity_factor:.4g}"

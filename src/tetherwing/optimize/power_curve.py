@@ -18,6 +18,7 @@ from typing import Dict, List
 
 from ..errors import InputError
 from ..io import atomic_write_text
+from ..progress import progress_bar
 from ..scenario import Scenario
 from ..simulation import run_scenario
 from ..sweep.spec import Axis, check_axes
@@ -140,7 +141,7 @@ def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget
         lower, upper = [b[0] for b in bounds], [b[1] for b in bounds]
         opt = optimize_scenario(at_speed, keys, lower, upper, objective=objective, constraints=constraints,
                                 method="de", budget=budget, seed=seed, workers=workers, polish=True, engine=engine,
-                                progress=progress, de_x0=True)  # never worse than where it starts
+                                progress=False, de_x0=True)  # never worse than where it starts
         values = list(opt.best["x"])
         try:
             at_speed = at_speed.with_updates(dict(zip(keys, values)))
@@ -162,8 +163,11 @@ def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget
     return _row(speed, result, at_speed, keys, values, objective, not reason, reason), dict(zip(keys, values))
 
 
-def power_curve(scenario, speeds_m_s, *, bounds=None, objective="average_power_W", constraints=(), budget=120, seed=0,
-                workers=1, checkpoint=None, resume=False, engine=None, progress=False):
+DEFAULT_OBJECTIVE = "average_power_electrical_W"  # electrical where a winch is modelled, else the mechanical power
+
+
+def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIVE, constraints=(), budget=120,
+                seed=0, workers=1, checkpoint=None, resume=False, engine=None, progress=False):
     """The power curve of ``scenario`` at ``speeds_m_s`` [m s⁻¹] (see the module docstring).
 
     Parameters
@@ -174,7 +178,8 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective="average_power_W
     bounds : dict, optional
         ``{key: (lo, hi)}`` to optimise at each speed; None runs the scenario as given.
     objective : str
-        A quantity of ``QUANTITIES`` (W), maximised.
+        A quantity of ``QUANTITIES`` (W), maximised; by default the electrical average power of the last
+        complete set where a winch is modelled, else the mechanical one.
     constraints : sequence of str or Constraint
     budget : int
         Evaluations of the differential evolution per speed (the polish adds up to a quarter).
@@ -207,6 +212,8 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective="average_power_W
                 "constraints": [str(c) for c in cons], "budget": budget, "seed": seed, "engine": engine}
     points = _Points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)), resume)
     rows, scenarios, x_start = [], {}, None
+    bar = progress_bar(total=len(speeds), desc="power curve", unit="speed", enabled=progress,
+                       initial=sum(v in points.done for v in speeds))
     for speed in speeds:
         rec = points.done.get(speed)
         if rec is None:
@@ -214,10 +221,12 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective="average_power_W
                                      engine, progress)
             rec = {"row": row, "updates": updates}
             points.put(rec)
+            bar.update(1)
         row, updates = rec["row"], rec["updates"]
         rows.append(row)
         if row["feasible"]:
             scenarios[speed] = scenario.with_updates({"wind.speed_m_s": speed, **(updates or {})})
             if keys:
                 x_start = [updates[k] for k in keys]  # the next speed starts from this optimum
+    bar.close()
     return PowerCurve(rows, keys, objective, [str(c) for c in cons], scenarios)
