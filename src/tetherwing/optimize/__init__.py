@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 import os
 import warnings
 from pathlib import Path
@@ -11,9 +10,8 @@ from pathlib import Path
 from ..errors import InputError
 from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_file, exclusive
 from ..scenario import Scenario, load
-from ..sweep.spec import Axis, check_axes
 from ..sweep.store import _pandas
-from .driver import METHODS, Optimum, optimize_scenario
+from .driver import METHODS, Optimum, bound_axes, optimize_scenario
 from .evaluation import rounded_updates
 from .quantities import QUANTITIES, Constraint, parse_constraint, quantity
 
@@ -54,12 +52,7 @@ def optimize(scenario, bounds, *, objective="average_power_W", sense="max", cons
         quantity(objective)
     except InputError as exc:
         raise InputError(f"--objective {exc}") from None
-    for key, (lo, hi) in bounds.items():
-        if not (math.isfinite(float(lo)) and math.isfinite(float(hi))):
-            raise InputError(f"--vary {key}: LO and HI must be finite numbers, got {float(lo):g}:{float(hi):g}")
-        if not float(lo) < float(hi):
-            raise InputError(f"--vary {key}: LO must be smaller than HI, got {float(lo):g}:{float(hi):g}")
-    axes = check_axes(sc, [Axis(key, float(lo), float(hi)) for key, (lo, hi) in bounds.items()])
+    axes = bound_axes(sc, bounds)
     keys, lower, upper = [a.key for a in axes], [a.lo for a in axes], [a.hi for a in axes]
     cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
     out = Path(out) if out else None

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..errors import SEED_MAX, InputError, max_workers, require_int_in
 from ..progress import progress_bar
+from ..sweep.spec import Axis, check_axes
 from ..sweep.workers import worker_pool
 from .evaluation import Checkpoint, _init, identity, score_many
 
@@ -113,6 +114,16 @@ class Evaluator:
         if self.bar.total is not None and self.bar.n + n > self.bar.total:
             self.bar.total = self.bar.n + n  # a polish, or the last generation, goes past the budget
         self.bar.update(n)
+
+
+def bound_axes(scenario, bounds):
+    """The validated axes of ``{key: (lo, hi)}``: finite bounds with LO < HI, keys checked by ``check_axes``."""
+    for key, (lo, hi) in bounds.items():
+        if not (math.isfinite(float(lo)) and math.isfinite(float(hi))):
+            raise InputError(f"--vary {key}: LO and HI must be finite numbers, got {float(lo):g}:{float(hi):g}")
+        if not float(lo) < float(hi):
+            raise InputError(f"--vary {key}: LO must be smaller than HI (LO < HI), got {float(lo):g}:{float(hi):g}")
+    return check_axes(scenario, [Axis(key, float(lo), float(hi)) for key, (lo, hi) in bounds.items()])
 
 
 def run_method(method, evaluator, lower, upper, x0, budget, seed, polish, de_x0=False):

@@ -21,8 +21,7 @@ from ..io import atomic_write_text
 from ..progress import progress_bar
 from ..scenario import Scenario
 from ..simulation import run_scenario
-from ..sweep.spec import Axis, check_axes
-from .driver import optimize_scenario
+from .driver import bound_axes, optimize_scenario
 from .quantities import QUANTITIES, Constraint, parse_constraint
 
 MAX_SPEEDS = 1000
@@ -200,11 +199,7 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
     keys, box = [], []
     if bounds:
-        for key, (lo, hi) in bounds.items():
-            if not (math.isfinite(float(lo)) and math.isfinite(float(hi)) and float(lo) < float(hi)):
-                raise InputError(f"--vary {key}: LO and HI must be finite numbers with LO < HI, got "
-                                 f"{float(lo):g}:{float(hi):g}")
-        axes = check_axes(scenario, [Axis(k, float(lo), float(hi)) for k, (lo, hi) in bounds.items()])
+        axes = bound_axes(scenario, bounds)
         if any(a.key == "wind.speed_m_s" for a in axes):
             raise InputError("--vary wind.speed_m_s: the wind speed is the power curve's axis (--wind), not a control")
         keys, box = [a.key for a in axes], [(a.lo, a.hi) for a in axes]

@@ -152,7 +152,9 @@ def _boom_rhs(theta_dot, f_theta, arm, m_a, n_r, n_theta, beta, beta_command, p,
 
 
 @inlined
-def _outputs(aux, tension, alpha, vax, vay, beta, beta_command, power, c_l, c_d, q, machine, l_dot, demand, p):
+def _outputs(aux, tension, alpha, vax, vay, beta, beta_command, power, electrical, c_l, c_d, q, machine, l_dot, demand,
+             taut_tension, wind, direction, p):
+    """Every auxiliary output, written once (the boom and the tethered wing both end here)."""
     aux[A_TENSION] = max(tension, 0.0) if p[P_SLACK] > 0.0 else tension
     aux[A_ALPHA] = alpha
     aux[A_SPEED] = math.sqrt(vax * vax + vay * vay)
@@ -165,8 +167,11 @@ def _outputs(aux, tension, alpha, vax, vay, beta, beta_command, power, c_l, c_d,
     aux[A_MACHINE_FORCE] = machine
     aux[A_REEL_SPEED] = l_dot
     aux[A_BETA_COMMAND] = beta_command
-    aux[A_TAUT_TENSION] = tension
+    aux[A_TAUT_TENSION] = taut_tension
     aux[A_LIMIT_DEMAND] = demand
+    aux[A_ELECTRICAL_POWER] = electrical
+    aux[A_WIND_SPEED] = wind
+    aux[A_WIND_DIRECTION] = direction
 
 
 @inlined
@@ -195,11 +200,10 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
     n_r, n_theta = chord_normal(beta)
     if model.kind == SYSTEM_BOOM:
         _boom_rhs(theta_dot, f_theta, r, m_a, n_r, n_theta, beta, beta_command, p, slots, dydt)
-        _outputs(aux, f_r + m * r * theta_dot * theta_dot, alpha, vax, vay, beta, beta_command,
-                 p[P_GENERATOR_CONSTANT] * theta_dot * theta_dot, c_l, c_d, q, 0.0, 0.0, 0.0, p)
-        aux[A_ELECTRICAL_POWER] = aux[A_POWER]
-        aux[A_WIND_SPEED] = wind
-        aux[A_WIND_DIRECTION] = direction
+        pull = f_r + m * r * theta_dot * theta_dot
+        power = p[P_GENERATOR_CONSTANT] * theta_dot * theta_dot
+        _outputs(aux, pull, alpha, vax, vay, beta, beta_command, power, power, c_l, c_d, q, 0.0, 0.0, 0.0, pull, wind,
+                 direction, p)
         return
     mu = p[P_TETHER_LINE_DENSITY]
     drum_mass = p[P_DRUM_MASS]
@@ -270,11 +274,8 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         dydt[slots[S_SLACK_TIME]] = 1.0 if slack else 0.0
         dydt[slots[S_SNAPS]] = 0.0
         dydt[slots[S_SNAP_LOSS]] = 0.0
-    _outputs(aux, tension, alpha, vax, vay, beta, beta_command, mechanical, c_l, c_d, q, machine, l_dot, demand, p)
-    aux[A_ELECTRICAL_POWER] = electrical
-    aux[A_TAUT_TENSION] = taut_tension
-    aux[A_WIND_SPEED] = wind
-    aux[A_WIND_DIRECTION] = direction
+    _outputs(aux, tension, alpha, vax, vay, beta, beta_command, mechanical, electrical, c_l, c_d, q, machine, l_dot,
+             demand, taut_tension, wind, direction, p)
 
 
 @kernel
