@@ -225,7 +225,10 @@ def test_a_second_writer_of_the_same_output_is_refused(tmp_path):
 
 def test_a_second_process_resuming_at_once_is_refused(tmp_path):
     out = tmp_path / "k.parquet"
-    args = ["sweep", "half-cycle", "--vary", "beta1_deg=0:40:40", "--chunk", "1", "--out", str(out), "--quiet"]
+    # long enough (300 rrs points, one part each: seconds) that the second process, whose start-up alone takes
+    # about 1.5 s, arrives while the first still holds the lock; 40 half-cycle points could finish before it did
+    n = 300
+    args = ["sweep", "rrs", "--vary", f"beta1_deg=60:70:{n}", "--chunk", "1", "--out", str(out), "--quiet"]
     first = _cli(*args)
     lock = out.with_name(out.name + ".lock")
     deadline = time.time() + 120
@@ -237,7 +240,7 @@ def test_a_second_process_resuming_at_once_is_refused(tmp_path):
     assert first.returncode == 0
     assert second.returncode == 2 and "another tetherwing process is writing" in second.stderr, second.stderr
     assert len(second.stderr.strip().splitlines()) == 1 and not lock.exists()
-    assert list(read_table(out)["point"]) == list(range(40))
+    assert list(read_table(out)["point"]) == list(range(n))
 
 
 def test_points_are_generated_lazily_with_the_values_of_a_full_draw():
