@@ -17,8 +17,10 @@ import sys
 def _digest(res):
     h = hashlib.sha256()
     ts = res.to_pandas()
-    h.update(ts.to_numpy().tobytes())
-    h.update(",".join(map(str, ts.columns)).encode())
+    for name in ts.columns:  # column by column: an object column's bytes would be its pointers
+        col = ts[name].to_numpy()
+        h.update(str(name).encode())
+        h.update(col.tobytes() if col.dtype != object else "\x00".join(map(str, col)).encode())
     return h.hexdigest()
 
 

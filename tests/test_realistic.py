@@ -111,13 +111,15 @@ def test_where_the_wind_dominates_the_lumped_quarter_does_not_hold(theta):
     assert lumped / exact == pytest.approx(1.0 / (2.0 * abs(math.sin(theta))), rel=1e-6)
 
 
-def test_tether_drag_is_lumped_into_the_wing_drag_coefficient():
+def test_the_lumped_tether_drag_goes_into_the_wing_drag_coefficient():
     sc = tw.load_preset("rrs").with_updates({"sets": 1, "tether.diameter_m": 0.0015, "tether.drag_coefficient": 0.958,
-                                             "tether.density_kg_m3": 0.0})
+                                             "tether.density_kg_m3": 0.0, "tether.drag_model": "lumped"})
     ts = tw.run(sc.with_updates({"max_phase_duration_s": 30.0})).timeseries
     base = tw.run(tw.load_preset("rrs").with_updates({"sets": 1})).timeseries
     extra = ts["drag_coefficient"][0] - base["drag_coefficient"][0]
     assert extra == pytest.approx(0.958 * 0.0015 * 200.0 / (4 * 1 / 6), rel=1e-12)
+    distributed = tw.run(sc.with_updates({"tether.drag_model": "distributed", "max_phase_duration_s": 30.0}))
+    assert distributed.timeseries["drag_coefficient"][0] == base["drag_coefficient"][0]  # a moment, not the wing's
 
 
 # -- energy books ----------------------------------------------------------------------------------------
@@ -296,7 +298,8 @@ def test_added_mass_in_water():
     """The thesis's wing in water: m_a = rho pi c^2 b / 4 = 21.8 kg, and it changes the motion."""
     from tetherwing.physics.added_mass import added_mass
     assert added_mass(1000.0, 1 / 6, 1.0) == pytest.approx(1000 * math.pi / 36 / 4, rel=1e-15)
-    water = tw.load_preset("half-cycle").with_updates({"wind.density_kg_m3": 1000.0, "wind.speed_m_s": 1.5})
+    water = tw.load_preset("half-cycle").with_updates({"wind.density_kg_m3": 1000.0, "wind.speed_m_s": 1.5,
+                                                       "actuator.time_constant_s": 0.05})
     a, b = tw.run(water, record=False), tw.run(water.with_updates({"wing.added_mass": True}), record=False)
     assert a.phases[0].duration_s != pytest.approx(b.phases[0].duration_s, rel=1e-3)
 
@@ -304,6 +307,9 @@ def test_added_mass_in_water():
 def test_bad_winch_and_actuator_combinations_are_refused():
     base = tw.load_preset("rrs")
     for updates, needle in (
+        ({"wing.added_mass": True}, "wing.added_mass needs the bridle actuator"),
+        ({"wing.added_mass": True, "actuator.time_constant_s": 0.1, "wind.model": "steps", "wind.times_s": [0.0],
+          "wind.speeds_m_s": [10.0]}, "wing.added_mass cannot fly in wind.model steps"),
         ({"winch.max_torque_N_m": 50.0}, "winch.max_torque_N_m needs winch.speed_time_constant_s > 0"),
         ({"winch.speed_time_constant_s": 0.2}, "winch.inertia_kg_m2 must be > 0"),
         ({"winch.reel_out_control": "generator", "winch.speed_time_constant_s": 0.2, "winch.inertia_kg_m2": 1.0},

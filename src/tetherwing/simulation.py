@@ -228,6 +228,10 @@ def timeseries(plan, out, schedule=None):
             series[name] = aux[:, k]
     for k, name in enumerate(plan.state_names[len(STATE_NAMES):], start=len(STATE_NAMES)):
         series[name] = y[:, k]
+    if "slack" in series:  # while taut the wing is at the tether's end: r = l, r' = l' (the states are the slack's)
+        taut = series["slack"] < 0.5
+        series["radius_m"] = np.where(taut, series["length_m"], series["radius_m"])
+        series["radius_rate_m_s"] = np.where(taut, series["reel_speed_m_s"], series["radius_rate_m_s"])
     series.update(_derived(series, ph, schedule))
     return series
 

@@ -32,14 +32,18 @@ def build_parser():
     return parser
 
 
+def _compile_notice(what):
+    print(f"tetherwing: compiling {what} on first use (about a minute; cached for later runs)", file=sys.stderr,
+          flush=True)
+
+
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.command in ("run", "sweep", "optimize", "analyze", "reproduce", "bench", "power-curve", "robustness",
                         "animate"):
-        from ..engines.compiled import is_compiled
-        if not is_compiled():
-            print("tetherwing: compiling the engine on first use (about a minute; cached for later runs)", file=sys.stderr)
+        from ..engines import compiled
+        compiled.ON_COMPILE = _compile_notice
     try:
         return args.func(args)
     except InputError as exc:

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..physics import Model, PhaseSpec, model_record
 from ..physics.layout import (AUX_NAMES, N_LAW_PARAMS, N_OPTIONAL, OPTIONAL_STATES, P_MIN_LENGTH, S_BETA,
-                              S_ELECTRICAL, S_LIMIT_TIME, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK,
+                              S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK,
                               S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, STATE_NAMES, SYSTEM_BOOM, QUADRATURES,
                               SYSTEM_TETHER, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from ..physics.winch import commanded_speed
@@ -139,6 +139,8 @@ def optional_states(system):
     tether = getattr(system, "tether", None)
     if tether is not None and tether.slack:
         wanted |= {S_RADIUS, S_RADIUS_RATE, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS}
+        if tether.line_density_kg_m > 0.0:
+            wanted.add(S_LINE_LOSS)
     # states the step control sees first, then the bookkeeping (layout.QUADRATURES)
     return sorted(wanted, key=lambda s_id: (s_id in QUADRATURES, s_id))
 

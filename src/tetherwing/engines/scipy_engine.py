@@ -15,7 +15,7 @@ import bisect
 import numpy as np
 
 from ..physics import (angle_of_attack_tuples, controlled_states, has_modes, mode_residual, rhs_tuples,
-                       settle_mode, switch_mode)
+                       settle_after, settle_mode, switch_mode)
 from ..physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE,
                               OUTCOME_NOT_RUN, OUTCOME_REVERSED, OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET,
                               OUTCOME_TETHER_LENGTH, OUTCOME_TIME_LIMIT, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH, Y_THETA,
@@ -336,6 +336,7 @@ class ScipyEngine(Engine):
                         break
                     # a mode event (the tether going slack or snapping taut): reset the state and restart there
                     switch_mode(hit - MODES[0], t, y, plan.model, model.spec)
+                    settle_after(hit - MODES[0], t, y, plan.model, model.spec, model(t, y)[1])  # a snap into a push
                     seg = current_segment(t, y, plan.model, model.spec) if split else -1
                     bounces = 0
                     clamp = MODES[0]

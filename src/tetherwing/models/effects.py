@@ -9,7 +9,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..errors import InputError
+from ..physics.layout import TETHER_DRAG_DISTRIBUTED, TETHER_DRAG_LUMPED
+
 INF = math.inf
+DRAG_MODELS = {"distributed": TETHER_DRAG_DISTRIBUTED, "lumped": TETHER_DRAG_LUMPED}
 
 
 @dataclass(frozen=True)
@@ -26,12 +30,21 @@ class TetherLine:
         Material density [kg m⁻³] (Dyneema: 970 solid; 724 as a braided line in KiteModels).
     slack : bool
         The tether cannot push: it goes slack and snaps taut again (physics.modes).
+    drag_model : str
+        ``distributed``: the cross-flow drag of the straight line integrated along it, a moment about the ground
+        station (physics.tether_drag); ``lumped``: the field's quarter rule, C_D,t d l / (4 S) added to the
+        wing's drag coefficient along its apparent wind, kept for comparison.
     """
 
     diameter_m: float = 0.0
     drag_coefficient: float = 1.0
     density_kg_m3: float = 970.0
     slack: bool = False
+    drag_model: str = "distributed"
+
+    def __post_init__(self):
+        if self.drag_model not in DRAG_MODELS:
+            raise InputError(f"tether.drag_model: must be one of {', '.join(DRAG_MODELS)}")
 
     @property
     def line_density_kg_m(self):
@@ -139,3 +152,21 @@ class BridleActuator:
     @property
     def neutral(self):
         return self.time_constant_s == 0.0
+
+
+def added_mass_conflict(added_mass, actuator_time_constant_s, wind_steps):
+    """Why a wing with added mass cannot fly this system, or None (the one statement of the rule).
+
+    The added-mass force depends on the rate the chord turns at, theta' - beta' (physics.added_mass), and on the
+    fluid's acceleration: a bridle angle that jumps at a phase switch, or a wind that steps, would be an impulse
+    from the fluid, which the model does not represent.
+    """
+    if not added_mass:
+        return None
+    if actuator_time_constant_s == 0.0:
+        return ("wing.added_mass needs the bridle actuator (actuator.time_constant_s > 0): the added-mass force "
+                "depends on d beta/dt, and a bridle angle that jumps at a phase switch would be an impulse")
+    if wind_steps:
+        return ("wing.added_mass cannot fly in wind.model steps: a step of the wind would be an impulse from the "
+                "fluid; use ramps")
+    return None

@@ -13,11 +13,12 @@ from ..physics.layout import (CONTROL_GENERATOR, CONTROL_SPEED, CONTROL_TENSION,
                               P_ASPECT_RATIO, P_BOOM_LENGTH, P_BRIDLE_RATE_LIMIT, P_BRIDLE_TIME_CONSTANT, P_DENSITY,
                               P_DRUM_MASS, P_EFFECTS, P_FRICTION_COULOMB, P_FRICTION_VISCOUS, P_GENERATOR_CONSTANT,
                               P_GENERATOR_EFFICIENCY, P_INERTIA, P_LIFT_FACTOR, P_MIN_LENGTH, P_MOTOR_EFFICIENCY,
-                              P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_DIAMETER, P_TETHER_DRAG,
+                              P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_DIAMETER, P_TETHER_DRAG, P_TETHER_DRAG_MODEL,
                               P_TETHER_LINE_DENSITY, P_WIND_SPEED, P_WINCH_ACCEL_LIMIT, P_WINCH_FORCE_LIMIT,
                               P_WINCH_GENERATOR_GAIN, P_WINCH_POWER_LIMIT, P_WINCH_SPEED_LIMIT,
                               P_WINCH_TENSION_SETPOINT, P_WINCH_TIME_CONSTANT, P_WING_MASS, SYSTEM_BOOM, SYSTEM_TETHER)
-from .effects import BridleActuator, TetherLine, Winch
+from ..errors import InputError
+from .effects import DRAG_MODELS, BridleActuator, TetherLine, Winch, added_mass_conflict
 from .polar import Polar
 from .wind import SteadyWind, WindHistory
 
@@ -144,6 +145,12 @@ class _System:
         p[P_EFFECTS] = 0.0 if self.neutral else 1.0
         return p
 
+    def __post_init__(self):
+        problem = added_mass_conflict(self.wing.added_mass, self.actuator.time_constant_s,
+                                      bool(getattr(self.wind.history, "hold", False)))
+        if problem:
+            raise InputError(problem)
+
     @property
     def neutral(self):
         """Every effect beyond the thesis is off: the thesis's equations, bit for bit."""
@@ -236,6 +243,7 @@ class TetheredWing(_System):
         p[P_TETHER_DIAMETER] = t.diameter_m
         p[P_TETHER_DRAG] = t.drag_coefficient
         p[P_TETHER_LINE_DENSITY] = t.line_density_kg_m
+        p[P_TETHER_DRAG_MODEL] = DRAG_MODELS[t.drag_model]
         p[P_DRUM_MASS] = w.drum_mass_kg
         p[P_WINCH_FORCE_LIMIT] = w.force_limit_N
         p[P_WINCH_SPEED_LIMIT] = w.max_speed_m_s

@@ -44,7 +44,12 @@ P_WINCH_GENERATOR_GAIN = 28  # generator law: machine force = gain x reel speed 
 P_WINCH_TENSION_SETPOINT = 29  # tension control: machine force [N]
 P_BRIDLE_TIME_CONSTANT = 30  # bridle actuator: first-order lag [s] (0: beta follows its law at once)
 P_BRIDLE_RATE_LIMIT = 31  # bridle actuator: |d beta / dt| limit [rad s-1] (inf: none)
-N_PARAMS = 32
+P_TETHER_DRAG_MODEL = 32  # TETHER_DRAG_DISTRIBUTED (the line's cross-flow drag, a moment) or TETHER_DRAG_LUMPED
+N_PARAMS = 33
+
+# --- the tether's drag (physics.tether_drag)
+TETHER_DRAG_DISTRIBUTED = 0  # the cross-flow drag of the straight line, integrated along it: a moment, no radial force
+TETHER_DRAG_LUMPED = 1       # the field's quarter rule: C_D,t d l / (4 S) added to the wing's drag coefficient
 
 # --- winch control of the reel-out phases
 CONTROL_SPEED = 0         # speed control: the reel speed follows the phase's command
@@ -72,16 +77,17 @@ S_SLACK = 7           # 1 while the tether is slack, else 0 (changed only at eve
 S_SLACK_TIME = 8      # time slack [s]
 S_SNAPS = 9           # times the tether snapped taut
 S_SNAP_LOSS = 10      # kinetic energy the snaps destroyed [J]
+S_LINE_LOSS = 11      # kinetic energy of the tether's line lost where it went slack [J] (a slack tether with mass)
 OPTIONAL_STATES = ("reel_speed_m_s", "electrical_energy_J", "winch_loss_J", "winch_limit_time_s",
                    "beta_actuator_rad", "radius_m", "radius_rate_m_s", "slack", "slack_time_s", "snaps",
-                   "snap_loss_J")
+                   "snap_loss_J", "line_loss_J")
 N_OPTIONAL = len(OPTIONAL_STATES)
 # bookkeeping states: times and counts (integrals of indicators) and flags changed only at events. They follow
 # the states the step control sees, stand after them in y, and are left out of the error estimate (as CVODES's
 # quadrature variables can be): an indicator's jump would only make the control reject steps. The energies
 # (electrical, losses) are not among them: they are results, and their integrands have kinks (eta_g P
 # generating, P / eta_m motoring) that the error estimate must see to keep them to the tolerance
-QUADRATURES = (S_LIMIT_TIME, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS)
+QUADRATURES = (S_LIMIT_TIME, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_LINE_LOSS)
 
 # --- auxiliary outputs of the right-hand side (quantities at a state, not integrated)
 A_TENSION = 0     # tether tension T [N] (rigid boom: radial pull of the wing on the boom tip)
@@ -97,7 +103,8 @@ A_ELECTRICAL_POWER = 9   # electrical power at the machine [W] (the mechanical p
 A_MACHINE_FORCE = 10     # the machine's braking force at the tether [N] (the tension where no winch is modelled)
 A_REEL_SPEED = 11        # drum reel speed [m s-1]
 A_BETA_COMMAND = 12      # bridle angle the law commands [rad] (= beta without an actuator)
-A_TAUT_TENSION = 13      # tension the tether would carry taut [N]: negative where a slack tether goes slack
+A_TAUT_TENSION = 13      # least tension along the taut tether [N] (at the drum or at the wing; 0 while slack): a slack
+                         # tether goes slack where it falls to 0
 A_LIMIT_DEMAND = 14      # the winch's demand as a fraction of its limit (force, power or speed) [-]: > 1 is limited
 A_WIND_SPEED = 15        # free-stream speed V(t) [m s-1]
 A_WIND_DIRECTION = 16    # free-stream direction phi(t) from the i axis, positive towards +theta [rad]

@@ -1,27 +1,39 @@
 """Mode events of the model: the tether going slack, and snapping taut again.
 
-A tether that cannot push (``P_SLACK``) goes slack where the tension it would carry taut falls to
-zero: the wing then flies free (``realistic.free_motion``) while the drum follows its own control.
+A tether that cannot push (``P_SLACK``) goes slack where the least tension along it falls to zero
+(``A_TAUT_TENSION``: with a massive line the tension varies along it and is least at the drum or at the
+wing): the wing then flies free (``realistic.free_motion``) while the drum follows its own control. The
+slack line carries no load from the wing; its material is still hauled in or paid out along its own
+length with the drum, as while taut (its inertia mu l loads the drum), but it stops turning: its
+rotational kinetic energy mu l^3 theta'^2 / 6 at that instant is lost and booked (``S_LINE_LOSS``).
 It snaps taut where the wing's distance from the ground station reaches the tether length again.
+
 The snap is inelastic (docs/realistic.md says why: a 1.5 mm Dyneema line of 200 m stretches with a
 period of about 0.3 s under this 1 kg wing, below the seconds of a stroke, and its damping ends the
-oscillation within a few): it removes the relative radial velocity of wing and drum at once,
-conserving their radial momentum:
+oscillation within a few): an impulse along the line brings wing, line and drum at once onto the
+motion of the taut tether. With the wing's inertia m I + m_a n n^T (added mass along the chord normal
+n), the drum's M = J / r_d^2, the line (line density mu, length l) moving along itself at l'- and not
+turning before, in rigid rotation after, the post-snap reel speed x and the wing's tangential speed
+w = l theta' solve
 
-    v = (m_r r' + M l') / (m_r + M),   lost: 1/2 m_r M / (m_r + M) (r' - l')^2
+    (m I + m_a n n^T)(v+ - v-) . u_r + (M + mu l)(x - l'-) = 0        (radial momentum)
+    (m I + m_a n n^T)(v+ - v-) . u_theta + mu l w / 3 = 0             (angular momentum about the station / l)
 
-with m_r = m + m_a n_r^2 the wing's radial inertia and M = J / r_d^2 the drum's (M infinite where
-the reel speed is prescribed: v = l'). The tangential velocity is unchanged. The drum's share of the
-impulse's work enters the mechanical energy at the drum; the kinetic energy lost is counted in its
-own state. The engines locate both events on the dense output, like the polar's nodes, and apply
-``switch_mode`` there.
+with v+ = (x, w): the impulse along the tether changes the tangential velocity too unless n_r n_theta = 0.
+Where the reel speed is prescribed (M infinite) x = l'- and the drum takes the impulse J_0, whose work
+J_0 l' the machine converts (electricity and losses, as its power). The kinetic energy destroyed is
+Carnot's, 1/2 (v+ - v-)^T (m I + m_a n n^T)(v+ - v-) + 1/2 (M + mu l)(x - l'-)^2 + mu l w^2 / 6.
+The engines locate both events on the dense output, like the polar's nodes, and apply ``switch_mode``
+there.
 """
 
 from .added_mass import chord_normal
 from .jit import kernel
-from .layout import (A_TAUT_TENSION, M_SLACKEN, P_ADDED_MASS, P_DRUM_MASS, P_WING_MASS, S_RADIUS,
-                     S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, S_SNAP_LOSS, S_SNAPS, Y_ENERGY, Y_LENGTH)
+from .layout import (A_DRAG, A_LIFT, A_TAUT_TENSION, M_SLACKEN, M_SNAP, P_ADDED_MASS, P_DRUM_MASS, P_TETHER_LINE_DENSITY, P_WING_MASS,
+                     S_ELECTRICAL, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, S_SNAP_LOSS, S_SNAPS,
+                     S_WINCH_LOSS, Y_ENERGY, Y_LENGTH, Y_THETA_DOT)
 from .realistic import general_kinematics
+from .winch import electrical_power
 
 
 @kernel
@@ -50,27 +62,55 @@ def switch_mode(k, t, y, model, phase):
     """Apply mode event k to the state y in place (see the module docstring)."""
     slots = model.slots
     p = model.params
+    mu = p[P_TETHER_LINE_DENSITY]
+    length = y[Y_LENGTH]
     if k == M_SLACKEN:
         _, _, l_dot, _, _, _ = general_kinematics(t, y, model, phase)
+        if slots[S_LINE_LOSS] >= 0:
+            w = length * y[Y_THETA_DOT]
+            y[slots[S_LINE_LOSS]] += mu * length * w * w / 6.0
         y[slots[S_SLACK]] = 1.0
-        y[slots[S_RADIUS]] = y[Y_LENGTH]
+        y[slots[S_RADIUS]] = length
         y[slots[S_RADIUS_RATE]] = l_dot
         return
-    beta, _, l_dot, _, _, r_dot = general_kinematics(t, y, model, phase)
-    n_r, _ = chord_normal(beta)
-    m_r = p[P_WING_MASS] + p[P_ADDED_MASS] * n_r * n_r
+    beta, _, l_dot, _, r, r_dot = general_kinematics(t, y, model, phase)
+    n_r, n_theta = chord_normal(beta)
+    m = p[P_WING_MASS]
+    m_a = p[P_ADDED_MASS]
+    a11 = m + m_a * n_r * n_r
+    a12 = m_a * n_r * n_theta
+    a22 = m + m_a * n_theta * n_theta
+    w_before = r * y[Y_THETA_DOT]
+    line_r = mu * length
+    line_t = mu * length / 3.0
+    b_t = a12 * r_dot + a22 * w_before
     if slots[S_REEL_SPEED] >= 0:
         drum = p[P_DRUM_MASS]
-        v = (m_r * r_dot + drum * l_dot) / (m_r + drum)
-        drum_work = 0.5 * drum * (v * v - l_dot * l_dot)
-        lost = 0.5 * m_r * drum / (m_r + drum) * (r_dot - l_dot) ** 2
-        y[slots[S_REEL_SPEED]] = v
+        b_r = a11 * r_dot + a12 * w_before + (drum + line_r) * l_dot
+        k11 = a11 + drum + line_r
+        k22 = a22 + line_t
+        det = k11 * k22 - a12 * a12
+        x = (b_r * k22 - a12 * b_t) / det
+        w = (k11 * b_t - a12 * b_r) / det
+        drum_work = 0.5 * drum * (x * x - l_dot * l_dot)
+        lost = 0.5 * (drum + line_r) * (x - l_dot) ** 2
+        y[slots[S_REEL_SPEED]] = x
     else:
-        v = l_dot
-        drum_work = m_r * (r_dot - l_dot) * l_dot
-        lost = 0.5 * m_r * (r_dot - l_dot) ** 2
-    y[slots[S_RADIUS]] = y[Y_LENGTH]
-    y[slots[S_RADIUS_RATE]] = v
+        x = l_dot
+        w = (b_t - a12 * x) / (a22 + line_t)
+        impulse = -(a11 * (x - r_dot) + a12 * (w - w_before))  # on the drum, along +l (the line's radial speed holds)
+        drum_work = impulse * l_dot
+        lost = 0.0
+        if slots[S_ELECTRICAL] >= 0:  # the machine converts the impulse's work as it does its power
+            electrical = electrical_power(drum_work, p)
+            y[slots[S_ELECTRICAL]] += electrical
+            y[slots[S_WINCH_LOSS]] += drum_work - electrical
+    dr = x - r_dot
+    dw = w - w_before
+    lost += 0.5 * (a11 * dr * dr + 2.0 * a12 * dr * dw + a22 * dw * dw) + 0.5 * line_t * w * w
+    y[Y_THETA_DOT] = w / length
+    y[slots[S_RADIUS]] = length
+    y[slots[S_RADIUS_RATE]] = x
     y[slots[S_SLACK]] = 0.0
     y[slots[S_SNAPS]] += 1.0
     y[slots[S_SNAP_LOSS]] += lost
@@ -85,6 +125,22 @@ def controlled_states(y, model, n_controlled, n_controlled_taut):
     if slots[S_SLACK] >= 0 and y[slots[S_SLACK]] > 0.5:
         return n_controlled
     return n_controlled_taut
+
+
+SNAP_PUSH_TOL = 1e-9  # a taut tension below -this x (1 + |L| + |D|) right after a snap is a push, not rounding
+
+
+@kernel
+def settle_after(k, t, y, model, phase, aux):
+    """After mode event k at (t, y) (``aux``: the outputs there, in the new mode): a snap whose taut tether would
+    push at once goes slack again (the impulse matched the radial speeds of wing and drum; the forces part them).
+    Returns whether it switched. Within rounding of 0 the tether stays taut (the next step's event decides)."""
+    if k != M_SNAP or model.slots[S_SLACK] < 0:
+        return False
+    if aux[A_TAUT_TENSION] < -SNAP_PUSH_TOL * (1.0 + abs(aux[A_LIFT]) + abs(aux[A_DRAG])):
+        switch_mode(M_SLACKEN, t, y, model, phase)
+        return True
+    return False
 
 
 @kernel

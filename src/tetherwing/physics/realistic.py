@@ -26,7 +26,7 @@ import math
 
 from .actuator import bridle_rate
 from .aerodynamics import aerodynamic_force, flow
-from .added_mass import chord_normal
+from .added_mass import chord_normal, fluid_force
 from .jit import inlined, kernel
 from .kinematics import wing_motion
 from .laws import bridle_command
@@ -36,19 +36,21 @@ from .layout import (A_ALPHA, A_BETA, A_BETA_COMMAND, A_DRAG, A_DRAG_COEFFICIENT
                      P_ASPECT_RATIO, P_DENSITY, P_DRUM_MASS, P_GENERATOR_CONSTANT, P_INERTIA, P_LIFT_FACTOR,
                      P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_LINE_DENSITY, P_WINCH_SPEED_LIMIT,
                      P_WING_MASS, SYSTEM_BOOM, S_BETA, S_ELECTRICAL, S_LIMIT_TIME, S_RADIUS, S_RADIUS_RATE,
-                     S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_WINCH_LOSS, Y_ENERGY, Y_LENGTH,
+                     S_LINE_LOSS, S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_WINCH_LOSS, Y_ENERGY, Y_LENGTH,
                      Y_THETA, Y_THETA_DOT)
 from .polar import piece_coefficients
 from .tether import tether_angular_acceleration, tether_tension
-from .tether_drag import tether_drag_coefficient
-from .wind import free_stream
+from .tether_drag import tether_drag_coefficient, tether_drag_moment
+from .wind import free_stream, free_stream_rate
 from .winch import (electrical_power, force_limit, friction_force, speed_control_acceleration,
                     torque_control_force)
 
 
 @inlined
 def taut_motion(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_ddot):
-    """theta'' [rad s⁻²] and the tension at the drum T_0 [N] of the taut tether, for a given l''."""
+    """(theta'' [rad s⁻²], T_0 [N], T_l [N]) of the taut tether for a given l'': the tension at the drum and at the
+    wing. ``f_theta`` is the tangential force of the angular-momentum equation (the tether's drag moment included,
+    over l); ``f_r`` the radial force on the wing."""
     m_theta = m + m_a * n_theta * n_theta
     w2 = theta_dot * theta_dot
     b = (f_theta - 2.0 * m_theta * l_dot * theta_dot + m_a * n_theta * n_r * (l * w2 - l_ddot)
@@ -57,23 +59,24 @@ def taut_motion(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_d
     a_r = l_ddot - l * w2
     a_theta = l * theta_ddot + 2.0 * l_dot * theta_dot
     tension_wing = f_r - m * a_r - m_a * n_r * (n_r * a_r + n_theta * a_theta)
-    return theta_ddot, tension_wing + mu * l * l * w2 / 2.0 - mu * l * l_ddot
+    return theta_ddot, tension_wing + mu * l * l * w2 / 2.0 - mu * l * l_ddot, tension_wing
 
 
 @inlined
-def taut_motion_of(theta, l, l_dot, theta_dot, fx, fy, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_ddot):
-    """``taut_motion``, by the thesis's own formulas where the extra terms vanish (no added mass, no tether mass),
-    so that a neutral effect leaves every number as the thesis's, bit for bit."""
-    if m_a == 0.0 and mu == 0.0:
-        return (tether_angular_acceleration(theta, theta_dot, l, l_dot, fx, fy, m),
-                tether_tension(theta, theta_dot, l, fx, fy, m, l_ddot))
-    return taut_motion(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_ddot)
+def taut_motion_of(theta, l, l_dot, theta_dot, fx, fy, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_ddot, f_extra):
+    """``taut_motion``, by the thesis's own formulas where the extra terms vanish (no added mass, no tether mass, no
+    tether drag moment ``f_extra`` [N]), so that a neutral effect leaves every number as the thesis's, bit for bit."""
+    if m_a == 0.0 and mu == 0.0 and f_extra == 0.0:
+        tension = tether_tension(theta, theta_dot, l, fx, fy, m, l_ddot)
+        return tether_angular_acceleration(theta, theta_dot, l, l_dot, fx, fy, m), tension, tension
+    return taut_motion(l, l_dot, theta_dot, f_r, f_theta + f_extra, m, m_a, n_r, n_theta, mu, l_ddot)
 
 
 @inlined
 def taut_motion_free_drum(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta, mu, drum_mass, machine_force,
                           friction):
-    """(theta'' [rad s⁻²], l'' [m s⁻²], T_0 [N]) of the taut tether where the machine force is given."""
+    """(theta'' [rad s⁻²], l'' [m s⁻²], T_0 [N], T_l [N]) of the taut tether where the machine force is given
+    (``f_theta`` with the tether's drag moment over l, as for ``taut_motion``)."""
     m_theta = m + m_a * n_theta * n_theta
     w2 = theta_dot * theta_dot
     m11 = m_theta * l + mu * l * l / 3.0
@@ -86,7 +89,8 @@ def taut_motion_free_drum(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_thet
     det = m11 * m22 - m12 * m21
     theta_ddot = (c1 * m22 - m12 * c2) / det
     l_ddot = (m11 * c2 - m21 * c1) / det
-    return theta_ddot, l_ddot, drum_mass * l_ddot + machine_force + friction
+    tension = drum_mass * l_ddot + machine_force + friction
+    return theta_ddot, l_ddot, tension, tension - mu * l * l * w2 / 2.0 + mu * l * l_ddot
 
 
 @inlined
@@ -121,7 +125,8 @@ def general_kinematics(t, y, model, phase):
 
 @inlined
 def _drum_without_load(control, phase, l_dot, p, drum_mass, friction):
-    """Machine force [N], l'' [m s⁻²] and whether a limit acts, for a drum with no tension (slack tether)."""
+    """Machine force [N], l'' [m s⁻²] and whether a limit acts, for a drum whose tether carries no load from the
+    wing (slack); ``drum_mass``: the drum's with the slack line's it hauls [kg]."""
     if control == CONTROL_SPEED:
         a = speed_control_acceleration(phase.reel_speed, l_dot, p)
         force = -drum_mass * a - friction
@@ -137,9 +142,10 @@ def _drum_without_load(control, phase, l_dot, p, drum_mass, friction):
 
 
 @inlined
-def _boom_rhs(theta_dot, f_theta, arm, m_a, n_r, n_theta, beta, beta_command, p, slots, dydt):
+def _boom_rhs(theta_dot, f_theta, arm, m_a, n_r, n_theta, beta_rate, p, slots, dydt):
     """The rigid boom with added mass and a bridle actuator:
-    (I + m_a l_b^2 n_theta^2) theta'' = l_b F_theta - k_gen theta' + m_a l_b^2 n_theta n_r theta'^2."""
+    (I + m_a l_b^2 n_theta^2) theta'' = l_b F_theta - k_gen theta' + m_a l_b^2 n_theta n_r theta'^2, F_theta with
+    the added-mass force beyond the added inertia."""
     k_gen = p[P_GENERATOR_CONSTANT]
     inertia = p[P_INERTIA] + m_a * arm * arm * n_theta * n_theta
     torque = arm * f_theta - k_gen * theta_dot + m_a * arm * arm * n_theta * n_r * theta_dot * theta_dot
@@ -148,7 +154,7 @@ def _boom_rhs(theta_dot, f_theta, arm, m_a, n_r, n_theta, beta, beta_command, p,
     dydt[Y_LENGTH] = 0.0
     dydt[Y_ENERGY] = k_gen * theta_dot * theta_dot
     if slots[S_BETA] >= 0:
-        dydt[slots[S_BETA]] = bridle_rate(beta_command, beta, p)
+        dydt[slots[S_BETA]] = beta_rate
 
 
 @inlined
@@ -198,8 +204,16 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
     m = p[P_WING_MASS]
     m_a = p[P_ADDED_MASS]
     n_r, n_theta = chord_normal(beta)
+    beta_rate = bridle_rate(beta_command, beta, p) if slots[S_BETA] >= 0 else 0.0
+    if m_a != 0.0:
+        # the added-mass force beyond the added inertia: the chord turning at theta' - beta', the fluid accelerating
+        dv, dphi = free_stream_rate(t, model, phase)
+        g_r, g_theta = fluid_force(m_a, n_r, n_theta, theta_dot - beta_rate, -(c * vax + s * vay),
+                                   -(c * vay - s * vax), dv * c + wind * dphi * s, wind * dphi * c - dv * s)
+        f_r += g_r
+        f_theta += g_theta
     if model.kind == SYSTEM_BOOM:
-        _boom_rhs(theta_dot, f_theta, r, m_a, n_r, n_theta, beta, beta_command, p, slots, dydt)
+        _boom_rhs(theta_dot, f_theta, r, m_a, n_r, n_theta, beta_rate, p, slots, dydt)
         pull = f_r + m * r * theta_dot * theta_dot
         power = p[P_GENERATOR_CONSTANT] * theta_dot * theta_dot
         _outputs(aux, pull, alpha, vax, vay, beta, beta_command, power, power, c_l, c_d, q, 0.0, 0.0, 0.0, pull, wind,
@@ -214,25 +228,30 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
     demand = abs(phase.reel_speed) / p[P_WINCH_SPEED_LIMIT]
     if slack:
         r_ddot, theta_ddot = free_motion(r, r_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta)
-        tension = 0.0
-        taut_tension = 0.0
+        # the slack line is still hauled along its length with the drum (physics.modes): its inertia loads the drum
+        line = mu * length
         if dynamic:
-            machine, l_ddot, hit = _drum_without_load(control, phase, l_dot, p, drum_mass, friction)
+            machine, l_ddot, hit = _drum_without_load(control, phase, l_dot, p, drum_mass + line, friction)
             limited = limited or hit
         else:
             machine, l_ddot = -friction, 0.0
+        tension = -line * l_ddot
+        least = 0.0
     else:
+        # the line's distributed cross-flow drag: a moment about the ground station, carried as f_extra / l
+        f_extra = tether_drag_moment(s, wind, theta_dot, length, p) / length
         if dynamic:
             over_speed = abs(l_dot) > p[P_WINCH_SPEED_LIMIT]
             if control == CONTROL_SPEED or over_speed:
                 target = phase.reel_speed if control == CONTROL_SPEED else math.copysign(p[P_WINCH_SPEED_LIMIT], l_dot)
                 a = speed_control_acceleration(target, l_dot, p)
-                theta_ddot, tension = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r, f_theta, m, m_a, n_r,
-                                                     n_theta, mu, a)
+                theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r,
+                                                                   f_theta, m, m_a, n_r, n_theta, mu, a, f_extra)
                 machine = tension - drum_mass * a - friction
                 limited = limited or over_speed
             else:
                 a = 0.0
+                tension_wing = 0.0
                 machine = torque_control_force(control, l_dot, p)
             limit = force_limit(l_dot, p)
             demand = max(demand, abs(machine) / limit)
@@ -240,17 +259,19 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
                 if abs(machine) > limit:
                     machine = math.copysign(limit, machine)
                     limited = True
-                theta_ddot, l_ddot, tension = taut_motion_free_drum(length, l_dot, theta_dot, f_r, f_theta, m, m_a,
-                                                                    n_r, n_theta, mu, drum_mass, machine, friction)
+                theta_ddot, l_ddot, tension, tension_wing = taut_motion_free_drum(
+                    length, l_dot, theta_dot, f_r, f_theta + f_extra, m, m_a, n_r, n_theta, mu, drum_mass, machine,
+                    friction)
             else:
                 l_ddot = a
         else:
             l_ddot = 0.0
-            theta_ddot, tension = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r, f_theta, m, m_a, n_r,
-                                                 n_theta, mu, 0.0)
+            theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r, f_theta,
+                                                               m, m_a, n_r, n_theta, mu, 0.0, f_extra)
             machine = tension - friction
         r_ddot = l_ddot
-        taut_tension = tension
+        # T(s) is concave along the line (d2T/ds2 = -mu theta'^2): its least value is at an end
+        least = min(tension, tension_wing)
     mechanical = tension * l_dot
     shaft = machine * l_dot
     electrical = electrical_power(shaft, p)
@@ -266,7 +287,7 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
     if slots[S_LIMIT_TIME] >= 0:
         dydt[slots[S_LIMIT_TIME]] = 1.0 if limited else 0.0
     if slots[S_BETA] >= 0:
-        dydt[slots[S_BETA]] = bridle_rate(beta_command, beta, p)
+        dydt[slots[S_BETA]] = beta_rate
     if slots[S_SLACK] >= 0:
         dydt[slots[S_RADIUS]] = r_dot
         dydt[slots[S_RADIUS_RATE]] = r_ddot
@@ -274,8 +295,10 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         dydt[slots[S_SLACK_TIME]] = 1.0 if slack else 0.0
         dydt[slots[S_SNAPS]] = 0.0
         dydt[slots[S_SNAP_LOSS]] = 0.0
+        if slots[S_LINE_LOSS] >= 0:
+            dydt[slots[S_LINE_LOSS]] = 0.0
     _outputs(aux, tension, alpha, vax, vay, beta, beta_command, mechanical, electrical, c_l, c_d, q, machine, l_dot,
-             demand, taut_tension, wind, direction, p)
+             demand, least, wind, direction, p)
 
 
 @kernel

@@ -33,6 +33,23 @@ def wind_formula(t, row):
 
 
 @inlined
+def wind_formula_rate(t, row):
+    """(dV/dt [m s⁻²], dphi/dt [rad s⁻¹]) at time t [s] by one row of a wind table: the derivative of
+    ``wind_formula`` inside the row (the added mass of a wing feels the fluid's acceleration)."""
+    tau = t - row[W_T_REF]
+    kind = row[W_KIND]
+    if kind == WIND_EOG:
+        period = row[W_C]
+        x = math.pi * tau / period
+        dx = math.pi / period
+        return (-0.37 * row[W_B] * dx * (3.0 * math.cos(3.0 * x) * (1.0 - math.cos(2.0 * x))
+                                        + 2.0 * math.sin(3.0 * x) * math.sin(2.0 * x)), 0.0)
+    if kind == WIND_EDC:
+        return 0.0, 0.5 * row[W_B] * math.pi / row[W_C] * math.sin(math.pi * tau / row[W_C])
+    return row[W_B], row[W_D]
+
+
+@inlined
 def free_stream(t, model, phase):
     """(V [m s⁻¹], phi [rad]): speed and direction of the free stream at time t [s].
 
@@ -43,6 +60,15 @@ def free_stream(t, model, phase):
     if k < 0:
         return model.params[P_WIND_SPEED], 0.0
     return wind_of_row(t, model.wind_table, k)
+
+
+@kernel
+def free_stream_rate(t, model, phase):
+    """(dV/dt [m s⁻²], dphi/dt [rad s⁻¹]) of the free stream at time t [s]; 0 for the steady wind."""
+    k = phase.wind
+    if k < 0:
+        return 0.0, 0.0
+    return wind_formula_rate(t, model.wind_table[k])
 
 
 @kernel

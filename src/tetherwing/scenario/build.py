@@ -47,7 +47,7 @@ def _limit(value, convert=float):
 
 
 def _tether(t):
-    return TetherLine(t["diameter_m"], t["drag_coefficient"], t["density_kg_m3"], t["slack"])
+    return TetherLine(t["diameter_m"], t["drag_coefficient"], t["density_kg_m3"], t["slack"], t["drag_model"])
 
 
 def _winch(w):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from ..errors import InputError
+from ..models.effects import added_mass_conflict
 from .schema import resolved
 
 ANGLE_GAP_DEG = 1e-6       # end angles closer than this are one angle (and below 1e-308 deg, radians() gives 0)
@@ -124,6 +125,10 @@ def _check_bridle(d):
 def check_consistency(d):
     """Raise InputError for combinations no run can satisfy, or that would take unreasonable memory or time."""
     _check_wind(d["wind"])
+    problem = added_mass_conflict(d["wing"]["added_mass"], d["actuator"]["time_constant_s"],
+                                  d["wind"]["model"] == "steps")
+    if problem:
+        raise InputError(problem)
     _check_bridle(d)
     if d["system"] == "tethered-wing":
         _check_reel_speeds(d)

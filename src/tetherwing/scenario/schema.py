@@ -315,8 +315,13 @@ TETHER = (
     Field("slack", "bool", "-", "The tether cannot push: where its tension would fall below 0 it goes slack and the "
           "wing flies free; it snaps taut (inelastically) where the wing reaches the tether length again. The "
           "thesis lets the tether push (false).", False),
-    _f("diameter_m", "m", "Tether diameter d: its drag, lumped at the wing as C_D,t d l / (4 S), and its mass "
-       "rho_t pi d^2 / 4 per metre. 0 in the thesis (no drag, no mass).", 0.0, 0.0, 0.1),
+    _f("diameter_m", "m", "Tether diameter d: its cross-flow drag (drag_model) and its mass rho_t pi d^2 / 4 per "
+       "metre. 0 in the thesis (no drag, no mass).", 0.0, 0.0, 0.1),
+    Field("drag_model", "choice", "-", "The tether's drag: distributed (the cross-flow drag of the straight line, "
+          "1/2 rho d C_D,t |v_perp| v_perp per metre across it, integrated along it exactly: a moment about the "
+          "ground station, no radial force) or lumped (the field's quarter rule: C_D,t d l / (4 S) added to the "
+          "wing's drag coefficient along its apparent wind, exact only in still air at constant length; kept for "
+          "comparison). docs/realistic.md.", "distributed", choices=("distributed", "lumped")),
     _f("drag_coefficient", "-", "Cross-flow drag coefficient C_D,t of the tether (about 1 for a cylinder; 0.958 in "
        "KiteModels.jl).", 1.0, 0.0, 3.0),
     _f("density_kg_m3", "kg m⁻³", "Tether material density rho_t (Dyneema SK75: 970; 724 as a braided line in "

@@ -14,7 +14,7 @@ import os
 import numpy as np
 
 from ...errors import InputError
-from ...physics.layout import OUTCOME_COMPLETED, OUTCOME_SOLVER_FAILED
+from ...physics.layout import OUTCOME_COMPLETED, OUTCOME_SOLVER_FAILED, P_EFFECTS
 from ..base import Engine
 from ..output import EngineOutput
 from .phase import run_plan
@@ -22,15 +22,32 @@ from .phase import run_plan
 METHODS = ("DOP853",)  # by solve_ivp's name
 
 
-def is_compiled():
-    """True when this process or numba's on-disk cache already has the engine (no long first call)."""
-    if run_plan.signatures:
-        return True
+def is_compiled(plan=None, record=True):
+    """True when this process or numba's on-disk cache already has the engine (no long first call): for ``plan``,
+    its own specialisation (a thesis model and one with effects beyond it compile apart, ``physics.bundles``)."""
+    if plan is None:
+        if run_plan.signatures:
+            return True
+        try:
+            index = run_plan._cache._cache_file._index_path
+        except AttributeError:
+            return True
+        return os.path.exists(index)
     try:
-        index = run_plan._cache._cache_file._index_path
-    except AttributeError:
+        sig = tuple(run_plan.typeof_pyval(a) for a in _arguments(plan, record))
+        if any(tuple(s) == sig for s in run_plan.signatures):
+            return True
+        return any(key[0] == sig for key in run_plan._cache._cache_file._load_index())
+    except Exception:  # numba's cache internals differ: say nothing rather than something wrong
         return True
-    return os.path.exists(index)
+
+
+# called with a short text before the engine compiles for a plan (the command line prints it on stderr)
+ON_COMPILE = None
+
+
+def _arguments(plan, record):
+    return plan.model, plan.phases, plan.y0.astype(np.float64), plan.run, plan.n_aux, record
 
 
 class CompiledEngine(Engine):
@@ -41,8 +58,10 @@ class CompiledEngine(Engine):
     def run(self, plan, record=True) -> EngineOutput:
         if plan.method not in METHODS:
             raise InputError(f"solver.method: the compiled engine has {', '.join(METHODS)}, got {plan.method!r}")
-        out_f, out_i, out_y, out_a, samples = run_plan(plan.model, plan.phases, plan.y0.astype(np.float64),
-                                                       plan.run, plan.n_aux, record)
+        if ON_COMPILE is not None and not is_compiled(plan, record):
+            ON_COMPILE("the engine for effects beyond the thesis" if plan.model.params[P_EFFECTS] > 0 else
+                       "the engine")
+        out_f, out_i, out_y, out_a, samples = run_plan(*_arguments(plan, record))
         out = EngineOutput.from_columns(out_f, out_i, out_y)
         out.aux_max = np.where(np.isfinite(out_a), out_a, np.nan)
         bad = np.flatnonzero((out.outcome != OUTCOME_COMPLETED) & (out.outcome >= 0))

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from ...physics import PhaseSpec, controlled_states, has_modes, rhs_at, settle_mode, switch_mode
+from ...physics import PhaseSpec, controlled_states, has_modes, rhs_at, settle_after, settle_mode, switch_mode
 from ...physics.jit import allocating, kernel
 from ...physics.wind import next_knot, wind_row_at
 from ...physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_AT_REST, OUTCOME_COMPLETED,
@@ -292,13 +292,17 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             # a mode event of the model (the tether going slack or snapping taut): reset the state there and
             # go on; alpha may jump (a snap changes the wing's velocity), so its piece is looked up again
             switch_mode(hit - R_MODE, t_cut, y, model, phase)
-            n_ctrl = controlled_states(y, model, opts.n_controlled, opts.n_controlled_taut)
             t = t_cut
             t_piece = t
             bounces = 0
             pc = current_segment(t, y, model, phase) if split else lookup
             rhs_at(t, y, model, phase, pc, f, work.aux)
             n_rhs += 1
+            if settle_after(hit - R_MODE, t, y, model, phase, work.aux):  # a snap into a push: slack again at once
+                pc = current_segment(t, y, model, phase) if split else lookup
+                rhs_at(t, y, model, phase, pc, f, work.aux)
+                n_rhs += 1
+            n_ctrl = controlled_states(y, model, opts.n_controlled, opts.n_controlled_taut)
             tension = work.aux[A_TENSION]
             residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
             for k in range(R_MODE, N_RES):  # the mode just entered starts on its boundary
