@@ -241,7 +241,7 @@ def test_slackening_and_snap_instants_against_a_reference_bisection():
 
 # -- engines ---------------------------------------------------------------------------------------------
 
-def agree(sc, rel=1e-6):
+def agree(sc, rel=1e-7):
     a = tw.run(sc.with_updates({"rtol": 1e-12, "atol": 1e-12}), engine="scipy", record=False)
     b = tw.run(sc.with_updates({"rtol": 1e-12, "atol": 1e-12}), engine="compiled", record=False)
     assert (a.completed, a.failure and a.failure.reason, a.failure and a.failure.phase_index) == \
@@ -253,6 +253,7 @@ def agree(sc, rel=1e-6):
     for x, y in zip(a.phases, b.phases):
         assert y.snaps == x.snaps
         assert y.energy_J == pytest.approx(x.energy_J, rel=rel, abs=1e-6)
+    return b
 
 
 @pytest.mark.parametrize("preset", [p for p in tw.preset_names() if "realistic" in p])
@@ -260,16 +261,31 @@ def test_engines_agree_on_the_realistic_presets(preset):
     agree(tw.load_preset(preset).with_updates({"sets": 1}))
 
 
-@settings(max_examples=8, deadline=None)
+@settings(max_examples=10, deadline=None)
 @given(diameter=st.floats(0.0, 0.001), slack=st.booleans(), tau=st.floats(0.05, 0.5), rate=st.floats(30.0, 300.0),
-       time_constant=st.floats(0.1, 0.5), added=st.booleans(), control=st.sampled_from(["speed", "generator"]))
-def test_engines_agree_with_every_effect_on(diameter, slack, tau, rate, time_constant, added, control):
+       time_constant=st.floats(0.1, 0.5), added=st.booleans(), control=st.sampled_from(["speed", "generator"]),
+       drag=st.sampled_from(["distributed", "lumped"]))
+def test_engines_agree_with_every_effect_on(diameter, slack, tau, rate, time_constant, added, control, drag):
     sc = tw.load_preset("rrs").with_updates({
         "sets": 1, "reel_speed5_m_s": -12.0, **REALISTIC_WINCH, "winch.speed_time_constant_s": time_constant,
         "winch.reel_out_control": control, "winch.generator_constant_N_m_s": 2.0, "tether.diameter_m": diameter,
-        "tether.slack": slack, "actuator.time_constant_s": tau, "actuator.max_rate_deg_s": rate,
-        "wing.added_mass": added})
+        "tether.drag_model": drag, "tether.slack": slack, "actuator.time_constant_s": tau,
+        "actuator.max_rate_deg_s": rate, "wing.added_mass": added})
     agree(sc)
+
+
+@pytest.mark.parametrize("updates", [
+    {"tether.diameter_m": 0.003, "tether.density_kg_m3": 970.0, "tether.drag_coefficient": 0.0, "tether.slack": True,
+     "reel_speed5_m_s": -30.0},                                       # snaps into pushes and a massive slack line
+    {"wind.density_kg_m3": 1000.0, "wind.speed_m_s": 1.0, "wing.added_mass": True, "actuator.time_constant_s": 0.5,
+     "tether.slack": True, "tether.initial_length_m": 20.0, "reel_speed1_m_s": -0.6, "reel_speed2_m_s": 0.2,
+     "reel_speed3_m_s": -0.6, "reel_speed4_m_s": 0.2, "reel_speed5_m_s": -1.0,
+     "retraction_length_m": 10.0},                                    # added mass in water, slack
+    {"wind.model": "eog", "wing.added_mass": True, "actuator.time_constant_s": 0.1},   # the fluid accelerates
+])
+def test_engines_agree_on_the_corrected_physics(updates):
+    result = agree(tw.load_preset("rrs").with_updates({"sets": 1, **updates}))
+    assert result.completed, result.failure
 
 
 def test_with_a_winch_the_electrical_energy_decides_the_verdict():
