@@ -76,6 +76,7 @@ class PhaseRecord:
     snap_loss_J: float = 0.0
     winch_limit_s: float = 0.0
     winch_demand_max: float = 0.0
+    line_loss_J: float = 0.0
 
     def to_dict(self):
         return asdict(self)
@@ -97,6 +98,8 @@ class SegmentRecord:
     average_power_thesis_W: Optional[float]
     electrical_energy_J: Optional[float] = None
     average_power_electrical_W: Optional[float] = None
+    drum_energy_start_J: Optional[float] = None
+    drum_energy_end_J: Optional[float] = None
 
     def average_power(self, metric):
         if metric == "electrical":
@@ -112,7 +115,8 @@ class SegmentRecord:
                 "t_end_s": self.t_end_s, "average_power_accurate_W": self.average_power_accurate_W,
                 "average_power_thesis_W": self.average_power_thesis_W,
                 "electrical_energy_J": self.electrical_energy_J,
-                "average_power_electrical_W": self.average_power_electrical_W}
+                "average_power_electrical_W": self.average_power_electrical_W,
+                "drum_energy_start_J": self.drum_energy_start_J, "drum_energy_end_J": self.drum_energy_end_J}
 
 
 @dataclass(frozen=True)
@@ -132,6 +136,26 @@ class TensionSummary:
         d = asdict(self)
         d["goes_negative"] = self.goes_negative
         return d
+
+
+@dataclass(frozen=True)
+class UpperBound:
+    """What the physics allows a wing on this tether, whatever its control: Loyd's crosswind limit with the tether's
+    drag (the lumped quarter rule) at the run's mean tether length and mean wind speed.
+
+    ``electrical_W`` is the mechanical bound times the generator's efficiency where a winch is modelled.
+    """
+
+    length_m: float
+    wind_speed_m_s: float
+    alpha_deg: float
+    lift_coefficient: float
+    drag_coefficient: float
+    mechanical_W: float
+    electrical_W: float
+
+    def to_dict(self):
+        return asdict(self)
 
 
 @dataclass
@@ -182,6 +206,7 @@ class Result:
     wind: str = ""
     scenario: Optional[object] = None
     sample_dt_s: Optional[float] = None
+    upper_bound: Optional[UpperBound] = None
 
     # -- headline numbers ----------------------------------------------------
     @property
@@ -223,11 +248,13 @@ class Result:
 
     @property
     def slack(self):
-        """Time slack [s], snaps and the kinetic energy they destroyed [J] over the run; None without a slack tether."""
+        """Time slack [s], snaps, the kinetic energy they destroyed [J] and the slack line's lost rotation [J] over the
+        run; None without a slack tether."""
         if not self.effects.get("slack"):
             return None
         return {"slack_s": float(sum(p.slack_s for p in self.phases)), "snaps": int(sum(p.snaps for p in self.phases)),
-                "snap_loss_J": float(sum(p.snap_loss_J for p in self.phases))}
+                "snap_loss_J": float(sum(p.snap_loss_J for p in self.phases)),
+                "line_loss_J": float(sum(p.line_loss_J for p in self.phases))}
 
     @property
     def winch(self):
@@ -256,6 +283,18 @@ class Result:
         if p is None:
             return None
         return "produces" if p > 0 else ("consumes" if p < 0 else "neither")
+
+    def bound_fraction(self, metric=None):
+        """The whole run's average power over the physics' ``upper_bound`` [-] (electrical over electrical where a winch
+        is modelled); None without a bound or a complete cycle or set."""
+        if self.upper_bound is None:
+            return None
+        metric = metric or self.net_power_metric
+        p = self.run_average_power(metric)
+        bound = self.upper_bound.electrical_W if metric == "electrical" else self.upper_bound.mechanical_W
+        if p is None or not bound > 0:
+            return None
+        return p / bound
 
     def loyd_ratio(self, metric=None):
         """Average power divided by Loyd's limit [-]; None if no cycle or set completed."""
@@ -293,6 +332,8 @@ class Result:
             "segment_kind": self.segment_kind,
             key: [s.to_dict(self.metric) for s in self.segments],
             "phases": [p.to_dict() for p in self.phases],
+            "upper_bound": None if self.upper_bound is None else {**self.upper_bound.to_dict(),
+                                                                   "fraction": self.bound_fraction()},
             "tension": None if self.tension is None else self.tension.to_dict(),
             "slack": self.slack,
             "winch": self.winch,

@@ -11,10 +11,10 @@ from .engines import SolverOptions, build_plan, get_engine
 from .engines.signals import aux_at_samples
 from .errors import InputError
 from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SPEED, A_SPEED, A_TENSION, AUX_NAMES,
-                             OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_ELECTRICAL, S_LIMIT_TIME, S_SLACK_TIME,
+                             OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME,
                              S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH,
                              Y_THETA, Y_THETA_DOT)
-from .results import METRICS, Failure, PhaseRecord, Result, SegmentRecord, TensionSummary
+from .results import METRICS, Failure, PhaseRecord, Result, SegmentRecord, TensionSummary, UpperBound
 from .sampling import DENSE_POINTS, check_dt, resample
 
 
@@ -93,8 +93,9 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
         e_el = float(sum(p.electrical_energy_J for p in part))
         dur = t1 - t0
         ok = done and dur > 0
+        drum = _drum_energy(system, plan, out, seg.first), _drum_energy(system, plan, out, seg.last + 1)
         segments.append(SegmentRecord(seg.kind, seg.index, done, t0, t1, dur, e, e_th, e / dur if ok else None,
-                                      e_th / dur if ok else None, e_el, e_el / dur if ok else None))
+                                      e_th / dur if ok else None, e_el, e_el / dur if ok else None, *drum))
     alpha, c_l, c_d = system.wing.loyd_point()
     # Loyd's limit at the mean wind of the run (V_inf itself for a steady wind)
     t_run = phases[-1].t_end_s if phases else 0.0
@@ -110,13 +111,14 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
     solver = {"engine": engine, "rtol": plan.run.rtol, "atol": plan.run.atol,
               "steps": int(out.n_steps.sum()), "rhs_evaluations": int(out.n_rhs.sum()),
               "thesis_samples": plan.run.thesis_samples, "thesis_t_final_s": plan.run.thesis_t_final}
+    bound = _upper_bound(system, plan, out, len(phases), loyd_wind)
     result = Result(
         name=name, system=system.label, schedule=schedule.name, engine=engine, metric=metric,
         completed=failure is None and len(phases) == len(schedule.phases), failure=failure,
         phases=phases, segments=segments, loyd_limit_W=float(system.loyd_limit_W(loyd_wind)),
         loyd_alpha_deg=math.degrees(alpha), loyd_lift_coefficient=float(c_l), loyd_drag_coefficient=float(c_d),
         tension=tension, solver=solver, effects=effects_of(system), loyd_wind_m_s=float(loyd_wind),
-        wind=system.wind.describe(),
+        wind=system.wind.describe(), upper_bound=bound,
     )
     if record and out.samples_t is not None:
         if sample_dt is not None:
@@ -124,6 +126,39 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
         result.timeseries = timeseries(plan, out, schedule)
         result.sample_dt_s = sample_dt
     return result
+
+
+def _state_at(plan, out, i):
+    """The state at the start of phase i (the end of phase i - 1; ``plan.y0`` for the first)."""
+    return plan.y0 if i == 0 else out.y_end[i - 1]
+
+
+def _drum_energy(system, plan, out, i):
+    """The drum's kinetic energy 1/2 M l'^2 [J] at the start of phase i (the end of the last one for i = n), where
+    the reel speed follows the drum's dynamics; None otherwise (or where phase i - 1 did not end)."""
+    k = int(plan.model.slots[S_REEL_SPEED])
+    if k < 0 or i > plan.n_phases or (i > 0 and not np.isfinite(out.t_end[i - 1])):
+        return None
+    return 0.5 * system.winch.drum_mass_kg * float(_state_at(plan, out, i)[k]) ** 2
+
+
+def _upper_bound(system, plan, out, n_run, wind_speed):
+    """``UpperBound`` of a tethered wing with an effect beyond the thesis, at the run's mean tether length (the time
+    average of l by the trapezoidal rule over the phases' ends: exact where the reel speed is constant within a
+    phase); None for the thesis's model and the boom."""
+    if system.kind != SYSTEM_TETHER or system.neutral or n_run == 0:
+        return None
+    area = length_time = 0.0
+    for i in range(n_run):
+        dt = float(out.t_end[i] - out.t_start[i])
+        area += 0.5 * (float(_state_at(plan, out, i)[Y_LENGTH]) + float(out.y_end[i][Y_LENGTH])) * dt
+        length_time += dt
+    mean_length = area / length_time if length_time > 0 else float(plan.y0[Y_LENGTH])
+    alpha, c_l, c_d, power = system.upper_bound(wind_speed, mean_length)
+    winch = system.winch
+    efficiency = winch.generator_efficiency if not winch.neutral else 1.0
+    return UpperBound(mean_length, float(wind_speed), math.degrees(alpha), float(c_l), float(c_d), power,
+                      efficiency * power)
 
 
 def effects_of(system):
@@ -168,7 +203,7 @@ def _phase_record(i, ph, code, out, system_kind, plan):
         electrical_energy_J=(_state_change(plan, out, i, S_ELECTRICAL) if has_electrical else float(out.energy[i])),
         winch_loss_J=_state_change(plan, out, i, S_WINCH_LOSS), slack_s=_state_change(plan, out, i, S_SLACK_TIME),
         snaps=int(round(_state_change(plan, out, i, S_SNAPS))), snap_loss_J=_state_change(plan, out, i, S_SNAP_LOSS),
-        winch_limit_s=_state_change(plan, out, i, S_LIMIT_TIME),
+        winch_limit_s=_state_change(plan, out, i, S_LIMIT_TIME), line_loss_J=_state_change(plan, out, i, S_LINE_LOSS),
         winch_demand_max=float(demand) if np.isfinite(demand) else 0.0,
     )
 

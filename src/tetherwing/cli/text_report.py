@@ -45,18 +45,46 @@ def summary(result, scenario=None, max_phase_rows=13):
                      f"   [metric {other}: {_w(result.average_power(other))}]")
         if result.winch is not None:
             lines.append(f"electrical average power at the winch's machine: {_w(result.average_power('electrical'))}")
+        if len(result.segments) > 1 or not result.completed:
+            done = sum(s.completed for s in result.segments)
+            run = f"whole run ({done} complete {kind}s): {_w(result.run_average_power('accurate'))}"
+            if result.winch is not None:
+                run += f", electrical {_w(result.run_average_power('electrical'))}"
+            lines.append(run)
         lines.append(f"Loyd ratio: {result.loyd_ratio():.4f}  (Loyd limit {_w(result.loyd_limit_W)} at alpha = "
                      f"{result.loyd_alpha_deg:.3g} deg, C_L = {result.loyd_lift_coefficient:.4g}, "
                      f"C_D = {result.loyd_drag_coefficient:.4g})")
     else:
         lines.append(f"average power: no complete {kind} (Loyd limit {_w(result.loyd_limit_W)})")
+    if result.upper_bound is not None:
+        b = result.upper_bound
+        metric = result.net_power_metric
+        fraction = result.bound_fraction()
+        reach = "" if fraction is None else f"; the whole run reaches {100 * fraction:.3g} % of it ({metric})"
+        lines.append(f"upper bound: {_w(b.mechanical_W)}" + (f" ({_w(b.electrical_W)} electrical)" if metric ==
+                     "electrical" else "") + f": Loyd's limit with the tether's drag at the run's mean length "
+                     f"{b.length_m:.4g} m (C_D,eff = {b.drag_coefficient:.4g} at alpha = {b.alpha_deg:.3g} deg){reach}")
     lines.append("")
-    lines.append(f"{kind:>10} {'duration [s]':>13} {'energy [J]':>13} {'P accurate [W]':>15} {'P thesis [W]':>13}")
+    drum = any(s.drum_energy_start_J is not None for s in result.segments)
+    electric = result.winch is not None
+    head = f"{kind:>10} {'duration [s]':>13} {'energy [J]':>13} {'P accurate [W]':>15} {'P thesis [W]':>13}"
+    if electric:
+        head += f" {'P electrical [W]':>17}"
+    if drum:
+        head += f" {'drum KE start/end [J]':>22}"
+    lines.append(head)
     for s in result.segments:
         mark = "" if s.completed else "  (incomplete)"
-        lines.append(f"{s.index:>10} {s.duration_s:>13.6g} {s.energy_J:>13.6g} "
-                     f"{_num(s.average_power_accurate_W, '{:.6g}'):>15} {_num(s.average_power_thesis_W, '{:.6g}'):>13}"
-                     f"{mark}")
+        row = (f"{s.index:>10} {s.duration_s:>13.6g} {s.energy_J:>13.6g} "
+               f"{_num(s.average_power_accurate_W, '{:.6g}'):>15} {_num(s.average_power_thesis_W, '{:.6g}'):>13}")
+        if electric:
+            row += f" {_num(s.average_power_electrical_W, '{:.6g}'):>17}"
+        if drum:
+            row += f" {_num(s.drum_energy_start_J, '{:.4g}'):>10} / {_num(s.drum_energy_end_J, '{:.4g}'):<9}"
+        lines.append(row + mark)
+    if drum:
+        lines.append(f"  (the drum's kinetic energy at each {kind}'s ends is not in its electrical energy: a {kind} that "
+                     "ends with the drum faster than it began has stored the difference)")
     rows = result.phases
     shown = rows[-max_phase_rows:]
     lines.append("")
@@ -79,7 +107,8 @@ def summary(result, scenario=None, max_phase_rows=13):
     if result.slack is not None:
         sl = result.slack
         lines.append(f"slack tether: slack for {sl['slack_s']:.4g} s, {sl['snaps']} snaps destroying "
-                     f"{sl['snap_loss_J']:.4g} J")
+                     f"{sl['snap_loss_J']:.4g} J" + (f"; the slack line's rotation lost {sl['line_loss_J']:.4g} J"
+                                                     if sl["line_loss_J"] else ""))
     if result.winch is not None:
         w = result.winch
         lines.append(f"winch: {w['loss_J']:.6g} J lost to friction and conversion; at a limit for {w['limit_s']:.4g} s "

@@ -106,17 +106,19 @@ class Polar:
                                      aspect_ratio, span_efficiency, lift_factor)
         return coefficients
 
-    def loyd_point(self, aspect_ratio, span_efficiency, lift_factor=1.0):
-        """(alpha [rad], C_L, C_D) maximising C_L^3/C_D^2 of the 3D-corrected polar."""
-        key = (self._key, float(aspect_ratio), float(span_efficiency), float(lift_factor))
+    def loyd_point(self, aspect_ratio, span_efficiency, lift_factor=1.0, extra_drag=0.0):
+        """(alpha [rad], C_L, C_D) maximising C_L^3/C_D^2 of the 3D-corrected polar; with ``extra_drag`` [-] (the
+        tether's lumped share, say) added to C_D at every angle, C_D includes it."""
+        key = (self._key, float(aspect_ratio), float(span_efficiency), float(lift_factor), float(extra_drag))
         if key not in _LOYD_POINTS:
             # the scan takes about a millisecond, as long as a whole simulation: sweeps ask for it at every point
             if len(_LOYD_POINTS) >= 256:
                 _LOYD_POINTS.clear()
-            alpha = best_loyd_alpha(self.alpha_rad, self.cl, self.cd, aspect_ratio, span_efficiency, lift_factor)
+            alpha = best_loyd_alpha(self.alpha_rad, self.cl, self.cd, aspect_ratio, span_efficiency, lift_factor,
+                                    float(extra_drag))
             c_l, c_d = wing_coefficients(alpha, self.alpha_rad, self.cl, self.cd, aspect_ratio, span_efficiency,
                                          lift_factor)
-            _LOYD_POINTS[key] = (alpha, c_l, c_d)
+            _LOYD_POINTS[key] = (alpha, c_l, c_d + float(extra_drag))
         return _LOYD_POINTS[key]
 
     @staticmethod

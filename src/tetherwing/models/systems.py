@@ -112,9 +112,9 @@ class Wing:
         return Polar.finite_wing_lift_factor(self.polar.lift_slope_2d(), self.aspect_ratio,
                                              self.lift_slope_efficiency)
 
-    def loyd_point(self):
-        """(alpha [rad], C_L, C_D) maximising C_L^3/C_D^2."""
-        return self.polar.loyd_point(self.aspect_ratio, self.span_efficiency, self.lift_factor)
+    def loyd_point(self, extra_drag=0.0):
+        """(alpha [rad], C_L, C_D) maximising C_L^3/C_D^2; ``extra_drag`` [-] added to C_D at every angle."""
+        return self.polar.loyd_point(self.aspect_ratio, self.span_efficiency, self.lift_factor, extra_drag)
 
 
 class _System:
@@ -233,6 +233,18 @@ class TetheredWing(_System):
     @property
     def neutral(self):
         return super().neutral and self.tether.neutral and self.winch.neutral
+
+    def tether_drag_share(self, length_m):
+        """The tether's lumped share of the wing's drag coefficient at this length, C_D,t d l / (4 S) [-]."""
+        t = self.tether
+        return t.drag_coefficient * t.diameter_m * length_m / (4.0 * self.wing.area_m2)
+
+    def upper_bound(self, wind_speed_m_s, length_m):
+        """(alpha [rad], C_L, C_D,eff, P [W]): Loyd's crosswind limit with the tether's drag at ``length_m`` [m] (the
+        lumped quarter rule, the crosswind figure of Houska and Diehl 2007 and the QSM) at ``wind_speed_m_s``: the
+        most a wing of this polar on this tether can make, whatever its control."""
+        alpha, c_l, c_d = self.wing.loyd_point(self.tether_drag_share(length_m))
+        return alpha, c_l, c_d, float(loyd_power(self.wind.density_kg_m3, self.wing.area_m2, wind_speed_m_s, c_l, c_d))
 
     def parameter_vector(self):
         """Float64 parameter vector for the compiled physics."""

@@ -15,14 +15,16 @@ def loyd_power(density, area, wind_speed, c_lift, c_drag):
 
 
 @kernel
-def _merit(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
+def _merit(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor, extra_drag):
     c_l, c_d = wing_coefficients(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor)
+    c_d = c_d + extra_drag
     return c_l ** 3 / (c_d * c_d)
 
 
 @kernel
-def best_loyd_alpha(nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
-    """Angle of attack [rad] that maximises C_L^3 / C_D^2 of the 3D-corrected polar.
+def best_loyd_alpha(nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor, extra_drag=0.0):
+    """Angle of attack [rad] that maximises C_L^3 / (C_D + extra_drag)^2 of the 3D-corrected polar (``extra_drag``:
+    a drag coefficient added at every angle, such as the tether's C_D,t d l / (4 S)).
 
     A 0.01 deg scan over the whole turn, then golden-section refinement.
     """
@@ -32,7 +34,8 @@ def best_loyd_alpha(nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, li
     best = 0
     best_val = -1e300
     for j in range(n):
-        v = _merit(nodes[0] + j * step, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor)
+        v = _merit(nodes[0] + j * step, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor,
+                   extra_drag)
         if v > best_val:
             best_val = v
             best = j
@@ -41,12 +44,12 @@ def best_loyd_alpha(nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, li
     for _ in range(80):
         c = b - GOLDEN * (b - a)
         d = a + GOLDEN * (b - a)
-        if _merit(c, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor) > \
-                _merit(d, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor):
+        if _merit(c, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor, extra_drag) > \
+                _merit(d, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor, extra_drag):
             b = d
         else:
             a = c
     alpha = 0.5 * (a + b)
-    if _merit(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor) < best_val:
+    if _merit(alpha, nodes, cl_nodes, cd_nodes, aspect_ratio, span_efficiency, lift_factor, extra_drag) < best_val:
         alpha = nodes[0] + best * step
     return alpha

@@ -31,7 +31,8 @@ def effect_updates(realistic):
             "winch.speed_time_constant_s": 0.01, "winch.max_acceleration_m_s2": 1000.0, "winch.inertia_kg_m2": 1e-6},
         "winch (inertia, limits, ramps, losses)": {f"winch.{k}": v for k, v in realistic.data["winch"].items()},
         "bridle actuator": {f"actuator.{k}": v for k, v in realistic.data["actuator"].items()},
-        "added mass": {"wing.added_mass": True},
+        "added mass, behind the bridle actuator it needs": {
+            "wing.added_mass": True, **{f"actuator.{k}": v for k, v in realistic.data["actuator"].items()}},
     }
 
 
