@@ -3,8 +3,7 @@
 The potential-flow added mass of a flat plate of chord c moving normal to itself is
 rho pi c^2 / 4 per unit span (e.g. Newman, Marine Hydrodynamics, 1977, section 4.13; Brennen,
 NASA CR-1982); for a wing of span b, m_a = rho pi c^2 b / 4 along the chord normal n, none along
-the chord. In air it is negligible (1e-3 of this 1 kg wing); in water (rho = 1000) it is about
-22 kg for the thesis's 1 m x 1/6 m wing. The chord makes the bridle angle beta with the tether, so
+the chord: a few percent of the thesis's 1 kg wing in air, many times it in water (rho = 1000). The chord makes the bridle angle beta with the tether, so
 n = sin(beta) u_r + cos(beta) u_theta in the polar frame of the wing's position; the chord lies at
 theta - beta in the plane, so n turns at omega = theta' - beta'.
 

@@ -2,7 +2,7 @@
 
 The effects and their values are those of the ``*-realistic`` presets (their comments cite the
 sources): a tether that cannot push, the tether's drag and its mass, the winch, the bridle actuator,
-the added mass. The re-optimised rows come from ``scripts/idealisation_budget.py``, which optimises
+the added mass. The re-optimised rows come from ``scripts/size_realistic.py --tune``, which optimises
 the control under every effect and ships the optimum as the ``*-realistic-tuned`` presets.
 """
 
@@ -79,7 +79,7 @@ def budget(base_name, realistic_name, updates=None):
     tuned = f"{realistic_name}-tuned"
     if tuned in preset_names():
         rows.append(_row("every effect, control re-optimised", load_preset(tuned),
-                         note=f"preset {tuned} (scripts/idealisation_budget.py)"))
+                         note=f"preset {tuned} (scripts/size_realistic.py --tune)"))
     return rows
 
 

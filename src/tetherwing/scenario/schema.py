@@ -195,8 +195,8 @@ WING = (
     _f("span_efficiency", "-", "Span efficiency e of the induced drag c_l^2/(pi e AR) (Eq. 2.8).", 0.9,
        0.01, 1.0),
     Field("added_mass", "bool", "-", "Add the potential-flow added mass of the wing normal to its chord, "
-          "rho pi c^2 b / 4 (Newman 1977): negligible in air, about 22 kg for the thesis's wing in water. "
-          "Off in the thesis.", False),
+          "rho pi c^2 b / 4 (Newman 1977), and its whole force -d/dt[m_a n (n.u)]: a few percent of the thesis's "
+          "wing's mass in air, many times it in water; needs the bridle actuator. Off in the thesis.", False),
 )
 
 POLAR = (
