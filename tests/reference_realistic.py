@@ -261,16 +261,17 @@ def wing_matrix(m, m_a, beta):
     return m + m_a * n_r ** 2, m_a * n_r * n_t, m + m_a * n_t ** 2
 
 
-def _jump_energy(length, m, m_a, beta, mu, r_dot, theta_dot, l_dot_post, theta_dot_post):
+def _jump_energy(length, m, m_a, beta, mu, r_dot, theta_dot, l_dot_post, theta_dot_post, line_speed=0.0):
     a_rr, a_rt, a_tt = wing_matrix(m, m_a, beta)
     dr = l_dot_post - r_dot
     dt = length * (theta_dot_post - theta_dot)
     return (0.5 * (a_rr * dr * dr + 2.0 * a_rt * dr * dt + a_tt * dt * dt)
-            + line_kinetic_energy(length, l_dot_post, theta_dot_post, mu))
+            + line_kinetic_energy(length, l_dot_post - line_speed, theta_dot_post, mu))
 
 
-def snap_prescribed(length, length_dot, radius_dot, theta_dot, m, m_a, beta, mu):
-    """The snap with the drum's speed prescribed (case a), the slack line at rest before it.
+def snap_prescribed(length, length_dot, radius_dot, theta_dot, m, m_a, beta, mu, line_speed=0.0):
+    """The snap with the drum's speed prescribed (case a), the slack line not turning before it and moving along
+    itself at ``line_speed`` [m s-1] (0: at rest; tetherwing's model hauls the slack line with the drum, l'-).
 
     Returns a dict: theta_dot (after), radius_dot (= l'), impulse_wing Pi_l and impulse_drum Pi_0 [N s] (the
     tension's impulses at the wing and at the drum), lost [J] (Carnot: the kinetic energy of the jump in the
@@ -280,14 +281,15 @@ def snap_prescribed(length, length_dot, radius_dot, theta_dot, m, m_a, beta, mu)
     l, ld = length, length_dot
     theta_dot_post = (a_tt * l * theta_dot + a_rt * (radius_dot - ld)) / (a_tt * l + mu * l * l / 3.0)
     pi_l = a_rr * (radius_dot - ld) - a_rt * l * (theta_dot_post - theta_dot)
-    pi_0 = pi_l - mu * l * ld
-    lost = _jump_energy(l, m, m_a, beta, mu, radius_dot, theta_dot, ld, theta_dot_post)
+    pi_0 = pi_l - mu * l * (ld - line_speed)
+    lost = _jump_energy(l, m, m_a, beta, mu, radius_dot, theta_dot, ld, theta_dot_post, line_speed)
     return {"theta_dot": theta_dot_post, "radius_dot": ld, "impulse_wing": pi_l, "impulse_drum": pi_0,
             "lost": lost, "drum_work": pi_0 * ld}
 
 
-def snap_drum(length, length_dot, radius_dot, theta_dot, m, m_a, beta, mu, drum_mass):
-    """The snap with a drum of mass M (case b): mass . (theta'+, l'+) = the generalised momenta before.
+def snap_drum(length, length_dot, radius_dot, theta_dot, m, m_a, beta, mu, drum_mass, line_speed=0.0):
+    """The snap with a drum of mass M (case b): mass . (theta'+, l'+) = the generalised momenta before (the slack
+    line's radial momentum mu l ``line_speed`` among them, as for ``snap_prescribed``).
 
     Returns a dict: theta_dot, length_dot (= r' after), impulse_wing, impulse_drum = M (l'+ - l'-), lost [J]
     and drum_energy = M (l'+^2 - l'-^2) / 2 [J] (the impulse's work on the drum).
@@ -296,12 +298,12 @@ def snap_drum(length, length_dot, radius_dot, theta_dot, m, m_a, beta, mu, drum_
     l = length
     k11, k12, k22 = taut_mass_matrix(l, m, m_a, beta, mu, drum_mass)
     p1 = a_tt * l * l * theta_dot + a_rt * l * radius_dot
-    p2 = a_rt * l * theta_dot + a_rr * radius_dot + drum_mass * length_dot
+    p2 = a_rt * l * theta_dot + a_rr * radius_dot + drum_mass * length_dot + mu * l * line_speed
     det = k11 * k22 - k12 * k12
     theta_dot_post = (k22 * p1 - k12 * p2) / det
     l_dot_post = (k11 * p2 - k12 * p1) / det
     pi_l = a_rr * (radius_dot - l_dot_post) - a_rt * l * (theta_dot_post - theta_dot)
-    lost = (_jump_energy(l, m, m_a, beta, mu, radius_dot, theta_dot, l_dot_post, theta_dot_post)
+    lost = (_jump_energy(l, m, m_a, beta, mu, radius_dot, theta_dot, l_dot_post, theta_dot_post, line_speed)
             + 0.5 * drum_mass * (l_dot_post - length_dot) ** 2)
     return {"theta_dot": theta_dot_post, "length_dot": l_dot_post, "impulse_wing": pi_l,
             "impulse_drum": drum_mass * (l_dot_post - length_dot), "lost": lost,

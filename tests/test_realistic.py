@@ -289,10 +289,14 @@ def test_engines_agree_on_the_corrected_physics(updates):
 
 
 def test_with_a_winch_the_electrical_energy_decides_the_verdict():
-    """rrs-realistic-tuned: the wing makes mechanical power, the drum's losses take more than all of it."""
-    result = tw.run(tw.load_preset("rrs-realistic-tuned").with_updates({"sets": 1}), record=False)
+    """rrs-realistic-tuned behind a poor machine (efficiencies 0.3): the wing makes mechanical power, the drum's
+    losses take more than all of it, and the verdict says it consumes."""
+    sc = tw.load_preset("rrs-realistic-tuned").with_updates({"sets": 1, "winch.generator_efficiency": 0.3,
+                                                             "winch.motor_efficiency": 0.3})
+    result = tw.run(sc, record=False)
     assert result.average_power("accurate") > 0 > result.average_power("electrical")
     assert result.net_power_metric == "electrical" and result.net_power == "consumes"
+    assert tw.run(tw.load_preset("rrs-realistic-tuned").with_updates({"sets": 1}), record=False).net_power == "produces"
     assert tw.run(tw.load_preset("rrs").with_updates({"sets": 1}), record=False).net_power_metric == "accurate"
 
 

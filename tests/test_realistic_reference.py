@@ -802,13 +802,15 @@ def test_snap(drum, effects):
             switch_mode(layout.M_SNAP, t, y, case.plan.model, case.plan.phase(i, t))
             length, w, r_dot = pre[Y["length_m"]], pre[Y["theta_dot_rad_s"]], pre[case.slot("radius_rate_m_s")]
             beta = pre[case.slot("beta_actuator_rad")]
+            # tetherwing's slack line moves along itself with the drum (docs/realistic.md): line_speed = l'-
             if drum == "drum":
-                out = ref.snap_drum(length, l_dot, r_dot, w, case.m, case.m_a, beta, case.mu, case.drum_mass)
+                out = ref.snap_drum(length, l_dot, r_dot, w, case.m, case.m_a, beta, case.mu, case.drum_mass,
+                                    line_speed=l_dot)
                 l_post = out["length_dot"]
                 work = out["drum_energy"]
                 assert y[case.slot("reel_speed_m_s")] == pytest.approx(l_post, rel=1e-10, abs=1e-12)
             else:
-                out = ref.snap_prescribed(length, l_dot, r_dot, w, case.m, case.m_a, beta, case.mu)
+                out = ref.snap_prescribed(length, l_dot, r_dot, w, case.m, case.m_a, beta, case.mu, line_speed=l_dot)
                 l_post = l_dot
                 work = out["drum_work"]
             assert y[case.slot("slack")] == 0.0
@@ -853,8 +855,9 @@ def test_snap_conserves_the_angular_momentum_of_wing_and_line(drum):
 
 
 def test_slackening_keeps_the_wing_where_and_as_fast_as_it_was():
-    """At slackening nothing impulsive happens to the wing: r = l, r' = l', theta' unchanged (the line's kinetic
-    energy, ref.line_kinetic_energy, passes to the fluid)."""
+    """At slackening nothing impulsive happens to the wing: r = l, r' = l', theta' unchanged; the line, which goes
+    on moving along itself with the drum, stops turning: its rotational kinetic energy mu l^3 theta'^2 / 6 (that
+    part of ref.line_kinetic_energy) passes to the fluid, booked as line_loss_J."""
     case = Case({**MASSIVE_LINE, **SPEED_DRUM, "tether.slack": True})
     rng = np.random.default_rng(18)
     t = 30.0
@@ -868,3 +871,6 @@ def test_slackening_keeps_the_wing_where_and_as_fast_as_it_was():
         assert y[case.slot("radius_rate_m_s")] == pre[case.slot("reel_speed_m_s")]
         assert y[Y["theta_dot_rad_s"]] == pre[Y["theta_dot_rad_s"]]
         assert y[case.slot("reel_speed_m_s")] == pre[case.slot("reel_speed_m_s")]
+        length, w = pre[Y["length_m"]], pre[Y["theta_dot_rad_s"]]
+        rotation = ref.line_kinetic_energy(length, 0.0, w, case.mu)
+        assert y[case.slot("line_loss_J")] - pre[case.slot("line_loss_J")] == pytest.approx(rotation, rel=1e-12)

@@ -113,6 +113,23 @@ def _first_step(fun, t, y, t_bound, solver, rtol, atol, n_controlled):
                                y[:n_controlled], t_bound, np.inf, f0, 1.0, order, rtol, atol)
 
 
+def _crossing(g, a, b, brentq):
+    """Where g (a residual on the step's dense output) changes sign in [a, b]. Where g(a) is 0, the residual starts
+    on its boundary (just clamped there after an event): the crossing is the first time it comes back through 0 from
+    above, which bisection looks for (as the compiled engine's ``events.locate`` does from a zero end), and ``a``
+    itself, to the spacing of floating-point numbers, where it leaves the boundary downwards at once."""
+    if g(a) != 0.0:
+        return brentq(g, a, b, xtol=4 * EPS, rtol=4 * EPS)
+    lo, hi = a, b
+    while hi - lo > 4 * EPS * max(abs(hi), 1.0):
+        mid = 0.5 * (lo + hi)
+        gm = g(mid)
+        if gm > 0.0:
+            return brentq(g, mid, hi, xtol=4 * EPS, rtol=4 * EPS)
+        hi = mid
+    return hi
+
+
 class _Dense:
     """Dense output of a phase: the interpolant of every step, in order."""
 
@@ -295,15 +312,13 @@ class ScipyEngine(Engine):
                 for k in (0, 1, 2, 3) + (MODES if modes else ()):
                     watched = active[k] if k < 4 else True
                     if watched and (end_crossed(r0[k], r1[k]) if k == 0 else detector_crossed(r0[k], r1[k])):
-                        hits.append((brentq(lambda s, k=k: residual(k, s, sol(s)), t_old, t1, xtol=4 * EPS,
-                                            rtol=4 * EPS), k))
+                        hits.append((_crossing(lambda s, k=k: residual(k, s, sol(s)), t_old, t1, brentq), k))
                 for e in (0, 1) if pin >= 0 else ():
                     k = 4 + e
                     if detector_crossed(r0[k], r1[k]) and r1[k] >= -EDGE_TOL:
                         r1[k] = 0.0  # the step ends on the node: the next step starts on it (as the compiled engine)
                     elif detector_crossed(r0[k], r1[k]):
-                        hits.append((brentq(lambda s, k=k: residual(k, s, sol(s)), t_old, t1, xtol=4 * EPS,
-                                            rtol=4 * EPS), k))
+                        hits.append((_crossing(lambda s, k=k: residual(k, s, sol(s)), t_old, t1, brentq), k))
                     elif r0[k] > 0.0 and r1[k] > 0.0:
                         d0, d1 = (rate0, rate1) if e == 0 else (-rate0, -rate1)
                         if hidden_dip(r0[k], d0, r1[k], d1, h) >= 0.0:

@@ -214,7 +214,9 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         f_theta += g_theta
     if model.kind == SYSTEM_BOOM:
         _boom_rhs(theta_dot, f_theta, r, m_a, n_r, n_theta, beta_rate, p, slots, dydt)
-        pull = f_r + m * r * theta_dot * theta_dot
+        # the wing's radial pull on the boom tip: its radial balance with a = (-r theta'^2, r theta'')
+        a_r = -r * theta_dot * theta_dot
+        pull = f_r - m * a_r - m_a * n_r * (n_r * a_r + n_theta * r * dydt[Y_THETA_DOT])
         power = p[P_GENERATOR_CONSTANT] * theta_dot * theta_dot
         _outputs(aux, pull, alpha, vax, vay, beta, beta_command, power, power, c_l, c_d, q, 0.0, 0.0, 0.0, pull, wind,
                  direction, p)
