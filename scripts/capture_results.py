@@ -2,6 +2,7 @@
 
     python scripts/capture_results.py OUT.json            # capture
     python scripts/capture_results.py --compare OLD.json NEW.json   # list every difference (exit 1 if any)
+    python scripts/capture_results.py --compare --ignore-new-keys OLD.json NEW.json   # new result fields aside
 
 Each preset is run on the compiled and the scipy engine; the capture holds the result's JSON
 (every number at full precision, repr) and a SHA-256 digest of the recorded time series (times,
@@ -36,18 +37,20 @@ def capture(presets=None, engines=("compiled", "scipy")):
     return out
 
 
-def _walk(a, b, path, diffs):
+def _walk(a, b, path, diffs, new_keys=True):
     if isinstance(a, dict) and isinstance(b, dict):
         for k in sorted(set(a) | set(b)):
+            if k not in a and not new_keys:
+                continue
             if k not in a or k not in b:
                 diffs.append(f"{path}/{k}: only in {'new' if k not in a else 'old'}")
             else:
-                _walk(a[k], b[k], f"{path}/{k}", diffs)
+                _walk(a[k], b[k], f"{path}/{k}", diffs, new_keys)
     elif isinstance(a, list) and isinstance(b, list):
         if len(a) != len(b):
             diffs.append(f"{path}: length {len(a)} -> {len(b)}")
         for i, (x, y) in enumerate(zip(a, b)):
-            _walk(x, y, f"{path}[{i}]", diffs)
+            _walk(x, y, f"{path}[{i}]", diffs, new_keys)
     elif a != b and not (a != a and b != b):
         diffs.append(f"{path}: {a!r} -> {b!r}")
 
@@ -57,11 +60,13 @@ def main(argv=None):
     p.add_argument("files", nargs="+")
     p.add_argument("--compare", action="store_true")
     p.add_argument("--presets", nargs="*")
+    p.add_argument("--ignore-new-keys", action="store_true",
+                   help="with --compare: keys only in the new capture (fields a change added) are not differences")
     args = p.parse_args(argv)
     if args.compare:
         old, new = (json.load(open(f)) for f in args.files[:2])
         diffs = []
-        _walk(old, new, "", diffs)
+        _walk(old, new, "", diffs, new_keys=not args.ignore_new_keys)
         for d in diffs:
             print(d)
         print(f"{len(diffs)} differences")

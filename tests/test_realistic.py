@@ -251,6 +251,8 @@ def agree(sc, rel=1e-7):
             assert y.average_power_accurate_W == pytest.approx(x.average_power_accurate_W, rel=rel)
             assert y.average_power_electrical_W == pytest.approx(x.average_power_electrical_W, rel=rel)
     for x, y in zip(a.phases, b.phases):
+        if x.outcome == "step_budget":  # cut after a number of steps: where is each engine's own, not the physics'
+            break
         assert y.snaps == x.snaps
         assert y.energy_J == pytest.approx(x.energy_J, rel=rel, abs=1e-6)
     return b

@@ -43,7 +43,7 @@ from .tether import tether_angular_acceleration, tether_tension
 from .tether_drag import tether_drag_coefficient, tether_drag_moment
 from .wind import free_stream, free_stream_rate
 from .winch import (electrical_power, force_limit, friction_force, speed_control_acceleration,
-                    torque_control_force)
+                    speed_limit_acceleration, torque_control_force)
 
 
 @inlined
@@ -127,18 +127,23 @@ def general_kinematics(t, y, model, phase):
 def _drum_without_load(control, phase, l_dot, p, drum_mass, friction):
     """Machine force [N], l'' [m s⁻²] and whether a limit acts, for a drum whose tether carries no load from the
     wing (slack); ``drum_mass``: the drum's with the slack line's it hauls [kg]."""
+    limited = False
     if control == CONTROL_SPEED:
         a = speed_control_acceleration(phase.reel_speed, l_dot, p)
         force = -drum_mass * a - friction
     else:
         force = torque_control_force(control, l_dot, p)
+        a = (-force - friction) / drum_mass
+        a_limit = speed_limit_acceleration(l_dot, p)
+        if (a - a_limit) * (1.0 if l_dot >= 0.0 else -1.0) > 0.0:
+            a = a_limit
+            force = -drum_mass * a - friction
+            limited = True
     limit = force_limit(l_dot, p)
     if abs(force) > limit:
         force = math.copysign(limit, force)
         return force, (-force - friction) / drum_mass, True
-    if control == CONTROL_SPEED:
-        return force, a, False
-    return force, (-force - friction) / drum_mass, False
+    return force, a, limited
 
 
 @inlined
@@ -243,29 +248,33 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         # the line's distributed cross-flow drag: a moment about the ground station, carried as f_extra / l
         f_extra = tether_drag_moment(s, wind, theta_dot, length, p) / length
         if dynamic:
-            over_speed = abs(l_dot) > p[P_WINCH_SPEED_LIMIT]
-            if control == CONTROL_SPEED or over_speed:
-                target = phase.reel_speed if control == CONTROL_SPEED else math.copysign(p[P_WINCH_SPEED_LIMIT], l_dot)
-                a = speed_control_acceleration(target, l_dot, p)
+            if control == CONTROL_SPEED:
+                l_ddot = speed_control_acceleration(phase.reel_speed, l_dot, p)
                 theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r,
-                                                                   f_theta, m, m_a, n_r, n_theta, mu, a, f_extra)
-                machine = tension - drum_mass * a - friction
-                limited = limited or over_speed
+                                                                   f_theta, m, m_a, n_r, n_theta, mu, l_ddot, f_extra)
+                machine = tension - drum_mass * l_ddot - friction
+                limited = limited or abs(l_dot) > p[P_WINCH_SPEED_LIMIT]
             else:
-                a = 0.0
-                tension_wing = 0.0
                 machine = torque_control_force(control, l_dot, p)
-            limit = force_limit(l_dot, p)
-            demand = max(demand, abs(machine) / limit)
-            if abs(machine) > limit or (control != CONTROL_SPEED and not over_speed):
-                if abs(machine) > limit:
-                    machine = math.copysign(limit, machine)
-                    limited = True
                 theta_ddot, l_ddot, tension, tension_wing = taut_motion_free_drum(
                     length, l_dot, theta_dot, f_r, f_theta + f_extra, m, m_a, n_r, n_theta, mu, drum_mass, machine,
                     friction)
-            else:
-                l_ddot = a
+                a = speed_limit_acceleration(l_dot, p)
+                if (l_ddot - a) * (1.0 if l_dot >= 0.0 else -1.0) > 0.0:
+                    # the speed loop holds the drum below its limit: the acceleration it allows, continuously
+                    l_ddot = a
+                    theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r,
+                                                                       f_theta, m, m_a, n_r, n_theta, mu, a, f_extra)
+                    machine = tension - drum_mass * a - friction
+                    limited = True
+            limit = force_limit(l_dot, p)
+            demand = max(demand, abs(machine) / limit)
+            if abs(machine) > limit:
+                machine = math.copysign(limit, machine)
+                limited = True
+                theta_ddot, l_ddot, tension, tension_wing = taut_motion_free_drum(
+                    length, l_dot, theta_dot, f_r, f_theta + f_extra, m, m_a, n_r, n_theta, mu, drum_mass, machine,
+                    friction)
         else:
             l_ddot = 0.0
             theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r, f_theta,

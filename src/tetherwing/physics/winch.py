@@ -52,6 +52,15 @@ def speed_control_acceleration(command, reel_speed, p):
 
 
 @inlined
+def speed_limit_acceleration(reel_speed, p):
+    """Torque control's speed limiter: the speed loop allows at most l'' = (v_max - l') / tau_w in the direction of
+    motion [m s⁻²] (inf without a speed limit). Taking the smaller of this and the torque law's acceleration keeps l''
+    continuous as the drum approaches its limit (a switch at |l'| = v_max would chatter there)."""
+    v_max = p[P_WINCH_SPEED_LIMIT]
+    return (math.copysign(v_max, reel_speed) - reel_speed) / p[P_WINCH_TIME_CONSTANT]
+
+
+@inlined
 def force_limit(reel_speed, p):
     """The machine's largest braking or driving force at this speed: torque and power limits [N]."""
     v = abs(reel_speed)
