@@ -111,13 +111,15 @@ def test_where_the_wind_dominates_the_lumped_quarter_does_not_hold(theta):
     assert lumped / exact == pytest.approx(1.0 / (2.0 * abs(math.sin(theta))), rel=1e-6)
 
 
-def test_tether_drag_is_lumped_into_the_wing_drag_coefficient():
+def test_the_lumped_tether_drag_goes_into_the_wing_drag_coefficient():
     sc = tw.load_preset("rrs").with_updates({"sets": 1, "tether.diameter_m": 0.0015, "tether.drag_coefficient": 0.958,
-                                             "tether.density_kg_m3": 0.0})
+                                             "tether.density_kg_m3": 0.0, "tether.drag_model": "lumped"})
     ts = tw.run(sc.with_updates({"max_phase_duration_s": 30.0})).timeseries
     base = tw.run(tw.load_preset("rrs").with_updates({"sets": 1})).timeseries
     extra = ts["drag_coefficient"][0] - base["drag_coefficient"][0]
     assert extra == pytest.approx(0.958 * 0.0015 * 200.0 / (4 * 1 / 6), rel=1e-12)
+    distributed = tw.run(sc.with_updates({"tether.drag_model": "distributed", "max_phase_duration_s": 30.0}))
+    assert distributed.timeseries["drag_coefficient"][0] == base["drag_coefficient"][0]  # a moment, not the wing's
 
 
 # -- energy books ----------------------------------------------------------------------------------------
@@ -239,7 +241,7 @@ def test_slackening_and_snap_instants_against_a_reference_bisection():
 
 # -- engines ---------------------------------------------------------------------------------------------
 
-def agree(sc, rel=1e-6):
+def agree(sc, rel=1e-7):
     a = tw.run(sc.with_updates({"rtol": 1e-12, "atol": 1e-12}), engine="scipy", record=False)
     b = tw.run(sc.with_updates({"rtol": 1e-12, "atol": 1e-12}), engine="compiled", record=False)
     assert (a.completed, a.failure and a.failure.reason, a.failure and a.failure.phase_index) == \
@@ -249,8 +251,11 @@ def agree(sc, rel=1e-6):
             assert y.average_power_accurate_W == pytest.approx(x.average_power_accurate_W, rel=rel)
             assert y.average_power_electrical_W == pytest.approx(x.average_power_electrical_W, rel=rel)
     for x, y in zip(a.phases, b.phases):
+        if x.outcome == "step_budget":  # cut after a number of steps: where is each engine's own, not the physics'
+            break
         assert y.snaps == x.snaps
         assert y.energy_J == pytest.approx(x.energy_J, rel=rel, abs=1e-6)
+    return b
 
 
 @pytest.mark.parametrize("preset", [p for p in tw.preset_names() if "realistic" in p])
@@ -258,23 +263,42 @@ def test_engines_agree_on_the_realistic_presets(preset):
     agree(tw.load_preset(preset).with_updates({"sets": 1}))
 
 
-@settings(max_examples=8, deadline=None)
+@settings(max_examples=10, deadline=None)
 @given(diameter=st.floats(0.0, 0.001), slack=st.booleans(), tau=st.floats(0.05, 0.5), rate=st.floats(30.0, 300.0),
-       time_constant=st.floats(0.1, 0.5), added=st.booleans(), control=st.sampled_from(["speed", "generator"]))
-def test_engines_agree_with_every_effect_on(diameter, slack, tau, rate, time_constant, added, control):
+       time_constant=st.floats(0.1, 0.5), added=st.booleans(), control=st.sampled_from(["speed", "generator"]),
+       drag=st.sampled_from(["distributed", "lumped"]))
+def test_engines_agree_with_every_effect_on(diameter, slack, tau, rate, time_constant, added, control, drag):
     sc = tw.load_preset("rrs").with_updates({
         "sets": 1, "reel_speed5_m_s": -12.0, **REALISTIC_WINCH, "winch.speed_time_constant_s": time_constant,
         "winch.reel_out_control": control, "winch.generator_constant_N_m_s": 2.0, "tether.diameter_m": diameter,
-        "tether.slack": slack, "actuator.time_constant_s": tau, "actuator.max_rate_deg_s": rate,
-        "wing.added_mass": added})
+        "tether.drag_model": drag, "tether.slack": slack, "actuator.time_constant_s": tau,
+        "actuator.max_rate_deg_s": rate, "wing.added_mass": added})
     agree(sc)
 
 
+@pytest.mark.parametrize("updates", [
+    {"tether.diameter_m": 0.003, "tether.density_kg_m3": 970.0, "tether.drag_coefficient": 0.0, "tether.slack": True,
+     "reel_speed5_m_s": -30.0},                                       # snaps into pushes and a massive slack line
+    {"wind.density_kg_m3": 1000.0, "wind.speed_m_s": 1.0, "wing.added_mass": True, "actuator.time_constant_s": 0.5,
+     "tether.slack": True, "tether.initial_length_m": 20.0, "reel_speed1_m_s": -0.6, "reel_speed2_m_s": 0.2,
+     "reel_speed3_m_s": -0.6, "reel_speed4_m_s": 0.2, "reel_speed5_m_s": -1.0,
+     "retraction_length_m": 10.0},                                    # added mass in water, slack
+    {"wind.model": "eog", "wing.added_mass": True, "actuator.time_constant_s": 0.1},   # the fluid accelerates
+])
+def test_engines_agree_on_the_corrected_physics(updates):
+    result = agree(tw.load_preset("rrs").with_updates({"sets": 1, **updates}))
+    assert result.completed, result.failure
+
+
 def test_with_a_winch_the_electrical_energy_decides_the_verdict():
-    """rrs-realistic-tuned: the wing makes mechanical power, the drum's losses take more than all of it."""
-    result = tw.run(tw.load_preset("rrs-realistic-tuned").with_updates({"sets": 1}), record=False)
+    """rrs-realistic-tuned behind a poor machine (efficiencies 0.3): the wing makes mechanical power, the drum's
+    losses take more than all of it, and the verdict says it consumes."""
+    sc = tw.load_preset("rrs-realistic-tuned").with_updates({"sets": 1, "winch.generator_efficiency": 0.3,
+                                                             "winch.motor_efficiency": 0.3})
+    result = tw.run(sc, record=False)
     assert result.average_power("accurate") > 0 > result.average_power("electrical")
     assert result.net_power_metric == "electrical" and result.net_power == "consumes"
+    assert tw.run(tw.load_preset("rrs-realistic-tuned").with_updates({"sets": 1}), record=False).net_power == "produces"
     assert tw.run(tw.load_preset("rrs").with_updates({"sets": 1}), record=False).net_power_metric == "accurate"
 
 
@@ -296,7 +320,8 @@ def test_added_mass_in_water():
     """The thesis's wing in water: m_a = rho pi c^2 b / 4 = 21.8 kg, and it changes the motion."""
     from tetherwing.physics.added_mass import added_mass
     assert added_mass(1000.0, 1 / 6, 1.0) == pytest.approx(1000 * math.pi / 36 / 4, rel=1e-15)
-    water = tw.load_preset("half-cycle").with_updates({"wind.density_kg_m3": 1000.0, "wind.speed_m_s": 1.5})
+    water = tw.load_preset("half-cycle").with_updates({"wind.density_kg_m3": 1000.0, "wind.speed_m_s": 1.5,
+                                                       "actuator.time_constant_s": 0.05})
     a, b = tw.run(water, record=False), tw.run(water.with_updates({"wing.added_mass": True}), record=False)
     assert a.phases[0].duration_s != pytest.approx(b.phases[0].duration_s, rel=1e-3)
 
@@ -304,6 +329,9 @@ def test_added_mass_in_water():
 def test_bad_winch_and_actuator_combinations_are_refused():
     base = tw.load_preset("rrs")
     for updates, needle in (
+        ({"wing.added_mass": True}, "wing.added_mass needs the bridle actuator"),
+        ({"wing.added_mass": True, "actuator.time_constant_s": 0.1, "wind.model": "steps", "wind.times_s": [0.0],
+          "wind.speeds_m_s": [10.0]}, "wing.added_mass cannot fly in wind.model steps"),
         ({"winch.max_torque_N_m": 50.0}, "winch.max_torque_N_m needs winch.speed_time_constant_s > 0"),
         ({"winch.speed_time_constant_s": 0.2}, "winch.inertia_kg_m2 must be > 0"),
         ({"winch.reel_out_control": "generator", "winch.speed_time_constant_s": 0.2, "winch.inertia_kg_m2": 1.0},

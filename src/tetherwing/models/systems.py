@@ -13,11 +13,12 @@ from ..physics.layout import (CONTROL_GENERATOR, CONTROL_SPEED, CONTROL_TENSION,
                               P_ASPECT_RATIO, P_BOOM_LENGTH, P_BRIDLE_RATE_LIMIT, P_BRIDLE_TIME_CONSTANT, P_DENSITY,
                               P_DRUM_MASS, P_EFFECTS, P_FRICTION_COULOMB, P_FRICTION_VISCOUS, P_GENERATOR_CONSTANT,
                               P_GENERATOR_EFFICIENCY, P_INERTIA, P_LIFT_FACTOR, P_MIN_LENGTH, P_MOTOR_EFFICIENCY,
-                              P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_DIAMETER, P_TETHER_DRAG,
+                              P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_DIAMETER, P_TETHER_DRAG, P_TETHER_DRAG_MODEL,
                               P_TETHER_LINE_DENSITY, P_WIND_SPEED, P_WINCH_ACCEL_LIMIT, P_WINCH_FORCE_LIMIT,
                               P_WINCH_GENERATOR_GAIN, P_WINCH_POWER_LIMIT, P_WINCH_SPEED_LIMIT,
                               P_WINCH_TENSION_SETPOINT, P_WINCH_TIME_CONSTANT, P_WING_MASS, SYSTEM_BOOM, SYSTEM_TETHER)
-from .effects import BridleActuator, TetherLine, Winch
+from ..errors import InputError
+from .effects import DRAG_MODELS, BridleActuator, TetherLine, Winch, added_mass_conflict
 from .polar import Polar
 from .wind import SteadyWind, WindHistory
 
@@ -111,9 +112,9 @@ class Wing:
         return Polar.finite_wing_lift_factor(self.polar.lift_slope_2d(), self.aspect_ratio,
                                              self.lift_slope_efficiency)
 
-    def loyd_point(self):
-        """(alpha [rad], C_L, C_D) maximising C_L^3/C_D^2."""
-        return self.polar.loyd_point(self.aspect_ratio, self.span_efficiency, self.lift_factor)
+    def loyd_point(self, extra_drag=0.0):
+        """(alpha [rad], C_L, C_D) maximising C_L^3/C_D^2; ``extra_drag`` [-] added to C_D at every angle."""
+        return self.polar.loyd_point(self.aspect_ratio, self.span_efficiency, self.lift_factor, extra_drag)
 
 
 class _System:
@@ -143,6 +144,12 @@ class _System:
             p[P_ADDED_MASS] = added_mass(self.wind.density_kg_m3, self.wing.chord_m, self.wing.span_m)
         p[P_EFFECTS] = 0.0 if self.neutral else 1.0
         return p
+
+    def __post_init__(self):
+        problem = added_mass_conflict(self.wing.added_mass, self.actuator.time_constant_s,
+                                      bool(getattr(self.wind.history, "hold", False)))
+        if problem:
+            raise InputError(problem)
 
     @property
     def neutral(self):
@@ -227,6 +234,18 @@ class TetheredWing(_System):
     def neutral(self):
         return super().neutral and self.tether.neutral and self.winch.neutral
 
+    def tether_drag_share(self, length_m):
+        """The tether's lumped share of the wing's drag coefficient at this length, C_D,t d l / (4 S) [-]."""
+        t = self.tether
+        return t.drag_coefficient * t.diameter_m * length_m / (4.0 * self.wing.area_m2)
+
+    def upper_bound(self, wind_speed_m_s, length_m):
+        """(alpha [rad], C_L, C_D,eff, P [W]): Loyd's crosswind limit with the tether's drag at ``length_m`` [m] (the
+        lumped quarter rule, the crosswind figure of Houska and Diehl 2007 and the QSM) at ``wind_speed_m_s``: the
+        most a wing of this polar on this tether can make, whatever its control."""
+        alpha, c_l, c_d = self.wing.loyd_point(self.tether_drag_share(length_m))
+        return alpha, c_l, c_d, float(loyd_power(self.wind.density_kg_m3, self.wing.area_m2, wind_speed_m_s, c_l, c_d))
+
     def parameter_vector(self):
         """Float64 parameter vector for the compiled physics."""
         p = self._common()
@@ -236,6 +255,7 @@ class TetheredWing(_System):
         p[P_TETHER_DIAMETER] = t.diameter_m
         p[P_TETHER_DRAG] = t.drag_coefficient
         p[P_TETHER_LINE_DENSITY] = t.line_density_kg_m
+        p[P_TETHER_DRAG_MODEL] = DRAG_MODELS[t.drag_model]
         p[P_DRUM_MASS] = w.drum_mass_kg
         p[P_WINCH_FORCE_LIMIT] = w.force_limit_N
         p[P_WINCH_SPEED_LIMIT] = w.max_speed_m_s
