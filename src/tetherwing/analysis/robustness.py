@@ -8,14 +8,17 @@ determinism are the sweep's. Each seed is a different realisation of the same IE
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 from typing import Dict, Optional
 
 import numpy as np
 
-from ..errors import InputError, require_int_in
+from ..errors import InputError, require_int_in, shown
+from ..io import STDOUT
 from ..simulation import run_scenario
 from ..sweep import sweep
+from ..sweep.runner import check_sweep_output
 
 MAX_SEEDS = 100_000
 
@@ -48,7 +51,7 @@ def _stats(frame, steady):
     p = done["average_power_W"].to_numpy(float)
     p = p[np.isfinite(p)]
     out = {"seeds": n, "completed_fraction": len(done) / n if n else math.nan,
-           "stall_fraction": float((frame["failure_stall"].astype(str) != "").sum()) / n if n else math.nan,
+           "stall_fraction": float((frame["failure_stall"].fillna("").astype(str) != "").sum()) / n if n else math.nan,
            "slack_fraction": float((frame["slack_s"].fillna(0.0) > 0.0).sum()) / n if n else math.nan}
     if p.size:
         out.update(mean_W=float(p.mean()), std_W=float(p.std(ddof=1)) if p.size > 1 else 0.0,
@@ -60,7 +63,7 @@ def _stats(frame, steady):
 
 
 def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, lateral=False, workers=1, out=None,
-               resume=False, engine=None, progress=False):
+               resume=False, engine=None, progress=False, extra_files=()):
     """Fly ``scenario`` in ``seeds`` turbulent winds of the given intensity and compare with the steady wind.
 
     Parameters
@@ -73,7 +76,10 @@ def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, l
     seeds : int
         Realisations, seeds ``first_seed`` .. ``first_seed + seeds - 1``.
     out, resume, workers, engine, progress
-        As for ``tetherwing.sweep``.
+        As for ``tetherwing.sweep``; ``resume`` needs ``out``.
+    extra_files : sequence of (path, role)
+        Files the caller writes beside ``out`` afterwards (the command's histogram), checked with it
+        before any work.
 
     Returns
     -------
@@ -81,9 +87,18 @@ def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, l
     """
     require_int_in("--seeds", seeds, 2, MAX_SEEDS)
     require_int_in("--first-seed", first_seed, 0, 2**32 - seeds)
-    ti = float(turbulence_intensity)
+    try:
+        ti = float(turbulence_intensity)
+    except (TypeError, ValueError):
+        ti = math.nan
     if not (math.isfinite(ti) and 0.0 <= ti <= 1.0):
-        raise InputError(f"--turbulence-intensity: expected a finite number in [0, 1], got {turbulence_intensity!r}")
+        raise InputError(f"--turbulence-intensity: expected a finite number in [0, 1], got {shown(turbulence_intensity)}")
+    if resume and out is None:
+        raise InputError("--resume needs --out FILE (the rows to continue)")
+    if out is not None:
+        if os.fspath(out) in ("", STDOUT):
+            raise InputError("--out: expected a file name ending in .csv or .parquet (the rows, resumable)")
+        check_sweep_output("--out", out, extra_files)
     steady = run_scenario(scenario, engine=engine, record=False).average_power()
     turbulent = scenario.with_updates({"wind.model": "turbulence", "wind.turbulence_intensity": ti,
                                        "wind.lateral": bool(lateral), "wind.times_s": None, "wind.speeds_m_s": None,

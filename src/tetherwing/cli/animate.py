@@ -95,7 +95,7 @@ def main(args):
     animator = Animator(motion, traces, plan, dpi=dpi)
     plan = animator.timing
     data = animation_bytes(animator, kind, "--out", args.out)
-    atomic_write_bytes(args.out, data)
+    atomic_write_bytes(args.out, data, stream_ok=True)
     verdict = "" if traces.completed else f" (the run did not complete: {traces.failure.reason})"
     print(f"animation: {args.out}, {plan.n} frames over {t_end - plan.t0_s:.4g} s at {plan.speed:.3g} simulated "
           f"s per second, {plan.fps:.3g} frames per second, {len(data) / 1e6:.2f} MB{verdict}")

@@ -46,11 +46,11 @@ def main(args):
           f"theta' {table.theta_dot_rad_s[0]:g}..{table.theta_dot_rad_s[-1]:g} rad/s; "
           f"beta*(0, 0) = {math.degrees(table.beta_rad[i0, j0]):.3f} deg", file=report)
     if args.csv:
-        atomic_write_text(args.csv, frame.to_csv(index=False))
+        atomic_write_text(args.csv, frame.to_csv(index=False), stream_ok=True)
         print(f"table: {output_name(args.csv)}", file=report)
     if args.plot:
         from ..plotting import bridle_table_figure  # here: matplotlib slows every command's start
 
-        atomic_save_figure(bridle_table_figure(table), args.plot, dpi=110)
+        atomic_save_figure(bridle_table_figure(table), args.plot, dpi=110, stream_ok=True)
         print(f"plot: {args.plot}", file=report)
     return EXIT_OK

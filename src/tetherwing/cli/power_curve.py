@@ -8,7 +8,8 @@ from pathlib import Path
 
 from ..engines import ENGINES
 from ..errors import InputError
-from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_file, exclusive
+from ..io import (STDOUT, atomic_save_figure, atomic_write_text, check_output_file, check_outputs, exclusive,
+                  lock_path, make_dir)
 from ..optimize.power_curve import DEFAULT_OBJECTIVE, power_curve, wind_speeds
 from ..power_curve import (annual_energy, cut_in_speed, parse_rayleigh, parse_weibull, power_curve_document,
                            rated_point, read_histogram, write_power_curve_yaml)
@@ -68,13 +69,25 @@ def _outputs(out, curve, scenario, aep, rated):
     write_power_curve_yaml(out.with_suffix(".awesio.yaml"), doc)
     from ..plotting import power_curve_figure
     atomic_save_figure(power_curve_figure(frame, curve.keys, rated), out.with_suffix(".png"))
-    folder = out.with_suffix(".scenarios")
-    folder.mkdir(exist_ok=True)
+    folder = make_dir(out.with_suffix(".scenarios"))
     for speed, sc in curve.scenarios.items():
         data = dict(sc.data)
         data["name"] = f"{scenario.name or 'scenario'}-{speed:g}ms"
         data["description"] = f"power-curve point at {speed:g} m/s of {scenario.name or 'a scenario'}"
-        atomic_write_text(folder / f"{speed:g}ms.yaml", type(sc)(data, base_dir=sc.base_dir).to_yaml())
+        atomic_write_text(folder / _scenario_name(speed), type(sc)(data, base_dir=sc.base_dir).to_yaml(),
+                          own_dir=True)
+
+
+def _scenario_name(speed):
+    return f"{speed:g}ms.yaml"
+
+
+def side_files(out, speeds):
+    """What ``power-curve --out OUT`` writes beside OUT: [(path, role)] and [(folder, role, names)]."""
+    out = Path(out)
+    files = [(lock_path(out), "lock file"), (out.with_suffix(".points.jsonl"), "checkpoint"),
+             (out.with_suffix(".awesio.yaml"), "awesIO file"), (out.with_suffix(".png"), "figure")]
+    return files, [(out.with_suffix(".scenarios"), "scenarios folder", [_scenario_name(v) for v in speeds])]
 
 
 def main(args):
@@ -96,6 +109,7 @@ def main(args):
         if os.fspath(out) == STDOUT or out.suffix not in (".csv", ".parquet"):
             raise InputError(f"--out {args.out}: expected a .csv or .parquet file name")
         check_output_file("--out", out, regular_only=True)
+        check_outputs("--out", out, *side_files(out, speeds))
         with exclusive(out):
             curve = power_curve(scenario, speeds, checkpoint=out.with_suffix(".points.jsonl"), **run)
     else:

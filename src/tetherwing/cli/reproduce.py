@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..io import check_output_dir
+from ..io import check_output_dir, check_side_dir
 from .common import EXIT_OK
 
 
@@ -19,5 +19,8 @@ def main(args):
     from ..reproduce import reproduce  # here: pandas and matplotlib slow every command's start
 
     check_output_dir("--out", args.out)
+    # every figure, table and page the report writes there: none may be a link or a special file
+    check_side_dir("--out", args.out, args.out, "report folder", ["report.md", "report.html"],
+                   contents={".png", ".csv", ".html", ".md"})
     reproduce(args.out, quick=args.quick)
     return EXIT_OK

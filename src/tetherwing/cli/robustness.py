@@ -31,9 +31,10 @@ def add_parser(sub):
 
 def main(args):
     scenario = load_with_overrides(args.scenario, args.set)
+    figure = [(Path(args.out).with_suffix(".png"), "histogram")] if args.out else []
     res = robustness(scenario, turbulence_intensity=args.turbulence_intensity, seeds=args.seeds,
                      first_seed=args.first_seed, lateral=args.lateral, workers=args.workers, out=args.out,
-                     resume=args.resume, engine=args.engine, progress=not args.quiet)
+                     resume=args.resume, engine=args.engine, progress=not args.quiet, extra_files=figure)
     s = res.summary
     steady = "-" if res.steady_power_W is None else f"{res.steady_power_W:.6g} W"
     print(f"{scenario.name}: steady wind {steady}; turbulence intensity {res.turbulence_intensity:g}, "

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ..engines import ENGINES
 from ..errors import InputError
-from ..io import check_output_dir, check_timeseries_output, write_timeseries
+from ..io import check_output_dir, check_side_dir, check_timeseries_output, write_timeseries
 from ..results import METRICS
 from ..sampling import MAX_DT_S, MIN_DT_S, check_dt
 from ..simulation import run_scenario
@@ -53,6 +53,8 @@ def main(args):
         check_timeseries_output(args.timeseries_flag, out)
     if args.plots is not None:
         check_output_dir("--plots", args.plots)
+        from ..plotting.figures import FIGURES, figure_name  # every figure a run may write there
+        check_side_dir("--plots", args.plots, args.plots, "folder", [figure_name(scenario.name, k) for k in FIGURES])
     dt = None
     if args.dt is not None:
         dt = check_dt(args.dt, "--dt")

@@ -26,7 +26,7 @@ def schema_text():
 def main(args):
     out = args.out if args.out is not None else STDOUT
     check_output_file("--out", out, stdout_ok=True)
-    atomic_write_text(out, schema_text())
+    atomic_write_text(out, schema_text(), stream_ok=True)
     if out != STDOUT:
         print(f"schema: {output_name(out)}")
     return EXIT_OK

@@ -80,6 +80,6 @@ def plot_main(args):
     if len(frame) == 0:
         raise InputError(f"{args.file}: the sweep has no rows; expected at least one point")
     fig = sweep_figure(frame, args.x, args.y, args.z, heatmap=args.map)
-    atomic_save_figure(fig, out, dpi=110)
+    atomic_save_figure(fig, out, dpi=110, stream_ok=True)
     print(f"figure: {out}")
     return EXIT_OK

@@ -3,7 +3,8 @@
 ``flock`` locks end with the process that holds them, SIGKILL included, so a killed sweep never
 leaves a stale lock. The lock file is removed on release; a process that opened it just before
 checks, once it holds the lock, that the name still refers to the file it locked, and otherwise
-starts again on the new one.
+starts again on the new one. The lock file is opened by ``atomic.open_lock``: never through a
+symbolic link, regular files only.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from ..errors import InputError
+from .atomic import open_lock
 
 
 def lock_path(out):
@@ -35,7 +37,7 @@ def exclusive(out, flag="--out"):
     while True:
         try:
             path.parent.mkdir(parents=True, exist_ok=True)  # an output may go to a folder not made yet
-            fd = os.open(path, os.O_RDWR | os.O_CREAT | getattr(os, "O_CLOEXEC", 0), 0o666)
+            fd = open_lock(path)  # never through a link planted under its name; regular files only
         except OSError as exc:
             raise InputError(f"{flag} {out}: cannot create the lock file {path}: "
                              f"{exc.strerror or type(exc).__name__}") from None
@@ -46,7 +48,7 @@ def exclusive(out, flag="--out"):
             raise InputError(f"{flag} {out}: another tetherwing process is writing this output (it holds {path}); "
                              "wait for it to finish, or choose another output") from None
         try:
-            same = os.stat(path).st_ino == os.fstat(fd).st_ino
+            same = os.stat(path, follow_symlinks=False).st_ino == os.fstat(fd).st_ino
         except FileNotFoundError:
             same = False
         if same:

@@ -10,6 +10,7 @@ what is wrong; they never quote its bytes, which may be a secret (``/etc/shadow`
 
 from __future__ import annotations
 
+import errno
 import os
 import stat
 
@@ -23,7 +24,7 @@ def _mib(n):
     return f"{n / 2**20:g} MiB"
 
 
-def read_user_bytes(path, what, limit=MAX_TEXT_BYTES):
+def read_user_bytes(path, what, limit=MAX_TEXT_BYTES, nofollow=False):
     """The bytes of the regular file ``path``, at most ``limit`` of them.
 
     Parameters
@@ -34,15 +35,21 @@ def read_user_bytes(path, what, limit=MAX_TEXT_BYTES):
         How errors name it, e.g. ``"polar.table /data/my.csv"``.
     limit : int
         Largest accepted size [bytes].
+    nofollow : bool
+        Refuse a symbolic link at ``path``: for the side files tetherwing wrote itself (checkpoints,
+        manifests, sidecars), which it never reads through a link someone else put there.
 
     Raises
     ------
     InputError
         One line naming ``what``: missing, not a regular file, unreadable, or larger than ``limit``.
     """
+    flags = os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0) | (os.O_NOFOLLOW if nofollow else 0)
     try:
-        fd = os.open(os.fspath(path), os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+        fd = os.open(os.fspath(path), flags)
     except OSError as exc:
+        if nofollow and exc.errno == errno.ELOOP:
+            raise InputError(f"{what}: is a symbolic link; expected the regular file tetherwing wrote") from None
         raise InputError(f"{what}: cannot read: {exc.strerror or type(exc).__name__}") from None
     try:
         mode = os.fstat(fd).st_mode
@@ -67,7 +74,7 @@ def read_user_bytes(path, what, limit=MAX_TEXT_BYTES):
         os.close(fd)
 
 
-def read_user_text(path, what, limit=MAX_TEXT_BYTES):
+def read_user_text(path, what, limit=MAX_TEXT_BYTES, nofollow=False):
     """``read_user_bytes`` decoded as UTF-8 (a leading byte-order mark is dropped).
 
     Raises
@@ -75,7 +82,7 @@ def read_user_text(path, what, limit=MAX_TEXT_BYTES):
     InputError
         As ``read_user_bytes``, or when the file is not UTF-8 text (the message gives the byte offset only).
     """
-    data = read_user_bytes(path, what, limit)
+    data = read_user_bytes(path, what, limit, nofollow)
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:

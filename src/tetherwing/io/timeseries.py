@@ -19,7 +19,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from .atomic import atomic_write_bytes
-from .outputs import STDOUT, check_output_file
+from .outputs import STDOUT, check_output_file, check_outputs
 from .reading import MAX_TABLE_BYTES, read_user_bytes
 
 FORMATS = {".csv": "csv", ".parquet": "parquet", ".arrow": "arrow", ".feather": "feather"}
@@ -58,7 +58,7 @@ def sidecar(path):
 
 def _regular_or_new(path):
     try:
-        return stat.S_ISREG(os.stat(path).st_mode)
+        return stat.S_ISREG(os.lstat(path).st_mode)
     except FileNotFoundError:
         return True
     except OSError:
@@ -70,7 +70,7 @@ def check_timeseries_output(flag, path):
     kind = timeseries_format(flag, path)
     check_output_file(flag, path, stdout_ok=True)
     if kind == "csv" and os.fspath(path) != STDOUT and _regular_or_new(path):
-        check_output_file(flag, sidecar(path))
+        check_outputs(flag, path, files=[(sidecar(path), "metadata sidecar")])
     return kind
 
 
@@ -116,7 +116,7 @@ def write_timeseries(frame, path, metadata=None, flag="--timeseries"):
         # first: a kill between the two writes leaves a sidecar whose digest does not match the old table
         atomic_write_bytes(sidecar(path), (json.dumps(meta, indent=1) + "\n").encode("utf-8"))
         written.append(sidecar(path))
-    atomic_write_bytes(path, data)
+    atomic_write_bytes(path, data, stream_ok=True)
     return [path] + written
 
 
@@ -133,8 +133,8 @@ def read_timeseries(path):
         if kind == "csv":
             frame = pd.read_csv(io.BytesIO(data))
             side = sidecar(path)
-            if side.exists():
-                meta = json.loads(read_user_bytes(side, str(side)))
+            if os.path.lexists(side):
+                meta = json.loads(read_user_bytes(side, str(side), nofollow=True))
                 if meta.get("sha256") == hashlib.sha256(data).hexdigest():
                     frame.attrs.update({k: v for k, v in meta.items()
                                         if k not in ("format", "file", "sha256", "rows", "columns")})

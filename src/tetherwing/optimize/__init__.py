@@ -8,7 +8,7 @@ import warnings
 from pathlib import Path
 
 from ..errors import InputError
-from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_file, exclusive
+from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_file, check_outputs, exclusive, lock_path
 from ..scenario import Scenario, load
 from ..sweep.store import _pandas
 from .driver import METHODS, Optimum, bound_axes, optimize_scenario
@@ -64,6 +64,9 @@ def optimize(scenario, bounds, *, objective="average_power_W", sense="max", cons
         if os.fspath(out) == STDOUT:
             raise InputError("--out -: an optimisation writes several files; expected a file name (.yaml)")
         check_output_file("--out", out, regular_only=True)
+        if out.suffix not in (".yaml", ".yml"):
+            raise InputError(f"--out {out}: expected a scenario file name ending in .yaml or .yml")
+        check_outputs("--out", out, side_files(out))
         with exclusive(out):
             res = optimize_scenario(sc, keys, lower, upper, checkpoint=out.with_suffix(".evals.jsonl"), **run)
             write_outputs(sc, res, out)
@@ -71,6 +74,14 @@ def optimize(scenario, bounds, *, objective="average_power_W", sense="max", cons
         warnings.warn(f"optimize: no evaluation of {res.evaluations} completed and met every constraint; the "
                       "result is the best infeasible point (Optimum.feasible is False)", RuntimeWarning, stacklevel=2)
     return res
+
+
+def side_files(out):
+    """The files an optimisation into ``out`` writes beside it: [(path, role)]."""
+    out = Path(out)
+    return [(lock_path(out), "lock file"), (out.with_suffix(".evals.jsonl"), "checkpoint"),
+            (out.with_suffix(".json"), "summary"), (out.with_suffix(".history.csv"), "history"),
+            (out.with_suffix(".history.png"), "history figure"), (scenario_path(out, False), "infeasible scenario")]
 
 
 def scenario_path(out, feasible):

@@ -190,7 +190,8 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_
         raise InputError(f"sense: expected max or min, got {sense!r}")
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
           for k, lo, hi in zip(keys, lower, upper)]
-    cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine))
+    cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),
+                    keys=keys)
     init_args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, list(keys), objective, sense,
                  list(constraints), engine)
     ev = Evaluator(init_args, workers, cp, progress, budget)

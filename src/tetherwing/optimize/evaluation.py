@@ -9,7 +9,7 @@ import os
 from pathlib import Path
 
 from ..errors import InputError
-from ..io import MAX_TABLE_BYTES, read_user_text
+from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 from ..scenario import Scenario
 from ..simulation import run_scenario
 from .quantities import QUANTITIES
@@ -108,32 +108,37 @@ class Checkpoint:
     for another. Each point is written once.
     """
 
-    def __init__(self, path, resume, identity=None):
+    def __init__(self, path, resume, identity=None, keys=None):
         self.path = Path(path) if path else None
         self.cache = {}
         if self.path is None:
             return
         header = {"identity": identity}
-        if self.path.exists():
+        if os.path.lexists(self.path):
             if not resume:
                 raise InputError(f"{self.path}: an earlier optimisation's evaluations are here; add --resume to reuse "
                                  "them, or delete the file")
-            lines = read_user_text(self.path, str(self.path), MAX_TABLE_BYTES).splitlines()
+            text = read_user_text(self.path, f"--resume: {self.path}", MAX_TABLE_BYTES, nofollow=True)
+            lines = text.splitlines()
+            torn = bool(text) and not text.endswith("\n")  # a kill while a line was written: that one is dropped
+            if torn:
+                lines = lines[:-1]
             first = _record(lines[0]) if lines else None
             if lines and (first is None or first.get("identity") != identity):
                 raise InputError(f"--resume: {self.path} holds the evaluations of another optimisation (other "
                                  "scenario, keys, objective, constraints or engine); delete it or use another --out")
-            for line in lines[1:]:
-                rec = _record(line)
-                if rec is not None and isinstance(rec.get("x"), list):
-                    self.cache[tuple(rec["x"])] = rec
-            fresh = not lines
+            for n, line in enumerate(lines[1:], start=2):
+                rec = checked_record(line, len(keys or ()) if keys is not None else None)
+                if rec is None:
+                    raise InputError(f"--resume: {self.path}, line {n}: not an evaluation record (JSON with x, score, "
+                                     "objective, feasible, completed, margins); delete the file to compute again")
+                self.cache[tuple(rec["x"])] = rec
+            # rewritten whole (without a torn line), so that appending goes on from whole lines
+            atomic_write_text(self.path, "".join(line + "\n" for line in lines) if lines
+                              else json.dumps(header) + "\n")
         else:
-            fresh = True
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._fh = open(self.path, "a", encoding="utf-8")
-        if fresh:
-            self._append(header)
+            atomic_write_text(self.path, json.dumps(header) + "\n")
+        self._fh = open_append(self.path)
 
     def get(self, x):
         return self.cache.get(tuple(float(v) for v in x))
@@ -157,9 +162,41 @@ def _record(line):
     """One checkpoint line as a dict, or None where it is torn or not a record."""
     try:
         rec = json.loads(line)
-    except ValueError:
+    except (ValueError, RecursionError):
         return None
     return rec if isinstance(rec, dict) else None
+
+
+def _number(v, none_ok=False):
+    return (v is None and none_ok) or (isinstance(v, (int, float)) and not isinstance(v, bool))
+
+
+def checked_record(line, n_keys=None):
+    """One evaluation line of a checkpoint as its record, or None where it is not one.
+
+    A record has ``x`` (``n_keys`` numbers), ``score`` (a number), ``objective`` (a number or null),
+    ``feasible`` and ``completed`` (true/false), ``margins`` and optionally ``values`` (sections of
+    numbers or nulls) and ``note`` (text): what the optimiser reads back, every type checked.
+    """
+    rec = _record(line)
+    if rec is None:
+        return None
+    x = rec.get("x")
+    if not (isinstance(x, list) and x and all(_number(v) for v in x)) or (n_keys is not None and len(x) != n_keys):
+        return None
+    if not (_number(rec.get("score")) and _number(rec.get("objective"), none_ok=True)):
+        return None
+    if not (isinstance(rec.get("feasible"), bool) and isinstance(rec.get("completed"), bool)):
+        return None
+    for name in ("margins", "values"):
+        section = rec.get(name, {})
+        if not (isinstance(section, dict) and all(isinstance(k, str) and _number(v, none_ok=True)
+                                                  for k, v in section.items())):
+            return None
+    if not isinstance(rec.get("note", ""), str):
+        return None
+    rec["x"] = [float(v) for v in x]
+    return rec
 
 
 def identity(data, keys, objective, sense, constraints, engine):

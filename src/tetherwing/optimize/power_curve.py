@@ -12,12 +12,13 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List
 
 from ..errors import InputError
-from ..io import atomic_write_text
+from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 from ..progress import progress_bar
 from ..scenario import Scenario
 from ..simulation import run_scenario
@@ -82,23 +83,34 @@ def wind_speeds(text):
 
 
 class _Points:
-    """The checkpoint: one JSON line per finished speed, written as it finishes."""
+    """The checkpoint: the curve's identity on the first line, then one JSON line per finished speed.
 
-    def __init__(self, path, identity, resume):
+    Read back like any file a user names (bounded, regular files only, never through a link, UTF-8)
+    and validated line by line (``checked_point``): a line that is not a point of this curve is one
+    InputError naming the file and the line. A last line without its newline was cut by an
+    interruption: that speed is computed again.
+    """
+
+    def __init__(self, path, identity, resume, speeds=(), keys=()):
         self.path = path
         self.done = {}
         if path is None:
             return
-        if path.exists() and resume:
-            lines = path.read_text(encoding="utf-8").splitlines()
-            if not lines or json.loads(lines[0]) != identity:
-                raise InputError(f"--resume: {path} was written for another power curve (scenario, speeds, keys or "
-                                 "options differ); remove it or drop --resume")
-            for line in lines[1:]:
-                try:
-                    rec = json.loads(line)
-                except json.JSONDecodeError:
-                    break  # a line cut by an interruption: computed again
+        if os.path.lexists(path) and resume:
+            what = f"--resume: {path}"
+            text = read_user_text(path, what, MAX_TABLE_BYTES, nofollow=True)
+            lines = text.splitlines()
+            if text and not text.endswith("\n"):
+                lines = lines[:-1]  # a line cut by an interruption: computed again
+            if not lines or _json(lines[0]) != identity:
+                raise InputError(f"{what} was written for another power curve (scenario, speeds, keys or options "
+                                 "differ), or is not a power-curve checkpoint; remove it or drop --resume")
+            for n, line in enumerate(lines[1:], start=2):
+                rec = checked_point(_json(line), speeds, keys)
+                if rec is None:
+                    raise InputError(f"{what}, line {n}: not a point of this power curve (JSON with row: "
+                                     "wind_speed_m_s one of the curve's speeds, feasible, reason, power_W and the "
+                                     "reported numbers; updates: the varied keys); remove the file to compute again")
                 self.done[rec["row"]["wind_speed_m_s"]] = rec
             atomic_write_text(path, "\n".join([json.dumps(identity)] + [json.dumps(r) for r in self.done.values()])
                               + "\n")
@@ -108,9 +120,50 @@ class _Points:
     def put(self, rec):
         self.done[rec["row"]["wind_speed_m_s"]] = rec
         if self.path is not None:
-            with open(self.path, "a", encoding="utf-8") as fh:
+            with open_append(self.path) as fh:
                 fh.write(json.dumps(rec) + "\n")
                 fh.flush()
+
+
+def _json(line):
+    try:
+        return json.loads(line)
+    except (ValueError, RecursionError):
+        return None
+
+
+def _is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def checked_point(rec, speeds, keys):
+    """A checkpoint record ``{"row": ..., "updates": ...}`` of a curve at ``speeds`` over ``keys``, or None.
+
+    The row holds ``wind_speed_m_s`` (one of ``speeds``), ``feasible`` (true/false), ``reason``
+    (text), ``power_W``, ``loyd_limit_W`` and the ``REPORTED`` quantities (numbers, NaN allowed)
+    and, where feasible, a number for each varied key; ``updates`` is null or a section of a
+    number per varied key. Anything else (another type, a missing field) is not a point.
+    """
+    if not isinstance(rec, dict) or set(rec) != {"row", "updates"}:
+        return None
+    row, updates = rec["row"], rec["updates"]
+    if not isinstance(row, dict) or not _is_number(row.get("wind_speed_m_s")):
+        return None
+    if float(row["wind_speed_m_s"]) not in set(speeds):
+        return None
+    if not isinstance(row.get("feasible"), bool) or not isinstance(row.get("reason"), str):
+        return None
+    numbers = ("power_W", "loyd_limit_W") + REPORTED + (tuple(keys) if row["feasible"] else ())
+    if not all(_is_number(row.get(name)) for name in numbers):
+        return None
+    if set(row) - {"wind_speed_m_s", "feasible", "reason", *numbers, *keys}:
+        return None
+    if updates is not None and not (isinstance(updates, dict) and set(updates) <= set(keys)
+                                    and all(_is_number(v) for v in updates.values())):
+        return None
+    if row["feasible"] and keys and (updates is None or set(updates) != set(keys)):
+        return None
+    return rec
 
 
 def _row(speed, result, scenario, keys, values, objective, feasible, reason):
@@ -205,7 +258,8 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
         keys, box = [a.key for a in axes], [(a.lo, a.hi) for a in axes]
     identity = {"scenario": scenario.data, "speeds": speeds, "keys": keys, "bounds": box, "objective": objective,
                 "constraints": [str(c) for c in cons], "budget": budget, "seed": seed, "engine": engine}
-    points = _Points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)), resume)
+    points = _Points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)), resume,
+                     speeds, keys)
     rows, scenarios, x_start = [], {}, None
     bar = progress_bar(total=len(speeds), desc="power curve", unit="speed", enabled=progress,
                        initial=sum(v in points.done for v in speeds))

@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from ..io import atomic_save_figure
+from ..io import atomic_save_figure, make_dir
 from .labels import axis_label
 
 # name -> (x column, y column, x label, y label, tethered wing only, thesis figures: (rigid boom, tethered wing))
@@ -182,11 +182,15 @@ def _wanted(result, kinds):
     return [n for n in names if kinds is None or n in kinds]
 
 
+def figure_name(name, kind):
+    """The file name of the figure ``kind`` of a result called ``name``."""
+    return f"{name or 'result'}_{kind}.png"
+
+
 def write_result_figures(result, directory, kinds=None, dpi=110):
     """Write one PNG per figure kind into ``directory``; returns the paths."""
     ts = _series(result)
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
+    directory = make_dir(directory)  # a folder, never a link
     paths = []
     for name in _wanted(result, kinds):
         fig = Figure(figsize=(7.6, 4.0), layout="constrained")
@@ -195,8 +199,8 @@ def write_result_figures(result, directory, kinds=None, dpi=110):
         thesis = _draw(ax, ts, name, result)
         ref = f" (cf. thesis Fig. {thesis})" if thesis else ""
         ax.set_title(f"{result.name or result.system}: {name.replace('_', ' ')}{ref}", fontsize=9)
-        path = directory / f"{result.name or 'result'}_{name}.png"
-        atomic_save_figure(fig, path, dpi=dpi)
+        path = directory / figure_name(result.name, name)
+        atomic_save_figure(fig, path, dpi=dpi, own_dir=True)
         paths.append(path)
     return paths
 

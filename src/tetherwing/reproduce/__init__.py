@@ -3,8 +3,7 @@
 from __future__ import annotations
 
 import time
-from pathlib import Path
-
+from ..io import make_dir
 from . import analysis, appendix_b, budget, chapter2, chapter3, chapter4, common, render
 from .common import Context, Item
 
@@ -17,8 +16,7 @@ def reproduce(out="report", quick=False, log=print):
     Returns (items, headline rows, elapsed seconds).
     """
     t0 = time.perf_counter()
-    folder = Path(out)
-    folder.mkdir(parents=True, exist_ok=True)
+    folder = make_dir(out)  # a folder, never a link; every file in it is written with own_dir=True
     ctx = Context(folder, quick)
     common._run.cache_clear()  # each report runs its simulations afresh
     items = []

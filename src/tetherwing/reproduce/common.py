@@ -58,11 +58,11 @@ class Context:
         return self.out / name
 
     def save_csv(self, frame, name):
-        atomic_write_text(self.path(name), frame.to_csv(index=False))
+        atomic_write_text(self.path(name), frame.to_csv(index=False), own_dir=True)
         return name
 
     def save_fig(self, fig, name):
-        atomic_save_figure(fig, self.path(name), dpi=100)
+        atomic_save_figure(fig, self.path(name), dpi=100, own_dir=True)
         return name
 
     def save_animation(self, result, name, title, sets=1):
@@ -75,7 +75,7 @@ class Context:
         motion = run_scenario(result.scenario, engine=ENGINE, sample_dt=plan.dt_s / animation.FINE)
         animator = animation.Animator(motion, result, plan, dpi=64, title=title)
         uid = "anim-" + "".join(c if c.isalnum() else "-" for c in Path(name).stem)
-        atomic_write_text(self.path(name), animation.html_page(animator, title=title, uid=uid))
+        atomic_write_text(self.path(name), animation.html_page(animator, title=title, uid=uid), own_dir=True)
         return name
 
 

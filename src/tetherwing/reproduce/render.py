@@ -98,5 +98,5 @@ def page(title, preamble, headline, items, sections, folder):
 
 
 def write(folder, title, preamble, headline, items, sections):
-    atomic_write_text(folder / "report.md", markdown(title, preamble, headline, items, sections))
-    atomic_write_text(folder / "report.html", page(title, preamble, headline, items, sections, folder))
+    atomic_write_text(folder / "report.md", markdown(title, preamble, headline, items, sections), own_dir=True)
+    atomic_write_text(folder / "report.html", page(title, preamble, headline, items, sections, folder), own_dir=True)

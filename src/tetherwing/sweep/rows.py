@@ -19,6 +19,11 @@ RESULT_COLUMNS = (
 # list-valued columns (per cycle or set, per phase): Arrow lists of float64 in Parquet, JSON arrays in CSV;
 # NaN where a cycle or set has no average power
 LIST_COLUMNS = ("segment_durations_s", "segment_powers_W", "phase_energies_J", "phase_durations_s")
+# the type of every result column, so that a table read back (CSV above all) has the types it was written with
+COLUMN_TYPES = {c: "float" for c in RESULT_COLUMNS}
+COLUMN_TYPES.update({"completed": "bool", "failure_reason": "str", "failure_stall": "str", "failure_message": "str",
+                     "failure_phase": "int", "segments_completed": "int", "snaps": "int", "steps": "int",
+                     "rhs_evaluations": "int", "point": "int", **{c: "list" for c in LIST_COLUMNS}})
 
 _BASE = {}
 

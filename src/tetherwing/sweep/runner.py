@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import os
 from concurrent import futures
+from pathlib import Path
 
 from ..errors import InputError, max_workers, require_int_in, shown
-from ..io import STDOUT, check_output_file, exclusive
+from ..io import STDOUT, check_output_file, check_outputs, exclusive, lock_path
 from ..progress import progress_bar
 from .rows import RESULT_COLUMNS, evaluate_chunk
 from .spec import MAX_POINTS, SweepSpec
-from .store import Store, _pandas
+from .store import FORMATS, Store, _pandas, sidecar
 from .workers import worker_pool
 
 EXECUTORS = ("local", "dask")
@@ -75,10 +76,31 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
     if os.fspath(out) == STDOUT:
         raise InputError("--out -: a sweep's output is resumable and needs a file; leave out --out for CSV on "
                          "standard output")
-    check_output_file("--out", out, regular_only=True)
+    check_sweep_output("--out", out)
     with exclusive(out):
         store = Store(out, spec.digest(), total, resume)
         return _run(scenario, spec, store, total, columns, workers, executor, scheduler, chunk, progress)
+
+
+def side_files(out):
+    """The files a sweep into ``out`` writes beside it: [(path, role)], and its parts folder [(path, role, names)]."""
+    out = Path(out)
+    files = [(lock_path(out), "lock file")]
+    if out.suffix == ".csv":
+        files.append((sidecar(out), "identity sidecar"))
+    return files, [(out.with_name(out.name + ".parts"), "parts folder", ["manifest.json"], {".parquet", ".json"})]
+
+
+def check_sweep_output(flag, out, files=()):
+    """Refuse, before any point is computed, a sweep output (or a file beside it) that could not be written.
+
+    ``files``: more side files [(path, role)] of the command that runs the sweep (a figure).
+    """
+    check_output_file(flag, out, regular_only=True)
+    if Path(out).suffix not in FORMATS:
+        raise InputError(f"{flag} {out}: the file name must end in .parquet or .csv")
+    side, dirs = side_files(out)
+    check_outputs(flag, out, side + list(files), dirs)
 
 
 def _run(scenario, spec, store, total, columns, workers, executor, scheduler, chunk, progress):

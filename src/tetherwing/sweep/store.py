@@ -17,12 +17,13 @@ from __future__ import annotations
 import io
 import json
 import math
+import os
 import shutil
 from pathlib import Path
 
 from ..errors import InputError
-from ..io import MAX_TABLE_BYTES, atomic_write_bytes, atomic_write_text, read_user_bytes
-from .rows import LIST_COLUMNS
+from ..io import MAX_TABLE_BYTES, atomic_write_bytes, atomic_write_text, make_dir, read_user_bytes
+from .rows import COLUMN_TYPES, LIST_COLUMNS
 
 FORMATS = (".parquet", ".csv")
 IDENTITY_KEY = b"tetherwing.sweep"  # Parquet schema metadata: {"digest": ..., "points": ...}
@@ -40,8 +41,13 @@ def sidecar(path):
     return path.with_name(path.name + ".sweep.json")
 
 
-def read_table(path, what=None):
+def read_table(path, what=None, nofollow=False):
     """A sweep table (``.csv``, else Parquet) as a DataFrame, read with a size limit.
+
+    The result columns come back with the types they were written with (``rows.COLUMN_TYPES``):
+    text columns as text (an empty cell of a CSV file is the empty text, not NaN), counts as
+    integers, flags as booleans, lists as lists of floats; a column that does not hold its type is
+    refused. ``nofollow`` refuses a symbolic link (for the part files tetherwing wrote itself).
 
     Raises
     ------
@@ -51,23 +57,57 @@ def read_table(path, what=None):
     pd = _pandas()
     path = Path(path)
     what = what or str(path)
-    data = read_user_bytes(path, what, MAX_TABLE_BYTES)
+    data = read_user_bytes(path, what, MAX_TABLE_BYTES, nofollow=nofollow)
     if not data:
         raise InputError(f"{what}: the file is empty; expected a sweep table")
+    kind = "CSV" if path.suffix == ".csv" else "Parquet"
     try:
         if path.suffix == ".csv":
-            frame = pd.read_csv(io.BytesIO(data), keep_default_na=False, na_values=["", "nan", "NaN"])
+            text_columns = [c for c, t in COLUMN_TYPES.items() if t == "str"]
+            frame = pd.read_csv(io.BytesIO(data), keep_default_na=False, na_values=["", "nan", "NaN"],
+                                dtype={c: str for c in text_columns})
             for col in _lists(frame):
                 frame[col] = [[math.nan if v is None else float(v) for v in json.loads(cell)] for cell in frame[col]]
-            return frame
-        frame = pd.read_parquet(io.BytesIO(data))
-        for col in _lists(frame):
-            frame[col] = [[float(v) for v in cell] for cell in frame[col]]
-        return frame
+        else:
+            frame = pd.read_parquet(io.BytesIO(data))
+            for col in _lists(frame):
+                frame[col] = [[float(v) for v in cell] for cell in frame[col]]
     except Exception:  # pandas and pyarrow raise many kinds for malformed bytes; none may quote them
-        kind = "CSV" if path.suffix == ".csv" else "Parquet"
         raise InputError(f"{what}: not a readable {kind} table; expected a sweep written by tetherwing sweep") \
             from None
+    return _typed(frame, what)
+
+
+def _typed(frame, what):
+    """``frame`` with every known result column in its type (see ``read_table``)."""
+    pd = _pandas()
+    for col, kind in COLUMN_TYPES.items():
+        if col not in frame.columns or kind == "list":
+            continue
+        values = frame[col]
+        try:
+            if kind == "str":
+                frame[col] = values.where(values.notna(), "").astype(str)
+            elif kind == "bool":
+                if values.dtype != bool:
+                    text = values.astype(str).str.lower()
+                    if not text.isin(["true", "false", "1", "0", "1.0", "0.0"]).all():
+                        raise ValueError
+                    frame[col] = text.isin(["true", "1", "1.0"])
+            elif kind == "int":
+                numbers = pd.to_numeric(values, errors="raise").astype(float)
+                if not (numbers.notna() & (numbers == numbers.round())).all():
+                    raise ValueError
+                frame[col] = numbers.astype("int64")
+            else:
+                frame[col] = pd.to_numeric(values, errors="raise").astype(float)
+        except (ValueError, TypeError, OverflowError):
+            raise InputError(f"{what}: column {col} does not hold {_TYPE_WORDS[kind]}; expected a sweep written by "
+                             "tetherwing sweep") from None
+    return frame
+
+
+_TYPE_WORDS = {"str": "text", "bool": "true/false values", "int": "integers", "float": "numbers"}
 
 
 def _lists(frame):
@@ -101,13 +141,16 @@ def identity_of(path):
     try:
         if path.suffix == ".csv":
             side = sidecar(path)
-            if not side.exists():
+            if not os.path.lexists(side):
                 return None
-            return json.loads(read_user_bytes(side, str(side)))
-        import pyarrow.parquet as pq
+            known = json.loads(read_user_bytes(side, str(side), nofollow=True))
+        else:
+            import pyarrow.parquet as pq
 
-        meta = pq.read_schema(io.BytesIO(read_user_bytes(path, str(path), MAX_TABLE_BYTES))).metadata or {}
-        return json.loads(meta[IDENTITY_KEY]) if IDENTITY_KEY in meta else None
+            meta = pq.read_schema(io.BytesIO(read_user_bytes(path, str(path), MAX_TABLE_BYTES,
+                                                             nofollow=True))).metadata or {}
+            known = json.loads(meta[IDENTITY_KEY]) if IDENTITY_KEY in meta else None
+        return known if isinstance(known, dict) else None
     except InputError:
         raise
     except Exception:
@@ -143,7 +186,7 @@ class Store:
         self.identity = {"digest": digest, "points": total}
         self.parts = self.out.with_name(self.out.name + ".parts")
         manifest = self.parts / "manifest.json"
-        if self.out.exists():
+        if os.path.lexists(self.out):
             if not resume:
                 raise InputError(f"--out {out}: the file exists; add --resume to keep its points, or delete it")
             known = identity_of(self.out)
@@ -153,26 +196,28 @@ class Store:
             if known.get("digest") != digest:
                 raise InputError(f"--resume: {out} holds a different sweep (other scenario, keys or samples); "
                                  "delete it or use another --out")
-        if self.parts.exists():
+        if os.path.lexists(self.parts):
             if not resume:
                 raise InputError(f"--out {out}: an unfinished sweep is in {self.parts}; add --resume to continue it, "
                                  "or delete that folder")
+            make_dir(self.parts)  # a folder, never a link
             try:
-                known = json.loads(read_user_bytes(manifest, str(manifest)))
+                known = json.loads(read_user_bytes(manifest, str(manifest), nofollow=True))
             except (InputError, ValueError):
                 known = {}
             if not isinstance(known, dict) or known.get("digest") != digest:
                 raise InputError(f"--resume: {self.parts} belongs to a different sweep (other scenario, keys or "
                                  "samples); delete it or use another --out")
         else:
-            self.parts.mkdir(parents=True)
-            atomic_write_text(manifest, json.dumps(self.identity))
+            make_dir(self.parts)
+            atomic_write_text(manifest, json.dumps(self.identity), own_dir=True)
         self._n = len(list(self.parts.glob("part-*.parquet")))
 
     def _frames(self):
-        frames = [read_table(p) for p in sorted(self.parts.glob("part-*.parquet"))]
-        if self.out.exists():
-            frames.append(read_table(self.out))
+        frames = [_points(read_table(p, nofollow=True), p, self.identity["points"])
+                  for p in sorted(self.parts.glob("part-*.parquet"))]
+        if os.path.lexists(self.out):
+            frames.append(_points(read_table(self.out, nofollow=True), self.out, self.identity["points"]))
         return frames
 
     def done(self):
@@ -187,9 +232,9 @@ class Store:
 
         buf = io.BytesIO()
         pq.write_table(arrow_table(_pandas().DataFrame(rows)), buf)
-        while (self.parts / f"part-{self._n:06d}.parquet").exists():
+        while os.path.lexists(self.parts / f"part-{self._n:06d}.parquet"):
             self._n += 1
-        atomic_write_bytes(self.parts / f"part-{self._n:06d}.parquet", buf.getvalue())
+        atomic_write_bytes(self.parts / f"part-{self._n:06d}.parquet", buf.getvalue(), own_dir=True)
         self._n += 1
 
     def finalize(self, columns):
@@ -201,3 +246,16 @@ class Store:
         write_table(frame, self.out, self.identity)
         shutil.rmtree(self.parts, ignore_errors=True)
         return frame
+
+
+def _points(frame, path, total):
+    """``frame`` when its ``point`` column holds point indices of this sweep (0 .. total - 1), else one InputError."""
+    if "point" not in frame.columns:
+        raise InputError(f"--resume: {path} has no point column; expected a part written by tetherwing sweep "
+                         "(delete it to compute its points again)")
+    points = _pandas().to_numeric(frame["point"], errors="coerce")
+    if not (points.notna() & (points == points.round()) & (points >= 0) & (points < total)).all():
+        raise InputError(f"--resume: {path}: column point does not hold point indices in [0, {total - 1}]; delete it "
+                         "to compute its points again")
+    frame["point"] = points.astype("int64")
+    return frame
