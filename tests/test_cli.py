@@ -62,14 +62,15 @@ def test_text_summary(capsys):
     (["run", "no-such-preset"], "neither a scenario file nor a preset"),
     (["run", "missing.yaml"], "no such scenario file"),
     (["run", "rrs", "--set", "beta1_deg"], "expected KEY=VALUE"),
-    (["run", "rrs", "--set", "beta9_deg=3"], "beta9_deg: unknown key"),
+    (["run", "rrs", "--set", "beta9_deg=3"], "(9 characters): unknown key for a tethered-wing scenario; did you "
+                                             "mean 'beta5_deg'?"),
     (["run", "rrs", "--set", "wing.mass_kg=-2"], "wing.mass_kg: -2.0 is out of range"),
     (["run", "rrs", "--set", "nosuchkey=3"], "`tetherwing parameters` lists the keys"),
     (["run", "rrs", "--metric", "fast"], "invalid choice"),
     (["run"], "the following arguments are required"),
     (["sweep", "rrs", "--vary", "beta1_deg=60:70:3", "--workers", "abc"], "--workers: invalid int value"),
     (["no-such-command"], "invalid choice"),
-    (["show", "nope"], "unknown preset 'nope'"),
+    (["show", "nope"], "unknown preset (4 characters); presets: boom-fixed"),
 ])
 def test_bad_input_exits_2_with_one_line(args, needle):
     r = cli(*args)
@@ -87,7 +88,7 @@ def test_bad_file(tmp_path):
                  "colour: red}\n")
     r = cli("run", str(f))
     assert r.returncode == 2
-    assert "wing.colour: unknown key" in r.stderr and "Traceback" not in r.stderr
+    assert "bad.yaml, line 3, column 45: wing.(6 characters): unknown key" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_show_then_run_gives_the_presets_numbers(tmp_path, capsys):

@@ -182,14 +182,14 @@ def test_weibull_option_refuses_bad_values(text):
 
 def test_weibull_option_message():
     with pytest.raises(InputError, match=r"^--weibull: expected K,C with 0.1 <= K <= 100 \[-\] and 0 < C <= 1000 "
-                                         r"\[m/s\], got '2'$"):
+                                         r"\[m/s\], e.g. 2,8$"):
         parse_weibull("2")
     assert parse_weibull(" 2.0, 8 ") == Weibull(2.0, 8.0)
 
 
 @pytest.mark.parametrize("text", ["0", "-3", "x", "inf", "nan", "1e4"])
 def test_rayleigh_option_refuses_bad_values(text):
-    with pytest.raises(InputError, match=r"^--rayleigh: expected MEAN with 0 < MEAN <= 1000 \[m/s\], got "):
+    with pytest.raises(InputError, match=r"^--rayleigh: expected MEAN with 0 < MEAN <= 1000 \[m/s\], e.g. 6.5$"):
         parse_rayleigh(text)
     assert parse_rayleigh("6.5") == Rayleigh(6.5)
 

@@ -204,7 +204,7 @@ CASES = [
     ("plot-sweep-dev-zero", ["plot-sweep", "/dev/zero", "--x", "beta1_deg", "--out", F + "/adir/p.png"], 2,
      "not a regular file"),
     ("plot-sweep-missing-x", ["plot-sweep", F + "/sweep.parquet", "--x", "nosuch_deg", "--out", F + "/adir/p.png"],
-     2, "--x nosuch_deg"),
+     2, "--x (10 characters): not a column of this sweep"),
     ("plot-sweep-text-x", ["plot-sweep", F + "/sweep.parquet", "--x", "failure_reason", "--out",
                            F + "/adir/p.png"], 2, "not numeric"),
     ("plot-sweep-out-proc", ["plot-sweep", F + "/sweep.parquet", "--x", "beta1_deg", "--out", "/proc/p.png"], 2,

@@ -175,7 +175,7 @@ def test_resume_refuses_another_sweep(tmp_path):
     ("beta1_deg=1:2", "a grid needs N"),
     ("beta1_deg=a:2:3", "START and STOP must be numbers"),
     ("beta1_deg=1:2:0", "N must be an integer >= 1"),
-    ("beta9_deg=1:2:3", "beta9_deg: unknown key"),
+    ("beta9_deg=1:2:3", "--vary: (9 characters): unknown key"),
     ("polar.table=1:2:3", "not a number"),
 ])
 def test_bad_vary_exits_2(vary, needle):

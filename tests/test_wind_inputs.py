@@ -250,7 +250,7 @@ def test_zero_intensity_is_calm():
     (dict(dt_s=0.0), r"wind\.dt_s = 0"),
     (dict(dt_s=0.0001), r"wind\.dt_s = 0\.0001: .* more than 1000000 samples"),
     (dict(dt_s=0.7), r"wind\.dt_s = 0\.7: expected a divisor of wind\.duration_s = 600"),
-    (dict(spectrum="mann"), r"wind\.spectrum = 'mann': expected one of kaimal, von-karman"),
+    (dict(spectrum="mann"), r"wind\.spectrum = text of 4 characters: expected one of kaimal, von-karman"),
     (dict(seed=-1), r"wind\.seed"),
     (dict(seed=1.5), r"wind\.seed"),
     (dict(lateral=True, lateral_ratio=3.0), r"wind\.lateral_ratio = 3: expected a finite number in \[0, 2\]"),
@@ -367,9 +367,8 @@ def test_constant_file_reads_back_exactly(tmp_path):
     ("t_s,speed_m_s\n0,201\n", r"line 2, column speed_m_s: out of range"),
     ("t_s,speed_m_s,direction_deg\n0,8,400\n", r"line 2, column direction_deg: out of range; expected a finite "
                                                r"number in \[-360, 360\] \[deg\]"),
-    ("t_s,speed_m_s,gust\n0,8,1\n", r"column 3 of the header \(line 1\), 'gust', is not one of t_s, speed_m_s, "
-                                    r"direction_deg"),
-    ("t_s,speed_m_s,t_s\n0,8,1\n", r"column 3 of the header \(line 1\), 't_s', is repeated"),
+    ("t_s,speed_m_s,gust\n0,8,1\n", r"line 1, column 3 of the header is not one of t_s, speed_m_s, direction_deg"),
+    ("t_s,speed_m_s,t_s\n0,8,1\n", r"line 1, column 3 of the header repeats t_s"),
     ("t_s,speed_m_s\n0,8,3\n", r"line 2 has 3 cells; expected 2"),
     ("", r"the file is empty"),
     ("t_s,speed_m_s\n", r"no data rows after the header; expected 1 to 1000000"),

@@ -20,6 +20,35 @@ class MainGuardError(RuntimeError):
     """
 
 
+def named(text, known):
+    """``text`` itself where it is one of ``known`` (schema-defined names), else ``(N characters)``.
+
+    For a name in a message, e.g. an unknown key: the user's own text is never echoed.
+    """
+    if isinstance(text, str) and text in known:
+        return text
+    n = len(text) if isinstance(text, str) else 0
+    return f"({n} character{'s' if n != 1 else ''})"
+
+
+MAX_QUOTED = 200  # characters of one word of a message (a path) shown at most
+
+
+def bounded(message):
+    """``message`` with every word longer than ``MAX_QUOTED`` characters cut (a path of 100000 characters).
+
+    The last net before a message is printed: a message stays one short line whatever it names.
+    """
+    words = message.split(" ")
+    return " ".join(w if len(w) <= MAX_QUOTED else f"{w[:60]}...({len(w)} characters)" for w in words)
+
+
+def printable(message):
+    """``message`` with characters that are not printable (control characters, undecodable bytes) escaped."""
+    return "".join(c if c.isprintable() else f"\\x{ord(c) & 0xff:02x}" if ord(c) < 0x100 or 0xdc80 <= ord(c) <= 0xdcff
+                   else f"\\u{ord(c):04x}" for c in message)
+
+
 def require_int_at_least(name, value, low):
     """Raise InputError unless ``value`` is an integer >= ``low``."""
     if not isinstance(value, int) or isinstance(value, bool) or value < low:
@@ -42,14 +71,19 @@ def max_workers():
     return 2 * max(1, os.cpu_count() or 1)
 
 
-def shown(value):
-    """A value as an error message may show it: numbers and short names as themselves, other text by its length.
+def shown(value, known=()):
+    """A value as an error message may show it: numbers as themselves, text by its length only.
 
-    Scenario values can come from any file the user named; a long or odd string is shown by
-    its length only, so that no message quotes more than a short word of a file.
+    Scenario values, CSV cells and command-line text can come from any file the user named (a
+    secret, ``/etc/shadow``): no message quotes them. Text is shown as itself only where it is
+    one of ``known``, words the schema itself defines (a key, a section, a choice).
     """
     if isinstance(value, str):
-        return repr(value) if _NAME.fullmatch(value) else f"text of {len(value)} characters"
+        if value in known:
+            return repr(value)
+        return f"text of {len(value)} character{'s' if len(value) != 1 else ''}"
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) >= 10**30:
+        return f"an integer of about {int(value.bit_length() * 0.30103) + 1} digits"  # str() of 5000 digits raises
     if value is None or isinstance(value, (bool, int, float)):
         return repr(value)
     if isinstance(value, dict):

@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from .errors import InputError
+from .errors import InputError, shown
 
 DENSE_POINTS = 6          # inner samples per step: with the two ends, the 8 nodes of a degree-7 polynomial
 MIN_DT_S = 1e-6           # the finest interval accepted [s]
@@ -35,7 +35,7 @@ def check_dt(dt, flag="--dt"):
     try:
         value = float(dt)
     except (TypeError, ValueError):
-        raise InputError(f"{flag}: expected a number of seconds in [{MIN_DT_S:g}, {MAX_DT_S:g}], got {dt!r}") \
+        raise InputError(f"{flag}: expected a number of seconds in [{MIN_DT_S:g}, {MAX_DT_S:g}], got {shown(dt)}") \
             from None
     if not (math.isfinite(value) and MIN_DT_S <= value <= MAX_DT_S):
         raise InputError(f"{flag}: {value:g} s is out of range; expected a number of seconds in "

@@ -9,7 +9,7 @@ import numpy as np
 
 from .engines import SolverOptions, build_plan, get_engine
 from .engines.signals import aux_at_samples
-from .errors import InputError
+from .errors import InputError, shown
 from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SPEED, A_SPEED, A_TENSION, AUX_NAMES,
                              OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_ELECTRICAL, S_LIMIT_TIME, S_SLACK_TIME,
                              S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH,
@@ -45,7 +45,7 @@ def simulate(system, schedule, initial, *, engine=None, metric="accurate", solve
     Result
     """
     if metric not in METRICS:
-        raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {metric!r}")
+        raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {shown(metric, METRICS)}")
     solver = solver or SolverOptions()
     if sample_dt is not None:
         sample_dt = check_dt(sample_dt, "sample_dt")

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import sys
 
-from ..errors import InputError
+from ..errors import InputError, bounded, named, printable, shown
 from ..io import STDOUT, parse_value
 from ..scenario import load
+from ..scenario.schema import schema_names
 
 EXIT_OK = 0
 EXIT_INCOMPLETE = 1
@@ -19,8 +20,8 @@ def parse_assignments(items, flag="--set"):
     for item in items or ():
         key, sep, value = item.partition("=")
         if not sep or not key.strip():
-            raise InputError(f"{flag} {item!r}: expected KEY=VALUE, e.g. {flag} schedule.beta1_deg=60")
-        out[key.strip()] = parse_value(value.strip(), origin=f"{flag} {key.strip()}")
+            raise InputError(f"{flag}: expected KEY=VALUE, e.g. {flag} schedule.beta1_deg=60, got {shown(item)}")
+        out[key.strip()] = parse_value(value.strip(), origin=f"{flag} {named(key.strip(), schema_names())}")
     return out
 
 
@@ -34,7 +35,8 @@ def load_with_overrides(spec, assignments, engine=None):
 
 
 def fail(message):
-    print(f"tetherwing: error: {message}", file=sys.stderr)
+    """Print the one line of a refusal (every long word cut, unprintable characters escaped); exit status 2."""
+    print(f"tetherwing: error: {printable(bounded(message))}", file=sys.stderr)
     return EXIT_BAD_INPUT
 
 

@@ -15,9 +15,39 @@ COMMANDS = (run.add_parser, catalog.add_parsers, bridle.add_parser, sweep.add_pa
             schema.add_parser)
 
 
+_ARGV = []  # the command line being parsed, so that its own text is never quoted back (see _Parser.error)
+
+
+def _vocabulary(parser, words=None):
+    """Every option, command name and choice a parser (and its subparsers) defines."""
+    words = set() if words is None else words
+    for action in parser._actions:
+        words.update(action.option_strings)
+        if isinstance(action, argparse._SubParsersAction):
+            for name, sub in action.choices.items():
+                words.add(name)
+                _vocabulary(sub, words)
+        elif action.choices:
+            words.update(str(c) for c in action.choices)
+    return words
+
+
+def unquoted(message, argv, known):
+    """``message`` with every word of ``argv`` that ``known`` does not define replaced by its length.
+
+    argparse quotes what it did not understand (``invalid choice: 'x'``, ``unrecognized arguments:
+    ...``); the command line may carry anything, so its words are named by length only.
+    """
+    for word in sorted({w for w in argv if w not in known and len(w) >= 2}, key=len, reverse=True):
+        for form in (repr(word), word):
+            message = message.replace(form, f"({len(word)} characters)")
+    return message
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message):
         # one line, like every other bad-input error; the usage is one --help away
+        message = unquoted(message, _ARGV, _vocabulary(self) | {self.prog, *self.prog.split()})
         raise SystemExit(fail(f"{message} (see {self.prog} --help)"))
 
 
@@ -34,6 +64,7 @@ def build_parser():
 
 def main(argv=None):
     parser = build_parser()
+    _ARGV[:] = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
     if args.command in ("run", "sweep", "optimize", "analyze", "reproduce", "bench", "power-curve", "robustness",
                         "animate"):

@@ -7,6 +7,7 @@ import warnings
 from ..engines import ENGINES
 from ..errors import InputError
 from ..optimize import METHODS, QUANTITIES, optimize, scenario_path
+from ..sweep.spec import vary_flag
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
 
 
@@ -39,12 +40,13 @@ def _bounds(items):
     for text in items:
         key, sep, rng = text.partition("=")
         parts = rng.split(":")
-        if not sep or len(parts) != 2:
-            raise InputError(f"--vary {text!r}: expected KEY=LO:HI, e.g. --vary beta1_deg=50:80")
+        flag = vary_flag(key.strip())
+        if not sep or len(parts) != 2 or not key.strip():
+            raise InputError(f"{flag}: expected KEY=LO:HI, e.g. --vary beta1_deg=50:80")
         try:
             out[key.strip()] = (float(parts[0]), float(parts[1]))
         except ValueError:
-            raise InputError(f"--vary {text!r}: LO and HI must be numbers") from None
+            raise InputError(f"{flag}: LO and HI must be numbers") from None
     if not out:
         raise InputError("--vary: give at least one KEY=LO:HI")
     return out

@@ -50,12 +50,14 @@ def add_parser(sub):
 
 
 def _distribution(args):
-    if args.weibull:
+    if args.weibull is not None:  # an empty value is refused by the parser, not taken for no distribution
         return parse_weibull(args.weibull)
-    if args.rayleigh:
+    if args.rayleigh is not None:
         return parse_rayleigh(args.rayleigh)
-    if args.wind_histogram:
-        return read_histogram(args.wind_histogram, "--wind-histogram")
+    if args.wind_histogram is not None:
+        if not args.wind_histogram:
+            raise InputError("--wind-histogram: empty path; expected a CSV file (speed_m_s, hours)")
+        return read_histogram(args.wind_histogram, f"--wind-histogram {args.wind_histogram}")
     return None
 
 

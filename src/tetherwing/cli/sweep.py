@@ -79,7 +79,10 @@ def plot_main(args):
                          "file written by tetherwing sweep --out")
     if len(frame) == 0:
         raise InputError(f"{args.file}: the sweep has no rows; expected at least one point")
-    fig = sweep_figure(frame, args.x, args.y, args.z, heatmap=args.map)
+    from ..scenario.schema import schema_names
+    from ..sweep import RESULT_COLUMNS
+    fig = sweep_figure(frame, args.x, args.y, args.z, heatmap=args.map,
+                       known=schema_names() | set(RESULT_COLUMNS) | {"point"})
     atomic_save_figure(fig, out, dpi=110, stream_ok=True)
     print(f"figure: {out}")
     return EXIT_OK

@@ -1,6 +1,6 @@
 """Integration engines behind one contract (``base``): ``engine.run(plan, record) -> EngineOutput``."""
 
-from ..errors import InputError
+from ..errors import InputError, shown
 from .base import Engine
 from .compiled import CompiledEngine
 from .options import SolverOptions
@@ -23,7 +23,7 @@ def get_engine(engine=None):
     try:
         return ENGINES[engine]()
     except (KeyError, TypeError):
-        raise InputError(f"engine: unknown engine {engine!r}; choose one of {', '.join(sorted(ENGINES))}, "
+        raise InputError(f"engine: unknown engine {shown(engine, ENGINES)}; choose one of {', '.join(sorted(ENGINES))}, "
                          "or pass an Engine subclass") from None
 
 

@@ -8,7 +8,7 @@ from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
-from ..errors import InputError
+from ..errors import InputError, named
 from ..models import Polar
 from .reading import read_user_text
 
@@ -19,6 +19,9 @@ BUILTIN_POLARS = {
         "from Sheldahl and Klimas (1981), SAND80-2114",
     ),
 }
+
+
+DEFAULT_COLUMNS = ("alpha_deg", "cl", "cd")  # names the schema itself gives (its defaults)
 
 
 def read_polar_csv(path, lift_column="cl", drag_column="cd", name=None, source=""):
@@ -47,15 +50,17 @@ def parse_polar_csv(text, lift_column, drag_column, name, source):
         rows = list(csv.reader(line for line in text.splitlines()
                                if line.strip() and not line.lstrip().startswith("#")))
     except csv.Error:
-        raise InputError(f"polar {name!r}: not a CSV table; expected a header row alpha_deg, "
-                         f"{lift_column}, {drag_column} and numeric rows") from None
+        raise InputError(f"polar {name!r}: not a CSV table; expected a header row with alpha_deg and the lift and "
+                         "drag columns, then numeric rows") from None
     if not rows:
         raise InputError(f"polar {name!r}: the file is empty")
     header = [h.strip() for h in rows[0]]
-    for col in ("alpha_deg", lift_column, drag_column):
+    # a column name the scenario gives is its own text: shown where it is the schema's default, else by its key
+    for col, key in (("alpha_deg", None), (lift_column, "polar.lift_column"), (drag_column, "polar.drag_column")):
         if col not in header:
-            raise InputError(f"polar {name!r}: no column {col!r} in the header (line 1); expected a header row "
-                             f"with alpha_deg, {lift_column}, {drag_column}")
+            what = f"no column {col!r}" if col in DEFAULT_COLUMNS else f"no column of the name {key} gives"
+            raise InputError(f"polar {name!r}: {what} in the header (line 1); expected a header row with alpha_deg "
+                             "and the columns polar.lift_column and polar.drag_column name")
     ia, il, idr = header.index("alpha_deg"), header.index(lift_column), header.index(drag_column)
     alpha, cl, cd = [], [], []
     for n, row in enumerate(rows[1:], start=2):
@@ -64,8 +69,8 @@ def parse_polar_csv(text, lift_column, drag_column, name, source):
             cl.append(float(row[il]))
             cd.append(float(row[idr]))
         except (ValueError, IndexError):
-            raise InputError(f"polar {name!r}: line {n} is not numeric in alpha_deg, {lift_column}, {drag_column}") \
-                from None
+            raise InputError(f"polar {name!r}: line {n} is not numeric in alpha_deg, the lift or the drag column; "
+                             "expected a number in each") from None
     for n, a in enumerate(alpha, start=2):
         if not math.isfinite(a):
             raise InputError(f"polar {name!r}: line {n} has a non-finite alpha_deg")
@@ -78,7 +83,8 @@ def builtin_polar(name="naca0015_table_b1", lift_column="cl", drag_column="cd"):
     try:
         filename, source = BUILTIN_POLARS[name]
     except KeyError:
-        raise InputError(f"polar.table: unknown built-in polar {name!r}; built-in: {', '.join(BUILTIN_POLARS)}, "
+        raise InputError(f"polar.table: unknown built-in polar {named(name, BUILTIN_POLARS)}; built-in: "
+                         f"{', '.join(BUILTIN_POLARS)}, "
                          "or give a path to a CSV file") from None
     text = resources.files("tetherwing.data").joinpath(filename).read_text(encoding="utf-8")
     return parse_polar_csv(text, lift_column, drag_column, name, source)

@@ -41,6 +41,26 @@ MAX_INT = 2**63         # larger integers would overflow the float conversion of
 _NO_KEY = object()
 
 
+class Mapping(dict):
+    """A YAML mapping as a dict that also knows where each of its keys and values is in the text.
+
+    ``marks[key]`` is ``(line, column)`` of the value (1-based), ``key_marks[key]`` that of the
+    key, so that a message about a key can name its place in the file without quoting the file.
+    """
+
+    def __init__(self):
+        super().__init__()
+        self.marks = {}
+        self.key_marks = {}
+
+
+def place(mapping, key, of_key=False):
+    """``line N, column M`` of ``key`` (or its value) in the mapping it came from, or ``""`` where unknown."""
+    marks = getattr(mapping, "key_marks" if of_key else "marks", None) or {}
+    at = marks.get(key)
+    return f"line {at[0]}, column {at[1]}" if at else ""
+
+
 def _kind(value):
     if value is None:
         return "null"
@@ -75,6 +95,10 @@ def load_yaml(text, origin="<scenario>"):
     aliases of single values are kept. Every problem is one InputError line naming ``origin``
     and a line number, never quoting the text.
     """
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError as exc:  # undecodable bytes of the command line (surrogate escapes)
+        raise InputError(f"{origin}: not UTF-8 text (character {exc.start + 1}); expected UTF-8 text") from None
     loader = _Loader(text)
     mark = [None]
 
@@ -87,23 +111,25 @@ def load_yaml(text, origin="<scenario>"):
         scalars = {}         # anchor -> value (only single values may be aliased)
         result, documents, nodes = None, 0, 0
 
-        def add(value):
+        def add(value, at):
             nonlocal result
             if not stack:
                 result = value
                 return
             frame = stack[-1]
+            where = (at.line + 1, at.column + 1)
             if isinstance(frame[0], list):
                 frame[0].append(value)
             elif frame[1] is _NO_KEY:
                 if not isinstance(value, str):
                     refuse(f"a key must be text (quote it), got {_kind(value)}")
                 if value in frame[0]:
-                    refuse(f"key {value[:40]!r} appears twice in the same section" if value.isidentifier()
-                           else "a key appears twice in the same section")
+                    refuse("a key appears twice in the same section")
                 frame[1] = value
+                frame[0].key_marks[value] = where
             else:
                 frame[0][frame[1]] = value
+                frame[0].marks[frame[1]] = where
                 frame[1] = _NO_KEY
 
         while loader.check_event():
@@ -116,7 +142,8 @@ def load_yaml(text, origin="<scenario>"):
                 continue
             if not isinstance(event, yaml.NodeEvent):
                 if isinstance(event, yaml.CollectionEndEvent):
-                    add(stack.pop()[0])
+                    container, _, start = stack.pop()
+                    add(container, start)
                 continue
             nodes += 1
             if nodes > MAX_NODES:
@@ -127,18 +154,19 @@ def load_yaml(text, origin="<scenario>"):
             if isinstance(event, yaml.AliasEvent):
                 if event.anchor not in scalars:
                     refuse("an alias (*name) of a section or list; only single values can be aliased")
-                add(scalars[event.anchor])
+                add(scalars[event.anchor], event.start_mark)
             elif isinstance(event, yaml.ScalarEvent):
                 value = _scalar(loader, event, refuse)
                 if event.anchor is not None:
                     scalars[event.anchor] = value
-                add(value)
+                add(value, event.start_mark)
             else:  # the start of a mapping or a list
                 if stack and isinstance(stack[-1][0], dict) and stack[-1][1] is _NO_KEY:
                     refuse("a key must be text (quote it), got a section or list")
                 if len(stack) >= MAX_DEPTH:
                     refuse(f"nested deeper than {MAX_DEPTH} levels; a scenario has two")
-                stack.append([{} if isinstance(event, yaml.MappingStartEvent) else [], _NO_KEY])
+                stack.append([Mapping() if isinstance(event, yaml.MappingStartEvent) else [], _NO_KEY,
+                              event.start_mark])
         return result
     except yaml.YAMLError as exc:
         at = getattr(exc, "problem_mark", None)

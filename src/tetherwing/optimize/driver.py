@@ -8,7 +8,7 @@ from typing import Dict, List
 
 import numpy as np
 
-from ..errors import SEED_MAX, InputError, max_workers, require_int_in
+from ..errors import SEED_MAX, InputError, max_workers, require_int_in, shown
 from ..progress import progress_bar
 from ..sweep.spec import Axis, check_axes
 from ..sweep.workers import worker_pool
@@ -153,7 +153,7 @@ def run_method(method, evaluator, lower, upper, x0, budget, seed, polish, de_x0=
     elif method == "nelder-mead":
         _nelder_mead(evaluator, lower, upper, x0, budget)
     else:
-        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
+        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {shown(method, METHODS)}")
     if polish:
         best = evaluator.best()
         if best is not None and best["feasible"]:
@@ -182,12 +182,12 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_
     ``de_x0`` seeds differential evolution's population with the scenario's own values of the keys.
     """
     if method not in METHODS:
-        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
+        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {shown(method, METHODS)}")
     require_int_in("--budget", budget, 4, MAX_BUDGET)
     require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
     require_int_in("--seed", seed, 0, SEED_MAX)
     if sense not in ("max", "min"):
-        raise InputError(f"sense: expected max or min, got {sense!r}")
+        raise InputError(f"sense: expected max or min, got {shown(sense, ('max', 'min'))}")
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
           for k, lo, hi in zip(keys, lower, upper)]
     cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List
 
-from ..errors import InputError
+from ..errors import InputError, named
 from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 from ..progress import progress_bar
 from ..scenario import Scenario
@@ -74,12 +74,16 @@ def wind_speeds(text):
         if len(parts) != 3:
             raise ValueError
     except (ValueError, IndexError):
-        raise InputError(f"--wind {text!r}: expected START:STOP:N, e.g. --wind 4:20:9") from None
-    if not (math.isfinite(start) and math.isfinite(stop) and 0.01 <= start < stop <= 200.0):
-        raise InputError(f"--wind {text!r}: START and STOP must satisfy 0.01 <= START < STOP <= 200 [m s⁻¹]")
-    if not 2 <= n <= MAX_SPEEDS:
-        raise InputError(f"--wind {text!r}: N must be an integer in [2, {MAX_SPEEDS}]")
-    return [start + (stop - start) * k / (n - 1) for k in range(n)]
+        raise InputError("--wind: expected START:STOP:N, e.g. --wind 4:20:9") from None
+    if not (math.isfinite(start) and math.isfinite(stop) and 0.01 <= start <= stop <= 200.0):
+        raise InputError("--wind: START and STOP must satisfy 0.01 <= START <= STOP <= 200 [m s⁻¹]")
+    if not 1 <= n <= MAX_SPEEDS:
+        raise InputError(f"--wind: N must be an integer in [1, {MAX_SPEEDS}]")
+    if n == 1 and start != stop:
+        raise InputError("--wind: one speed (N = 1) needs START = STOP, e.g. --wind 10:10:1")
+    if n > 1 and start == stop:
+        raise InputError(f"--wind: START equals STOP with N = {n} > 1; expected START < STOP, or N = 1")
+    return [start] if n == 1 else [start + (stop - start) * k / (n - 1) for k in range(n)]
 
 
 class _Points:
@@ -247,7 +251,7 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
             any(b <= a for a, b in zip(speeds, speeds[1:])) or len(speeds) > MAX_SPEEDS:
         raise InputError(f"--wind: expected 1 to {MAX_SPEEDS} increasing speeds in [0.01, 200] [m s⁻¹]")
     if QUANTITIES.get(objective, ("",))[0] != "W":
-        raise InputError(f"--objective {objective}: expected a power quantity [W]: "
+        raise InputError(f"--objective {named(objective, QUANTITIES)}: expected a power quantity [W]: "
                          + ", ".join(k for k, v in QUANTITIES.items() if v[0] == "W"))
     cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
     keys, box = [], []

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 
-from ..errors import InputError
+from ..errors import InputError, named, shown
 
 
 def _lengths(result, scenario):
@@ -52,7 +53,7 @@ QUANTITIES = {
 
 def quantity(name):
     if name not in QUANTITIES:
-        raise InputError(f"{name}: unknown quantity; choose one of {', '.join(QUANTITIES)}")
+        raise InputError(f"{named(name, QUANTITIES)}: unknown quantity; choose one of {', '.join(QUANTITIES)}")
     return QUANTITIES[name]
 
 
@@ -76,12 +77,16 @@ class Constraint:
 def parse_constraint(text):
     m = re.fullmatch(r"\s*([A-Za-z_][A-Za-z0-9_]*)\s*(<=|>=)\s*([-+0-9.eE]+)\s*", text)
     if not m:
-        raise InputError(f"--constraint {text!r}: expected QUANTITY<=VALUE or QUANTITY>=VALUE, "
-                         "e.g. --constraint tension_min_N>=0")
+        raise InputError("--constraint: expected QUANTITY<=VALUE or QUANTITY>=VALUE, e.g. --constraint "
+                         f"tension_min_N>=0, got {shown(text)}")
     name, op, value = m.groups()
-    quantity(name)
+    if name not in QUANTITIES:
+        raise InputError(f"--constraint {named(name, QUANTITIES)}: unknown quantity; choose one of "
+                         f"{', '.join(QUANTITIES)}")
     try:
         bound = float(value)
     except ValueError:
-        raise InputError(f"--constraint {text!r}: {value!r} is not a number") from None
+        bound = math.nan
+    if not math.isfinite(bound):
+        raise InputError(f"--constraint {name}: the bound is not a finite number; expected e.g. {name}{op}0")
     return Constraint(name, op, bound)

@@ -12,7 +12,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from ..errors import InputError, shown
+from ..errors import _NAME, InputError, named
 from .labels import axis_label
 
 # marker and colour per reason of failure, in this order; others cycle through the rest
@@ -27,18 +27,22 @@ UNITS = {"average_power_W": "Average power [W]", "average_power_thesis_W": "Aver
          "loyd_ratio": "Loyd ratio [-]", "tension_max_N": "Maximum tension [N]", "tension_min_N": "Minimum tension [N]"}
 
 
-def _column(frame, key, flag):
-    """The column ``key`` names (a full ``section.key`` or a unique key name), numeric."""
+def _column(frame, key, flag, known):
+    """The column ``key`` names (a full ``section.key`` or a unique key name), numeric.
+
+    Messages show the key and the file's columns only where they are in ``known`` (the names a sweep
+    writes): the file may not be what it claims, and the option's text is the user's own.
+    """
     from pandas.api.types import is_bool_dtype, is_numeric_dtype
 
     names = [c for c in frame.columns if isinstance(c, str)]
     hits = [key] if key in names else [c for c in names if c.endswith("." + key)]
     if len(hits) != 1:
-        # the columns are listed as names only (see errors.shown): the file may not be what it claims
-        listed = ", ".join(c for c in names if shown(c) == repr(c))
-        raise InputError(f"{flag} {key}: not a column of this sweep; columns: {listed}")
+        listed = ", ".join(c for c in names if c in known)
+        raise InputError(f"{flag} {named(key, known)}: not a column of this sweep; columns: {listed}")
     if not is_numeric_dtype(frame[hits[0]]) or is_bool_dtype(frame[hits[0]]):
-        raise InputError(f"{flag} {key}: column {hits[0]} is not numeric; expected a varied key or a numeric result")
+        raise InputError(f"{flag} {named(key, known)}: column {named(hits[0], known)} is not numeric; expected a "
+                         "varied key or a numeric result")
     return hits[0]
 
 
@@ -102,11 +106,16 @@ def failure_strip(strip, frame, x):
     return handles
 
 
-def sweep_figure(frame, x, y=None, z="average_power_W", heatmap=False):
-    """Matplotlib Figure of column ``z`` against key ``x`` (lines per ``y``, or a map over x, y)."""
-    xc = _column(frame, x, "--x")
-    yc = _column(frame, y, "--y") if y else None
-    zc = _column(frame, z, "--z")
+def sweep_figure(frame, x, y=None, z="average_power_W", heatmap=False, known=None):
+    """Matplotlib Figure of column ``z`` against key ``x`` (lines per ``y``, or a map over x, y).
+
+    ``known``: the column names messages may show (default: those of the short-name form).
+    """
+    if known is None:
+        known = {c for c in frame.columns if isinstance(c, str) and _NAME.fullmatch(c)}
+    xc = _column(frame, x, "--x", known)
+    yc = _column(frame, y, "--y", known) if y else None
+    zc = _column(frame, z, "--z", known)
     ok = frame["completed"].astype(bool)
     fig = Figure(figsize=(7.6, 4.8), layout="constrained")
     FigureCanvasAgg(fig)

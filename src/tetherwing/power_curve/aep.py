@@ -48,11 +48,6 @@ def _readonly(values):
     return a
 
 
-def _arg(text):
-    """A command-line value as a message shows it: short printable text quoted, anything else by its length."""
-    if isinstance(text, str) and len(text) <= 40 and text.isprintable():
-        return repr(text)
-    return shown(text)
 
 
 def _number_in(name, value, low, high, low_open=False):
@@ -487,7 +482,7 @@ def annual_energy(speeds_m_s, power_W, distribution, *, hours_per_year=HOURS_PER
 def parse_weibull(text, option="--weibull"):
     """``"K,C"`` from the command line as a Weibull; ``option`` names the option in errors."""
     expected = (f"{option}: expected K,C with {K_MIN:g} <= K <= {K_MAX:g} [-] and 0 < C <= {MAX_SPEED_M_S:g} "
-                f"[m/s], got {_arg(text)}")
+                "[m/s], e.g. 2,8")  # the text itself is never quoted
     parts = text.split(",") if isinstance(text, str) else []
     if len(parts) != 2:
         raise InputError(expected)
@@ -502,7 +497,7 @@ def parse_weibull(text, option="--weibull"):
 
 def parse_rayleigh(text, option="--rayleigh"):
     """``"MEAN"`` from the command line as a Rayleigh; ``option`` names the option in errors."""
-    expected = f"{option}: expected MEAN with 0 < MEAN <= {MAX_SPEED_M_S:g} [m/s], got {_arg(text)}"
+    expected = f"{option}: expected MEAN with 0 < MEAN <= {MAX_SPEED_M_S:g} [m/s], e.g. 6.5"
     try:
         mean = float(text)
     except (TypeError, ValueError):

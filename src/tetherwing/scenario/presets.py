@@ -6,7 +6,7 @@ import os
 from importlib import resources
 from pathlib import Path
 
-from ..errors import InputError
+from ..errors import InputError, named
 from .scenario import load_scenario, scenario_from_text
 
 
@@ -23,7 +23,7 @@ def preset_names():
 def preset_text(name):
     files = _files()
     if name not in files:
-        raise InputError(f"unknown preset {name!r}; presets: {', '.join(sorted(files))}")
+        raise InputError(f"unknown preset {named(name, files)}; presets: {', '.join(sorted(files))}")
     return files[name].read_text(encoding="utf-8")
 
 
@@ -42,4 +42,4 @@ def load(spec):
         return load_scenario(path)
     if spec in _files():
         return load_preset(spec)
-    raise InputError(f"{spec!r} is neither a scenario file nor a preset; presets: {', '.join(preset_names())}")
+    raise InputError(f"{spec} is neither a scenario file nor a preset; presets: {', '.join(preset_names())}")

@@ -8,25 +8,44 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..errors import InputError, shown
+from ..errors import InputError, named, shown
 from ..io import format_value, load_yaml, read_user_text
+from ..io.yaml_text import place
 from .schema import (MAX_LIST, REQUIRED, SCHEDULES, SYSTEM_SECTIONS, TOP, Field, is_finite_number, list_fields,
-                     sections_for)
+                     schema_names, sections_for)
 
 TOP_KEYS = {f.key: f for f in TOP}
 _ELEMENT = {f.key: replace(f, type="float", nullable=False) for f in list_fields()}  # one entry of a list key
 MAX_SCENARIO_BYTES = 2**20  # a complete scenario is about 5 kB [bytes]
 
 
+NAMES = schema_names()
+
+
 def _suggest(word, options):
+    """``; did you mean X?`` with X the closest of ``options`` (names the schema defines), or nothing."""
+    if not isinstance(word, str) or len(word) > 200:
+        return ""
     close = difflib.get_close_matches(word, list(options), n=1, cutoff=0.6)
     return f"; did you mean {close[0]!r}?" if close else ""
 
 
+def _at(mapping, key, of_key=False):
+    """``line N, column M: `` of a key (or its value) of a mapping read from a file, else ``""``."""
+    where = place(mapping, key, of_key)
+    return f"{where}: " if where else ""
+
+
+def _checked(mapping, path, f, value):
+    try:
+        return _check_value(path, f, value)
+    except InputError as exc:
+        raise InputError(f"{_at(mapping, f.key)}{exc}") from None
+
+
 def _bare(key):
-    """A key as messages show it: a short name as itself, anything else by its length (see ``shown``)."""
-    text = shown(key)
-    return text[1:-1] if text.startswith("'") else f"({text})"
+    """A key as messages show it: a name the schema defines as itself, anything else by its length."""
+    return named(key, NAMES) if isinstance(key, str) else f"({shown(key)})"
 
 
 def _check_value(path, f: Field, value):
@@ -55,10 +74,15 @@ def _check_value(path, f: Field, value):
     elif f.type == "str":
         if not isinstance(value, str):
             raise InputError(f"{path}: expected text, got {shown(value)}")
+        try:
+            value.encode("utf-8")
+        except UnicodeEncodeError:  # undecodable bytes of a command line or a caller's text
+            raise InputError(f"{path}: not UTF-8 text; expected UTF-8 text") from None
         return value
     elif f.type == "choice":
         if value not in f.choices:
-            raise InputError(f"{path}: expected {f.range_text()}, got {shown(value)}{_suggest(str(value), f.choices)}")
+            raise InputError(f"{path}: expected {f.range_text()}, got {shown(value, NAMES)}"
+                             f"{_suggest(value, f.choices)}")
         return value
     lo_bad = f.low is not None and (value <= f.low if f.open_low else value < f.low)
     hi_bad = f.high is not None and (value >= f.high if f.open_high else value > f.high)
@@ -89,35 +113,36 @@ class Scenario:
             raise InputError("the scenario must be a mapping of sections (wind:, wing:, ...)")
         system = raw.get("system")
         if system not in SYSTEM_SECTIONS:
-            raise InputError(f"system: expected one of {', '.join(SYSTEM_SECTIONS)}, got {shown(system)}")
+            raise InputError(f"{_at(raw, 'system')}system: expected one of {', '.join(SYSTEM_SECTIONS)}, got "
+                             f"{shown(system, NAMES)}")
         sched = raw.get("schedule")
         if not isinstance(sched, Mapping):
-            raise InputError("schedule: required section with a 'kind' key "
+            raise InputError(f"{_at(raw, 'schedule')}schedule: required section with a 'kind' key "
                              f"({', '.join(SCHEDULES[system])})")
         kind = sched.get("kind")
         if kind not in SCHEDULES[system]:
-            raise InputError(f"schedule.kind: expected one of {', '.join(SCHEDULES[system])} for system {system}, "
-                             f"got {shown(kind)}")
+            raise InputError(f"{_at(sched, 'kind')}schedule.kind: expected one of {', '.join(SCHEDULES[system])} "
+                             f"for system {system}, got {shown(kind, NAMES)}")
         sections = sections_for(system, kind)
         for key in raw:
             if key not in TOP_KEYS and key not in sections:
-                raise InputError(f"{_bare(key)}: unknown section or key for a {system} scenario"
-                                 f"{_suggest(str(key), list(TOP_KEYS) + list(sections))}")
+                raise InputError(f"{_at(raw, key, of_key=True)}{_bare(key)}: unknown section or key for a {system} "
+                                 f"scenario{_suggest(key, list(TOP_KEYS) + list(sections))}")
         for name, fields in sections.items():  # strict first: any unknown key anywhere is the error
             section = raw.get(name) or {}
             if not isinstance(section, Mapping):
-                raise InputError(f"{name}: must be a section of keys, got {shown(section)}")
+                raise InputError(f"{_at(raw, name)}{name}: must be a section of keys, got {shown(section)}")
             known = [f.key for f in fields]
             for key in section:
                 if key not in known:
-                    raise InputError(f"{name}.{_bare(key)}: unknown key{_suggest(str(key), known)}; "
-                                     f"{name} takes {', '.join(known)}")
+                    raise InputError(f"{_at(section, key, of_key=True)}{name}.{_bare(key)}: unknown key"
+                                     f"{_suggest(key, known)}; {name} takes {', '.join(known)}")
         data = {}
         for f in TOP:
             value = raw.get(f.key, f.default)
             if value is REQUIRED:
                 raise InputError(f"{f.key}: required")
-            data[f.key] = _check_value(f.key, f, value)
+            data[f.key] = _checked(raw, f.key, f, value)
         for name, fields in sections.items():
             section = raw.get(name) or {}
             out = {}
@@ -126,7 +151,7 @@ class Scenario:
                 if value is REQUIRED:
                     raise InputError(f"{name}.{f.key}: required ({f.range_text()}"
                                      f"{'' if f.unit == '-' else ' [' + f.unit + ']'})")
-                out[f.key] = _check_value(f"{name}.{f.key}", f, value)
+                out[f.key] = _checked(section, f"{name}.{f.key}", f, value)
             data[name] = out
         from .checks import check_consistency
         check_consistency(data)
@@ -156,10 +181,11 @@ class Scenario:
         if "." in key:
             sec, _, leaf = key.partition(".")
             if sec not in sections:
-                raise InputError(f"{key}: unknown section {sec!r}{_suggest(sec, sections)}")
+                raise InputError(f"{_bare(key)}: unknown section {_bare(sec)}{_suggest(sec, sections)}")
             names = [f.key for f in sections[sec]]
             if leaf not in names:
-                raise InputError(f"{key}: unknown key{_suggest(leaf, names)}; {sec} takes {', '.join(names)}")
+                raise InputError(f"{sec}.{_bare(leaf)}: unknown key{_suggest(leaf, names)}; {sec} takes "
+                                 f"{', '.join(names)}")
             return key
         hits = [f"{sec}.{f.key}" for sec, fields in sections.items() for f in fields if f.key == key]
         if len(hits) == 1:
@@ -169,7 +195,7 @@ class Scenario:
         every = [f"{sec}.{f.key}" for sec, fields in sections.items() for f in fields]
         leaves = [f.key for fields in sections.values() for f in fields]
         hint = _suggest(key, leaves + every) or "; `tetherwing parameters` lists the keys"
-        raise InputError(f"{key}: unknown key for a {self.system} scenario{hint}")
+        raise InputError(f"{_bare(key)}: unknown key for a {self.system} scenario{hint}")
 
     def field(self, key):
         full = self.resolve_key(key)
@@ -231,7 +257,13 @@ def scenario_from_text(text, origin="<scenario>", base_dir=None):
     raw = load_yaml(text, origin)
     if raw is None:
         raise InputError(f"{origin}: the file is empty")
-    return Scenario(raw, base_dir=base_dir, origin=origin)
+    try:
+        return Scenario(raw, base_dir=base_dir, origin=origin)
+    except InputError as exc:  # name the file (and the line and column, where the message has them)
+        message = str(exc)
+        if message.startswith(f"{origin}"):
+            raise
+        raise InputError(f"{origin}{', ' if message.startswith('line ') else ': '}{message}") from None
 
 
 def load_scenario(path):

@@ -436,6 +436,25 @@ def sections_for(system, schedule_kind):
     return out
 
 
+def schema_names():
+    """Every name the schema defines: sections, keys (bare and dotted), systems, schedule kinds and choices.
+
+    Messages may show these as they are; any other text the user wrote is shown by its length only.
+    """
+    names = set(SECTION_ORDER) | set(SYSTEM_SECTIONS) | {f.key for f in TOP}
+    sections = dict(COMMON_SECTIONS)
+    for system, secs in SYSTEM_SECTIONS.items():
+        sections.update(secs)
+        for kind, fields in SCHEDULES[system].items():
+            names.add(kind)
+            sections[f"schedule:{kind}"] = fields
+    for sec, fields in sections.items():
+        sec = sec.partition(":")[0]
+        for f in fields:
+            names.update({f.key, f"{sec}.{f.key}", *(f.choices or ())})
+    return frozenset(names)
+
+
 def list_fields():
     """Every list-valued (``floats``) field of any section."""
     every = list(COMMON_SECTIONS.values()) + [f for sec in SYSTEM_SECTIONS.values() for f in sec.values()] + \

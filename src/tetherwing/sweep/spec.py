@@ -10,7 +10,7 @@ from typing import Dict, Iterator, Optional, Sequence, Tuple
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, named
 
 
 @dataclass(frozen=True)
@@ -27,33 +27,43 @@ class Axis:
 
 
 def parse_vary(text, need_count=True):
-    """``KEY=START:STOP:N`` (grid) or ``KEY=LO:HI`` (bounds for --random/--lhs) -> Axis."""
+    """``KEY=START:STOP:N`` (grid) or ``KEY=LO:HI`` (bounds for --random/--lhs) -> Axis.
+
+    Messages name the key where the schema defines it, and never quote the rest of the text.
+    """
     key, sep, rng = text.partition("=")
     key = key.strip()
+    flag = vary_flag(key)
     if not sep or not key:
-        raise InputError(f"--vary {text!r}: expected KEY=START:STOP:N, e.g. --vary beta1_deg=50:80:31")
+        raise InputError(f"{flag}: expected KEY=START:STOP:N, e.g. --vary beta1_deg=50:80:31")
     parts = rng.split(":")
     if len(parts) not in (2, 3):
-        raise InputError(f"--vary {text!r}: expected KEY=START:STOP:N (grid) or KEY=LO:HI (with --random/--lhs)")
+        raise InputError(f"{flag}: expected KEY=START:STOP:N (grid) or KEY=LO:HI (with --random/--lhs)")
     try:
         lo, hi = float(parts[0]), float(parts[1])
     except ValueError:
-        raise InputError(f"--vary {text!r}: START and STOP must be numbers") from None
+        raise InputError(f"{flag}: START and STOP must be numbers") from None
     if not (np.isfinite(lo) and np.isfinite(hi)):
-        raise InputError(f"--vary {text!r}: START and STOP must be finite")
+        raise InputError(f"{flag}: START and STOP must be finite")
     n = None
     if len(parts) == 3:
         try:
             n = int(parts[2])
         except ValueError:
-            raise InputError(f"--vary {text!r}: N must be an integer >= 1") from None
+            raise InputError(f"{flag}: N must be an integer >= 1") from None
         if n < 1:
-            raise InputError(f"--vary {text!r}: N must be an integer >= 1, got {n}")
+            raise InputError(f"{flag}: N must be an integer >= 1, got {n}")
         if n > 1 and lo == hi:
-            raise InputError(f"--vary {text!r}: START equals STOP with N = {n} > 1")
+            raise InputError(f"{flag}: START equals STOP with N = {n} > 1")
     elif need_count:
-        raise InputError(f"--vary {text!r}: a grid needs N (KEY=START:STOP:N); LO:HI bounds need --random or --lhs")
+        raise InputError(f"{flag}: a grid needs N (KEY=START:STOP:N); LO:HI bounds need --random or --lhs")
     return Axis(key, lo, hi, n)
+
+
+def vary_flag(key):
+    """``--vary KEY`` as messages show it: the key where the schema defines it, else its length only."""
+    from ..scenario.schema import schema_names
+    return f"--vary {named(key, schema_names())}"
 
 
 def check_axes(scenario, axes: Sequence[Axis]):
@@ -61,7 +71,10 @@ def check_axes(scenario, axes: Sequence[Axis]):
     out = []
     seen = set()
     for ax in axes:
-        full = scenario.resolve_key(ax.key)
+        try:
+            full = scenario.resolve_key(ax.key)
+        except InputError as exc:
+            raise InputError(f"--vary: {exc}") from None
         f = scenario.field(full)
         if f.type not in ("float", "int"):
             raise InputError(f"--vary {ax.key}: {full} is {f.type}, not a number; only numeric keys can be varied")

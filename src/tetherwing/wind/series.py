@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from ..errors import InputError, shown
+from ..errors import InputError
 from ..io.reading import read_user_text
 
 REQUIRED = ("t_s", "speed_m_s")
@@ -36,10 +36,10 @@ def _header(what, number, cells):
     allowed = REQUIRED + OPTIONAL
     index = {}
     for k, name in enumerate(cells, start=1):
-        if name not in allowed or name in index:
-            why = "repeated" if name in index else f"not one of {', '.join(allowed)}"
-            raise InputError(f"{what}: column {k} of the header (line {number}), {shown(name)}, is {why}; expected "
-                             f"a header t_s, speed_m_s and optionally direction_deg")
+        if name not in allowed or name in index:  # the cell itself is never quoted: it may be anything
+            why = f"repeats {name}" if name in index else f"is not one of {', '.join(allowed)}"
+            raise InputError(f"{what}: line {number}, column {k} of the header {why}; expected a header t_s, "
+                             "speed_m_s and optionally direction_deg")
         index[name] = k - 1
     for name in REQUIRED:
         if name not in index:
