@@ -193,8 +193,10 @@ def _failure(i, ph, code, out, plan):
         "solver_failed": f"{where}: the integrator failed before {goal}: {out.message}",
         "unreachable": f"{where}: {goal} cannot be reached from l = {y[Y_LENGTH]:.6g} m at "
                        f"l' = {ph.reel_speed_m_s:g} m/s",
-        "step_budget": f"{where}: {plan.run.max_steps} integration steps did not reach {goal} "
-                       "(solver.max_steps)",
+        "step_budget": (f"{where} did not reach {goal} within the scipy engine's wall-time budget of "
+                        f"{out.message.partition('scipy engine: ')[2]}"
+                        if "wall-time budget" in (out.message or "") else
+                        f"{where}: {plan.run.max_steps} integration steps did not reach {goal} (solver.max_steps)"),
     }
     return Failure(phase_index=i, phase_name=ph.name, reason=reason, message=messages[reason], t_s=t,
                    theta_deg=math.degrees(y[Y_THETA]), theta_dot_rad_s=float(y[Y_THETA_DOT]),

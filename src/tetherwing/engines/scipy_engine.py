@@ -86,18 +86,57 @@ class _Model:
         return (self.alpha(t + eps, y + eps * f) - self.alpha(t, y)) / eps
 
 
-def _solver_class(base, n_controlled, n_state):
-    """scipy's ``base`` solver, with the error estimate over the first ``n_controlled`` states only (the others
-    are bookkeeping, layout.QUADRATURES); ``base`` itself where every state is controlled."""
-    if n_controlled == n_state:
-        return base
+WALL_S_PER_STEP = 3e-5   # wall-time budget of a phase per step of its budget [s]: 3 s at max_steps = 100000
+WALL_AFTER_ATTEMPTS = 10_000  # ... which applies only beyond this many attempts: no ordinary phase depends on it
 
-    class Controlled(base):
-        def _estimate_error_norm(self, K, h, scale):
+
+class _OverBudget(Exception):
+    """Raised inside scipy's step when the phase has spent its step attempts or its wall time."""
+
+
+class _Budget:
+    """A phase's budget: ``max_steps`` step attempts (accepted, rejected and scipy's internal retries alike),
+    and, beyond ``WALL_AFTER_ATTEMPTS`` of them, ``max_steps * WALL_S_PER_STEP`` seconds of wall time.
+
+    A scipy step costs 0.3-1 ms of Python against the compiled engine's 20 us, and the bookkeeping of
+    the phase after it (tension extremes, records) as much again, so the attempts alone would let a
+    phase run for a minute; the wall time bounds it, as the compiled engine's budget bounds its phases.
+    Below ``WALL_AFTER_ATTEMPTS`` attempts (every preset's phases take fewer than 3000) the outcome
+    does not depend on the machine's speed.
+    """
+
+    def __init__(self, max_steps):
+        import time
+
+        self.clock = time.perf_counter
+        self.left = int(max_steps)
+        self.used = 0
+        self.deadline = self.clock() + max_steps * WALL_S_PER_STEP
+        self.wall = False
+
+    def spend(self):
+        self.left -= 1
+        self.used += 1
+        if self.left < 0:
+            raise _OverBudget
+        if self.used > WALL_AFTER_ATTEMPTS and self.clock() > self.deadline:
+            self.wall = True
+            raise _OverBudget
+
+
+def _solver_class(base, n_controlled, n_state, budget):
+    """scipy's ``base`` solver, each step attempt charged to ``budget``, with the error estimate over the first
+    ``n_controlled`` states only (the others are bookkeeping, layout.QUADRATURES)."""
+
+    class Counted(base):
+        def _estimate_error_norm(self, K, h, scale):  # called once per attempt, accepted or rejected
+            budget.spend()
+            if n_controlled == n_state:
+                return super()._estimate_error_norm(K, h, scale)
             return super()._estimate_error_norm(K[:, :n_controlled], h, scale[:n_controlled])
 
-    Controlled.__name__ = f"{base.__name__}Controlled"
-    return Controlled
+    Counted.__name__ = f"{base.__name__}Counted"
+    return Counted
 
 
 def _first_step(fun, t, y, t_bound, solver, rtol, atol, n_controlled):
@@ -206,7 +245,8 @@ class ScipyEngine(Engine):
         dense = _Dense(t0)
         t, y = t0, y0
         crossings = []
-        bounces = n_steps = n_rhs = attempts = 0
+        bounces = n_steps = n_rhs = 0
+        budget = _Budget(run.max_steps)
         last_step = 1e-3
         clamp = -1  # the edge just crossed (or touched), or the modes just switched: start at 0 on the next piece
         modes = bool(has_modes(plan.model))
@@ -266,7 +306,7 @@ class ScipyEngine(Engine):
 
             t_piece = t
             n_ctrl = int(controlled_states(y, plan.model, run.n_controlled, run.n_controlled_taut))
-            cls = _solver_class(bases[plan.method], n_ctrl, plan.n_state)
+            cls = _solver_class(bases[plan.method], n_ctrl, plan.n_state, budget)
             first = _first_step(fun, t, y, t_stop, cls, run.rtol, run.atol, n_ctrl)
             solver = cls(fun, t, y, t_stop, rtol=run.rtol, atol=run.atol, first_step=first)
             f0, aux0 = model(t, y, pin)
@@ -274,11 +314,15 @@ class ScipyEngine(Engine):
             rate0 = model.alpha_rate(t, y, f0, solver.h_abs) if pin >= 0 else 0.0
             tension0 = aux0[A_TENSION]
             while True:
-                if attempts >= run.max_steps:
+                try:
+                    solver.step()
+                except _OverBudget:
                     verdict = OUTCOME_STEP_BUDGET
+                    if budget.wall:
+                        out.message = (f"phase {i}: over the wall-time budget of the scipy engine: "
+                                       f"{run.max_steps * WALL_S_PER_STEP:g} s (solver.max_steps x "
+                                       f"{WALL_S_PER_STEP:g} s) after {budget.used - 1} step attempts")
                     break
-                attempts += 1
-                solver.step()
                 if solver.status == "failed":
                     verdict = OUTCOME_NON_FINITE if flags["non_finite"] else OUTCOME_SOLVER_FAILED
                     out.message = f"phase {i}: step size fell below the spacing of floating-point numbers"
