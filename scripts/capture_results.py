@@ -15,10 +15,22 @@ import sys
 
 
 def _digest(res):
+    """SHA-256 of the time series, column by column: numbers as their raw bytes, text columns as UTF-8 text.
+
+    (The bytes of the whole frame's ``to_numpy()`` are not a digest: a frame with a text column becomes an
+    object array, whose bytes are the addresses of its Python objects, different in every process.)
+    """
+    import numpy as np
+
     h = hashlib.sha256()
     ts = res.to_pandas()
-    h.update(ts.to_numpy().tobytes())
-    h.update(",".join(map(str, ts.columns)).encode())
+    for name in ts.columns:
+        col = ts[name].to_numpy()
+        h.update(f"{name}:{col.dtype}\n".encode())
+        if col.dtype == object:
+            h.update("\x1f".join(map(str, col)).encode())
+        else:
+            h.update(np.ascontiguousarray(col).tobytes())
     return h.hexdigest()
 
 

@@ -87,7 +87,16 @@ def main(args):
     scenario = load_with_overrides(args.scenario, args.set, args.engine)
     traces = run_scenario(scenario, record=True)
     t_end = end_of(traces, sets)
-    plan = timing(traces.phases[0].t_start_s if traces.phases else 0.0, t_end, speed, fps, max_frames)
+    t0 = traces.phases[0].t_start_s if traces.phases else 0.0
+    if not t_end > t0:  # the run ended where it began: there is no motion to draw
+        why = traces.failure.reason if traces.failure is not None else "no motion"
+        print(f"animate: nothing to animate: the run ends where it starts ({why}); no file written",
+              file=sys.stderr)
+        return EXIT_INCOMPLETE
+    plan = timing(t0, t_end, speed, fps, max_frames)
+    if speed is not None and plan.speed < speed * (1 - 1e-9):
+        print(f"animate: --speed {speed:g} would show the {t_end - t0:.4g} s animated in less than a frame: its two "
+              f"ends instead, at {plan.speed:.3g} simulated seconds per second", file=sys.stderr)
     if plan.capped:
         print(f"animate: {plan.n} frames at most (--max-frames): {plan.fps:.3g} frames per second at "
               f"{plan.speed:.3g} simulated seconds per second", file=sys.stderr)

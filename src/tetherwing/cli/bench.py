@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import math
+
 from ..bench import run_bench, to_json
+from ..errors import InputError, require_int_in, shown
 from .common import EXIT_OK
 
 
@@ -20,6 +23,9 @@ def add_parser(sub):
 
 
 def main(args):
+    require_int_in("--repeats", args.repeats, 1, 1000)
+    if not (math.isfinite(args.accuracy) and 0.0 < args.accuracy < 1.0):
+        raise InputError(f"--accuracy: expected a relative accuracy |dP/P| in (0, 1), got {shown(args.accuracy)}")
     figures = run_bench(repeats=args.repeats, accuracy=args.accuracy, quick=args.quick)
     if args.json:
         print(to_json(figures))

@@ -62,7 +62,18 @@ def build_parser():
     return parser
 
 
+def _printable_streams():
+    """Standard output and error that escape what they cannot encode (a file name of undecodable bytes)
+    instead of raising UnicodeEncodeError in the middle of a report."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.reconfigure(errors="backslashreplace")
+        except (AttributeError, ValueError, OSError):  # a replaced stream (StringIO, a notebook's) keeps its own
+            pass
+
+
 def main(argv=None):
+    _printable_streams()
     parser = build_parser()
     _ARGV[:] = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)

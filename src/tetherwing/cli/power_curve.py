@@ -7,7 +7,8 @@ import os
 from pathlib import Path
 
 from ..engines import ENGINES
-from ..errors import InputError
+from ..errors import SEED_MAX, InputError, max_workers, require_int_in
+from ..optimize.driver import MAX_BUDGET
 from ..io import (STDOUT, atomic_save_figure, atomic_write_text, check_output_file, check_outputs, exclusive,
                   lock_path, make_dir)
 from ..optimize.power_curve import DEFAULT_OBJECTIVE, power_curve, wind_speeds
@@ -97,8 +98,12 @@ def main(args):
     speeds = wind_speeds(args.wind)
     if args.rated_power is not None and not (math.isfinite(args.rated_power) and args.rated_power > 0):
         raise InputError(f"--rated-power: expected a finite number > 0 [W], got {args.rated_power:g}")
+    # every option checked before any work, including those only the optimiser reads (--vary)
+    require_int_in("--budget", args.budget, 4, MAX_BUDGET)
+    require_int_in("--workers", args.workers, 1, max_workers(), " (twice the CPUs)")
+    require_int_in("--seed", args.seed, 0, SEED_MAX)
     distribution = _distribution(args)
-    if args.resume and not args.out:
+    if args.resume and args.out is None:
         raise InputError("--resume needs --out FILE")
     bounds = _bounds(args.vary) if args.vary else None
     constraints = list(args.constraint)
@@ -106,9 +111,11 @@ def main(args):
         constraints.append(f"{args.objective}<={args.rated_power!r}")
     run = dict(bounds=bounds, objective=args.objective, constraints=constraints, budget=args.budget, seed=args.seed,
                workers=args.workers, resume=args.resume, engine=args.engine, progress=not args.quiet)
-    out = Path(args.out) if args.out else None
+    if args.out is not None and args.out in ("", STDOUT):
+        raise InputError("--out: expected a .csv or .parquet file name (the curve has files beside it)")
+    out = Path(args.out) if args.out is not None else None
     if out is not None:
-        if os.fspath(out) == STDOUT or out.suffix not in (".csv", ".parquet"):
+        if out.suffix not in (".csv", ".parquet"):
             raise InputError(f"--out {args.out}: expected a .csv or .parquet file name")
         check_output_file("--out", out, regular_only=True)
         check_outputs("--out", out, *side_files(out, speeds))

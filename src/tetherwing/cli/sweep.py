@@ -69,7 +69,7 @@ def sweep_main(args):
 def plot_main(args):
     from ..plotting import sweep_figure
     path = Path(args.file)
-    out = args.out or str(path.with_suffix(".png"))
+    out = args.out if args.out is not None else str(path.with_suffix(".png"))
     check_output_file("--out", out)
     if os.path.realpath(out) == os.path.realpath(path):
         raise InputError(f"--out {out}: is the sweep file itself; expected another file name")

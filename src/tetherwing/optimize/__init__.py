@@ -55,7 +55,9 @@ def optimize(scenario, bounds, *, objective="average_power_W", sense="max", cons
     axes = bound_axes(sc, bounds)
     keys, lower, upper = [a.key for a in axes], [a.lo for a in axes], [a.hi for a in axes]
     cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
-    out = Path(out) if out else None
+    if out is not None and not os.fspath(out):
+        raise InputError("--out: empty path; expected a scenario file name (.yaml)")
+    out = Path(out) if out is not None else None
     run = dict(objective=objective, sense=sense, constraints=cons, method=method, budget=budget, seed=seed,
                workers=workers, resume=resume, polish=polish, engine=engine, progress=progress)
     if out is None:

@@ -83,6 +83,9 @@ def timing(t0, t1, speed=None, fps=DEFAULT_FPS, max_frames=MAX_FRAMES):
     speed = span / DEFAULT_SECONDS if speed is None else float(speed)
     dt = speed / fps
     n = int(math.floor(span / dt * (1 + 1e-12))) + 1
+    if n < 2:  # faster than the whole span in one frame: its two ends, at the frame rate asked for
+        dt, n = span, 2
+        speed = dt * fps
     capped = n > max_frames
     if capped:
         dt = span / (max_frames - 1)

@@ -114,7 +114,7 @@ def sweep_figure(frame, x, y=None, z="average_power_W", heatmap=False, known=Non
     if known is None:
         known = {c for c in frame.columns if isinstance(c, str) and _NAME.fullmatch(c)}
     xc = _column(frame, x, "--x", known)
-    yc = _column(frame, y, "--y", known) if y else None
+    yc = _column(frame, y, "--y", known) if y is not None else None
     zc = _column(frame, z, "--z", known)
     ok = frame["completed"].astype(bool)
     fig = Figure(figsize=(7.6, 4.8), layout="constrained")

@@ -566,7 +566,10 @@ def parse_histogram_csv(text, label):
         speeds.append(v)
         unit = "[h]" if weight_col == "hours" else "[-]"
         weights.append(_cell(label, n, fields, i_weight, weight_col, f">= 0 {unit}"))
-    total = math.fsum(weights)
+    try:
+        total = math.fsum(weights)
+    except OverflowError:  # e.g. two rows of 1e308 hours: each a float, their sum not
+        total = math.inf
     if not total > 0 or not math.isfinite(total):
         raise InputError(f"{label}: column {weight_col} sums to {'0' if total == 0 else 'more than a float'}; "
                          "expected a positive, finite sum")

@@ -64,7 +64,9 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
     call (the rest were on disk).
     """
     if executor not in EXECUTORS:
-        raise InputError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {shown(executor)}")
+        raise InputError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {shown(executor, EXECUTORS)}")
+    if scheduler is not None and executor != "dask":
+        raise InputError("--scheduler: a scheduler is for --executor dask; add it, or leave out --scheduler")
     require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
     require_int_in("--chunk", chunk, 1, MAX_POINTS)
     total = spec.count()
