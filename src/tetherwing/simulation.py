@@ -60,12 +60,48 @@ def simulate(system, schedule, initial, *, engine=None, metric="accurate", solve
 
 def run_scenario(scenario, *, engine=None, metric="accurate", record=True, sample_dt=None):
     """Simulate a Scenario (see ``tetherwing.load``); ``engine`` overrides ``solver.engine``; ``sample_dt`` as for
-    ``simulate``."""
+    ``simulate``.
+
+    A wind series shorter than the run is never held at its last value without a word: a turbulent
+    series, periodic by construction, is repeated end to end as often as the run needs (the run is
+    made again on the longer series, which is the same up to the first one's end) and the result's
+    ``wind`` says so; a series from a file or a table is held at its last value, and ``wind`` says
+    from when.
+    """
+    from .scenario.build import MAX_TILED_SAMPLES, build, turbulence_period
+
     built = scenario.build()
-    result = simulate(built.system, built.schedule, built.initial, engine=engine or built.engine, metric=metric,
-                      solver=built.solver, record=record, name=scenario.name, sample_dt=sample_dt)
+    kw = dict(engine=engine or built.engine, metric=metric, solver=built.solver, record=record, name=scenario.name,
+              sample_dt=sample_dt)
+    result = simulate(built.system, built.schedule, built.initial, **kw)
+    period = turbulence_period(scenario)
+    if period is not None:
+        duration, samples = period
+        cap, repeats = max(1, MAX_TILED_SAMPLES // max(samples, 1)), 1
+        while repeats < cap:
+            t_end = result.phases[-1].t_end_s if result.phases else 0.0
+            need = math.ceil(t_end / duration * (1 - 1e-12))
+            if need <= repeats:
+                break
+            repeats = min(max(need, 2 * repeats), cap)  # doubling: a run that goes on further needs few reruns
+            built = build(scenario, wind_repeats=repeats)
+            result = simulate(built.system, built.schedule, built.initial, **kw)
+    _note_held_wind(result, built.system.wind, scenario)
     result.scenario = scenario
     return result
+
+
+def _note_held_wind(result, wind, scenario):
+    """Say in ``result.wind`` where the run went past the end of its wind series (held at its last value)."""
+    history = wind.history
+    times = getattr(history, "t_s", None)
+    if times is None or not result.phases or getattr(history, "label", "") in ("steps",):
+        return
+    end, t_end = float(times[-1]), float(result.phases[-1].t_end_s)
+    if t_end > end * (1 + 1e-12) + 1e-12:
+        result.wind += (f"; held at its last value from {end:g} s to the run's end at {t_end:.6g} s"
+                        + (" (the repeats it would take exceed the samples a series may hold)"
+                           if scenario.data["wind"]["model"] == "turbulence" else ""))
 
 
 def assemble(system, schedule, plan, out, *, engine, metric, name="", record=True, sample_dt=None):

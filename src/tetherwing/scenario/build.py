@@ -66,13 +66,35 @@ def _table_wind(w, hold):
     return WindSeries(times, speeds, np.radians(directions), hold=hold, label=w["model"])
 
 
-def _turbulent_wind(w):
+MAX_TILED_SAMPLES = 2_000_000  # a repeated turbulence series holds at most this many samples (about 80 MB of table)
+
+
+def _turbulent_wind(w, repeats=1):
+    """The turbulent wind, its periodic series repeated ``repeats`` times end to end (seamless: the last sample
+    of a period is the first of the next), so that it covers a run longer than ``wind.duration_s``."""
     series = turbulence_series(w["speed_m_s"], w["turbulence_intensity"], w["length_scale_m"],
                                spectrum=w["spectrum"], duration_s=w["duration_s"], dt_s=w["dt_s"], seed=w["seed"],
                                lateral=w["lateral"])
-    along = w["speed_m_s"] + series.u_m_s
-    return WindSeries(series.t_s, np.hypot(along, series.v_m_s), np.arctan2(series.v_m_s, along),
-                      label="turbulence")
+    t, u, v = series.t_s, series.u_m_s, series.v_m_s
+    label = "turbulence"
+    if repeats > 1:
+        period = float(t[-1] - t[0])
+        n = t.size - 1  # samples per period, without the closing one
+        t = np.concatenate([t[:-1] + k * period for k in range(repeats)] + [t[-1:] + (repeats - 1) * period])
+        u = np.concatenate([u[:-1]] * repeats + [u[-1:]])
+        v = np.concatenate([v[:-1]] * repeats + [v[-1:]])
+        label = (f"turbulence, its periodic {period:g} s series repeated {repeats} times to cover the run "
+                 f"({n} samples a period)")
+    along = w["speed_m_s"] + u
+    return WindSeries(t, np.hypot(along, v), np.arctan2(v, along), label=label)
+
+
+def turbulence_period(scenario):
+    """(period [s], samples a period) of the scenario's turbulent series; None where the wind is not turbulent."""
+    w = resolved(scenario.data)["wind"]
+    if w["model"] != "turbulence":
+        return None
+    return float(w["duration_s"]), int(round(w["duration_s"] / w["dt_s"]))
 
 
 def _file_wind(w, base_dir):
@@ -98,16 +120,19 @@ WIND_HISTORIES = {  # wind.model -> history (None: steady); the scenario's keys 
     "eog": lambda w, base: ExtremeOperatingGust(w["speed_m_s"], w["event_start_s"], EOG_DURATION_S, w["gust_m_s"]),
     "edc": lambda w, base: ExtremeDirectionChange(w["speed_m_s"], w["event_start_s"], EDC_DURATION_S,
                                                   rad(w["direction_change_deg"])),
-    "turbulence": lambda w, base: _turbulent_wind(w),
+    "turbulence": lambda w, base, repeats=1: _turbulent_wind(w, repeats),
     "file": _file_wind,
 }
 
 
-def _wind(w, base_dir):
-    return Wind(w["speed_m_s"], w["density_kg_m3"], WIND_HISTORIES[w["model"]](w, base_dir))
+def _wind(w, base_dir, repeats=1):
+    make = WIND_HISTORIES[w["model"]]
+    history = make(w, base_dir, repeats) if repeats > 1 else make(w, base_dir)
+    return Wind(w["speed_m_s"], w["density_kg_m3"], history)
 
 
-def build(scenario) -> Built:
+def build(scenario, wind_repeats=1) -> Built:
+    """The model objects of a scenario; ``wind_repeats`` repeats a turbulent series (``simulation.run_scenario``)."""
     d = resolved(scenario.data)
     polar = _polar(d, scenario.base_dir)
     w = d["wing"]
@@ -116,7 +141,7 @@ def build(scenario) -> Built:
                 lift_slope_efficiency=d["polar"]["lift_slope_efficiency"], added_mass=w["added_mass"])
     act = d["actuator"]
     actuator = BridleActuator(act["time_constant_s"], _limit(act["max_rate_deg_s"], rad))
-    wind = _wind(d["wind"], scenario.base_dir)
+    wind = _wind(d["wind"], scenario.base_dir, wind_repeats)
     s = d["solver"]
     solver = SolverOptions(method=s["method"], rtol=s["rtol"], atol=s["atol"], rest_theta_dot_rad_s=s["rest_theta_dot_rad_s"],
                            rest_theta_ddot_rad_s2=s["rest_theta_ddot_rad_s2"], thesis_samples=s["thesis_samples"],

@@ -182,8 +182,8 @@ WIND = (
        derive=_wind_only(("turbulence",), _length_scale)),
     Field("lateral", "bool", "-", "Add the in-plane lateral component v (it turns the wind's direction).", False),
     _i("seed", "Seed of the turbulence's random phases (numpy PCG64).", 0, 0, SEED_MAX),
-    _f("duration_s", "s", "Length of the turbulence series (periodic: its last sample is its first, and the wind "
-       "stays there after it).", 600.0, 1.0, 1e5),
+    _f("duration_s", "s", "Length of the turbulence series (periodic: its last sample is its first); a run longer "
+       "than it gets the series repeated end to end, and its result's wind says so.", 600.0, 1.0, 1e5),
     _f("dt_s", "s", "Interval of the turbulence series, linear between samples; it divides duration_s.", 0.1, 1e-3,
        100.0),
 )
