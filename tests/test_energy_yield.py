@@ -155,8 +155,21 @@ def test_capacity_factor_of_a_constant_curve_at_rated_power_is_one():
 
 
 def test_a_curve_that_never_delivers_has_no_capacity_factor():
+    """Issue 20: a consuming curve printed 'rated power -21.41 W' and 'capacity factor -3.65'; an all-failed one 'nan'."""
     res = annual_energy([3.0, 10.0], [-10.0, -5.0], Rayleigh(6.0))
-    assert res.aep_Wh < 0 and math.isnan(res.capacity_factor)
+    assert res.aep_Wh < 0 and res.capacity_factor is None and res.rated_power_W is None
+    failed = annual_energy([3.0, 10.0], [math.nan, math.nan], Rayleigh(6.0))
+    assert failed.aep_Wh == 0.0 and failed.capacity_factor is None and failed.rated_power_W is None
+    rated = annual_energy([3.0, 10.0], [-10.0, -5.0], Rayleigh(6.0), rated_power_W=100.0)
+    assert rated.rated_power_W == 100.0 and rated.capacity_factor is None  # a net consumer: no share of a rating
+
+
+def test_a_curve_of_one_point():
+    """One speed: the curve is that point, zero power elsewhere (a histogram bin at it gets its power)."""
+    res = annual_energy([10.0], [500.0], Histogram([10.0, 12.0], [1.0, 1.0]))
+    assert res.aep_Wh == pytest.approx(500.0 * 0.5 * 8766.0, rel=1e-15)
+    assert annual_energy([10.0], [500.0], Rayleigh(6.0)).aep_Wh == 0.0
+    assert cut_in_speed([10.0], [500.0]) == 10.0 and tuple(rated_point([10.0], [500.0])) == (10.0, 500.0)
 
 
 @pytest.mark.parametrize("dist", [Weibull(2.0, 8.0), Rayleigh(6.0), Histogram([4.0, 5.0, 6.0, 7.0], [1, 2, 3, 4])])
@@ -204,7 +217,7 @@ def test_distributions_refuse_out_of_range_parameters(make):
 
 @pytest.mark.parametrize("speeds,power,what", [
     ([3.0, 2.0], [1.0, 1.0], "strictly increasing"),
-    ([3.0], [1.0], "2 to 100000 points"),
+    ([], [], "1 to 100000 points"),
     ([3.0, 4.0], [1.0], "one power per speed"),
     ([-1.0, 4.0], [1.0, 1.0], ">= 0"),
     ([3.0, 4.0], [1.0, math.inf], "finite power"),
@@ -310,9 +323,11 @@ def test_aep_is_monotone_in_the_power_curve(p, extra, d):
     ([1, 2, 3], [5, 6, 7], 1.0),                               # positive from the first point
     ([1, 2, 3, 4], [10, -5, 0, 20], 3.0),                      # an early blip does not count; a zero is the crossing
     ([0, 1, 2], [0, 0, 5], 1.0),
-    ([1, 2, 3, 4, 5], [-10, math.nan, 10, math.nan, 30], 2.0),  # NaN points are left out
+    ([1, 2, 3, 4, 5], [-10, math.nan, 10, math.nan, 30], 4.0),  # a stalled speed is a zero, never bridged
+    ([4, 6, 8], [-177, math.nan, 207], 6.0),                    # issue 20: was 5.85, across the stalled 6 m/s
     ([1, 2, 3, 4], [-10, 10, 20, math.nan], 1.5),              # a trailing infeasible speed does not end production
-    ([1, 2, 3], [1, 2, -1], None),                             # not positive at the end
+    ([1, 2, 3], [1, 2, -1], 1.0),                              # positive from the first point up to rated
+    ([1, 2, 3], [-1, -2, -1], None),                           # never delivers: no rated point, no cut-in
     ([1, 2], [math.nan, math.nan], None),
 ])
 def test_cut_in_speed(speeds, power, cut_in):
@@ -326,8 +341,10 @@ def test_rated_point():
     assert rated_point(speeds, power, 300.0).speed_m_s == pytest.approx(6.0 + 2.0 * 150.0 / 250.0, rel=1e-15)
     assert rated_point(speeds, power, 400.0).speed_m_s == 8.0
     assert rated_point([3, 4], [10, 20], 5.0).speed_m_s == 3.0
-    assert tuple(rated_point(speeds, power, 500.0)) == (None, 500.0)
-    assert rated_point([1, 2, 3], [100, math.nan, 300], 200.0).speed_m_s == pytest.approx(2.0)
+    assert tuple(rated_point(speeds, power, 500.0)) == (None, None)  # reached at no speed: no rated point
+    assert rated_point([1, 2, 3], [100, math.nan, 300], 200.0).speed_m_s == pytest.approx(2.0 + 200.0 / 300.0)
+    assert rated_point([1, 2], [100, 299.9], 300.0).speed_m_s == 2.0  # within 0.1 % of it: reached there
+    assert tuple(rated_point([1, 2], [-5.0, -1.0])) == (None, None)
     with pytest.raises(InputError, match="rated_power_W"):
         rated_point(speeds, power, 0.0)
 
@@ -462,7 +479,8 @@ def test_awesio_document_round_trips_through_yaml(tmp_path):
 def test_awesio_defaults_and_refusals():
     doc = power_curve_document(name="n", description="d", speeds_m_s=[3.0, 8.0], power_W=[100.0, 900.0])
     assert datetime.datetime.fromisoformat(doc["metadata"]["time_created"]).tzinfo is not None
-    assert doc["metadata"]["model_config"] == {} and "uniform wind" in doc["metadata"]["note"]
+    assert doc["metadata"]["model_config"] == {} and "the wind is uniform" in doc["metadata"]["note"]
+    assert doc["metadata"]["wind_resource"] == {"reference_height": 100.0} and doc["altitudes"] == [0.0, 100.0]
     assert "controls" not in doc["tetherwing"] and "annual_energy" not in doc["tetherwing"]
     assert doc["tetherwing"]["cut_in_wind_speed_m_s"] == 3.0
     given = power_curve_document(name="n", description="d", speeds_m_s=[3.0, 8.0], power_W=[100.0, 900.0],

@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import math
-import os
+import re
+import sys
 from pathlib import Path
 
 from ..engines import ENGINES
@@ -12,8 +13,8 @@ from ..optimize.driver import MAX_BUDGET
 from ..io import (STDOUT, atomic_save_figure, atomic_write_text, check_output_file, check_outputs, exclusive,
                   lock_path, make_dir)
 from ..optimize.power_curve import DEFAULT_OBJECTIVE, power_curve, wind_speeds
-from ..power_curve import (annual_energy, cut_in_speed, parse_rayleigh, parse_weibull, power_curve_document,
-                           rated_point, read_histogram, write_power_curve_yaml)
+from ..power_curve import (annual_energy, curve_summary, parse_rayleigh, parse_weibull, power_curve_document,
+                           read_histogram, write_power_curve_yaml)
 from ..sweep.store import _pandas, write_table
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
 from .optimize import _bounds
@@ -62,16 +63,20 @@ def _distribution(args):
     return None
 
 
-def _outputs(out, curve, scenario, aep, rated):
+def _outputs(out, curve, scenario, aep, summary):
     frame = _pandas().DataFrame(curve.rows)
     write_table(frame, out)
     controls = [({k: r[k] for k in curve.keys} if r["feasible"] and curve.keys else None) for r in curve.rows]
     doc = power_curve_document(name=scenario.name or out.stem, description=f"tetherwing power curve of "
                                f"{scenario.name or 'a scenario'} ({curve.objective})", speeds_m_s=curve.speeds_m_s,
-                               power_W=curve.power_W, controls=controls, rated_power_W=rated, aep=aep)
+                               power_W=curve.power_W, controls=controls, cut_in_m_s=summary.cut_in_m_s,
+                               rated_speed_m_s=summary.rated_speed_m_s, rated_power_W=summary.rated_power_W,
+                               aep=aep, reference_height_m=scenario.get("wind.height_m"))
+    if summary.rated_power_W is None:  # the document's own computation would fill them in: none exist
+        doc["tetherwing"].update(cut_in_wind_speed_m_s=None, rated_wind_speed_m_s=None, rated_power_W=None)
     write_power_curve_yaml(out.with_suffix(".awesio.yaml"), doc)
     from ..plotting import power_curve_figure
-    atomic_save_figure(power_curve_figure(frame, curve.keys, rated), out.with_suffix(".png"))
+    atomic_save_figure(power_curve_figure(frame, curve.keys, summary.rated_power_W), out.with_suffix(".png"))
     folder = make_dir(out.with_suffix(".scenarios"))
     for speed, sc in curve.scenarios.items():
         data = dict(sc.data)
@@ -123,28 +128,56 @@ def main(args):
             curve = power_curve(scenario, speeds, checkpoint=out.with_suffix(".points.jsonl"), **run)
     else:
         curve = power_curve(scenario, speeds, **run)
+    summary = curve_summary(curve.speeds_m_s, curve.power_W, args.rated_power)
     aep = None
     if distribution is not None:
         aep = annual_energy(curve.speeds_m_s, curve.power_W, distribution, rated_power_W=args.rated_power)
     if out is not None:
-        _outputs(out, curve, scenario, aep, args.rated_power)
+        _outputs(out, curve, scenario, aep, summary)
     print(f"{'V [m/s]':>8} {'P [W]':>12} {'Loyd [W]':>12}  " + " ".join(f"{k:>14}" for k in curve.keys))
     for r in curve.rows:
         p = f"{r['power_W']:12.6g}" if r["feasible"] else f"{'-':>12}"
         extra = " ".join(f"{r[k]:14.6g}" for k in curve.keys) if r["feasible"] else f"  {r['reason']}"
         print(f"{r['wind_speed_m_s']:8.4g} {p} {r['loyd_limit_W']:12.6g}  {extra}")
-    if any(r["feasible"] for r in curve.rows):
-        rated = rated_point(curve.speeds_m_s, curve.power_W, args.rated_power)
-        cut_in = cut_in_speed(curve.speeds_m_s, curve.power_W)
-        print(f"cut-in {'-' if cut_in is None else f'{cut_in:.4g} m/s'}, rated wind speed "
-              f"{'-' if rated.speed_m_s is None else f'{rated.speed_m_s:.4g} m/s'}, rated power {rated.power_W:.6g} W")
-    if aep is not None:
-        print(f"annual energy {aep.aep_Wh / 1e3:.6g} kWh in {aep.distribution}: mean power {aep.mean_power_W:.6g} W, "
-              f"capacity factor {aep.capacity_factor:.4g}"
-              + (f"; no feasible operation at {', '.join(f'{v:g}' for v in aep.missing_speeds_m_s)} m/s (zero)"
-                 if aep.missing_speeds_m_s else ""))
+    for line in summary_lines(summary, aep, args.rated_power, curve):
+        print(line)
     if out is not None:
         print(f"power curve: {out} (awesIO: {out.with_suffix('.awesio.yaml')}, figure: {out.with_suffix('.png')})")
-    return EXIT_OK if all(r["feasible"] for r in curve.rows) else EXIT_INCOMPLETE
+    failed = [r for r in curve.rows if not r["feasible"]]
+    if failed:  # exit 1 says the curve is incomplete; this line says where and why
+        speeds = ", ".join(f"{r['wind_speed_m_s']:g}" for r in failed)
+        reasons = "; ".join(sorted({re.sub(r" by [-+0-9.eE]+$", "", r["reason"]) for r in failed}))
+        print(f"power-curve: no feasible operation at {len(failed)} of {len(curve.rows)} speeds ({speeds} m/s): "
+              f"{reasons}; exit 1", file=sys.stderr)
+    return EXIT_OK if not failed else EXIT_INCOMPLETE
 
 
+def _m_s(x):
+    return "none" if x is None else f"{x:.4g} m/s"
+
+
+def _w(x):
+    return "none" if x is None else f"{x:.6g} W"
+
+
+def summary_lines(summary, aep, rated_power, curve):
+    """The summary under the table: each figure on the curve the annual energy integrates, "none" where absent."""
+    lines = []
+    rated = _w(summary.rated_power_W)
+    if summary.rated_power_W is None:
+        rated += (f" (--rated-power {rated_power:g} W is reached at no speed)" if rated_power is not None else
+                  " (the curve never delivers)")
+    lines.append(f"cut-in {_m_s(summary.cut_in_m_s)}, rated wind speed {_m_s(summary.rated_speed_m_s)}, "
+                 f"rated power {rated} (infeasible speeds count as zero power, as in the annual energy)")
+    if aep is not None:
+        if aep.capacity_factor is not None:
+            cf = f"{aep.capacity_factor:.4g}"
+        else:
+            cf = "none (" + ("the curve consumes on average" if aep.mean_power_W < 0 else "no rated power") + ")"
+        missing = (f"; no feasible operation at {', '.join(f'{v:g}' for v in aep.missing_speeds_m_s)} m/s (zero)"
+                   if aep.missing_speeds_m_s else "")
+        lines.append(f"annual energy {aep.aep_Wh / 1e3:.6g} kWh in {aep.distribution}: mean power "
+                     f"{aep.mean_power_W:.6g} W, capacity factor {cf}{missing}")
+        lines.append(f"  {aep.hours_outside_curve:.6g} of {aep.hours_per_year:g} hours a year have a wind outside "
+                     f"the curve ({curve.speeds_m_s[0]:g} to {curve.speeds_m_s[-1]:g} m/s), at zero power")
+    return lines

@@ -28,6 +28,7 @@ from __future__ import annotations
 import csv
 import math
 from dataclasses import dataclass, field
+from typing import Optional
 
 import numpy as np
 from scipy import special
@@ -88,7 +89,8 @@ def checked_curve(speeds_m_s, power_W):
     Parameters
     ----------
     speeds_m_s : array_like
-        Wind speeds [m s⁻¹]: 2 to 100000 of them, finite, >= 0, strictly increasing.
+        Wind speeds [m s⁻¹]: 1 to 100000 of them, finite, >= 0, strictly increasing (a curve of one
+        point is that point: zero power at every other speed).
     power_W : array_like
         Power at each speed [W]: finite, or NaN where no feasible operation exists.
 
@@ -98,8 +100,8 @@ def checked_curve(speeds_m_s, power_W):
     """
     v = _float_vector("speeds_m_s", speeds_m_s)
     p = _float_vector("power_W", power_W)
-    if not 2 <= v.size <= MAX_POINTS:
-        raise InputError(f"speeds_m_s: expected 2 to {MAX_POINTS} points, got {v.size}")
+    if not 1 <= v.size <= MAX_POINTS:
+        raise InputError(f"speeds_m_s: expected 1 to {MAX_POINTS} points, got {v.size}")
     if p.size != v.size:
         raise InputError(f"power_W: expected one power per speed ({v.size}), got {p.size}")
     _check_speeds("speeds_m_s", v)
@@ -339,10 +341,12 @@ class AnnualEnergy:
         Annual energy production [Wh] (net: negative power is kept).
     mean_power_W : float
         aep_Wh / hours_per_year [W].
-    rated_power_W : float
-        Power the capacity factor is taken against [W].
-    capacity_factor : float
-        mean_power_W / rated_power_W [-]; NaN when the curve never delivers and no rated power was given.
+    rated_power_W : float or None
+        Power the capacity factor is taken against [W]: as given, else the curve's maximum; None when
+        none was given and the curve never delivers (its maximum is not positive).
+    capacity_factor : float or None
+        mean_power_W / rated_power_W [-]; None where there is no rated power, or the curve consumes
+        on average (mean_power_W < 0).
     hours_per_year : float
         [h].
     distribution : str
@@ -362,8 +366,8 @@ class AnnualEnergy:
 
     aep_Wh: float
     mean_power_W: float
-    rated_power_W: float
-    capacity_factor: float
+    rated_power_W: Optional[float]
+    capacity_factor: Optional[float]
     hours_per_year: float
     distribution: str
     missing_speeds_m_s: tuple
@@ -442,14 +446,15 @@ def annual_energy(speeds_m_s, power_W, distribution, *, hours_per_year=HOURS_PER
     Parameters
     ----------
     speeds_m_s : array_like
-        Wind speeds of the curve [m s⁻¹]: 2 to 100000, finite, >= 0, strictly increasing.
+        Wind speeds of the curve [m s⁻¹]: 1 to 100000, finite, >= 0, strictly increasing.
     power_W : array_like
         Cycle-averaged power at each speed [W]; NaN where infeasible.
     distribution : Weibull, Rayleigh or Histogram
     hours_per_year : float
         Hours of the year [h], > 0; 8766 (365.25 days) by default.
     rated_power_W : float, optional
-        Power the capacity factor is taken against [W], > 0; the curve's maximum by default.
+        Power the capacity factor is taken against [W], > 0; the curve's maximum by default (no
+        capacity factor, None, when that is not positive).
 
     Returns
     -------
@@ -465,14 +470,18 @@ def annual_energy(speeds_m_s, power_W, distribution, *, hours_per_year=HOURS_PER
     else:
         raise InputError(f"distribution: expected a Weibull, Rayleigh or Histogram, got {shown(distribution)}")
     if rated_power_W is None:
-        rated = float(p0.max())
-        cf_base = rated if rated > 0 else math.nan  # a curve that never delivers has no capacity
+        rated = float(p0.max()) if p0.max() > 0 else None  # a curve that never delivers has no capacity
     else:
-        rated = cf_base = _number_in("rated_power_W", rated_power_W, 0.0, 1e15, low_open=True)
+        rated = _number_in("rated_power_W", rated_power_W, 0.0, 1e15, low_open=True)
     aep = float(energy.sum())
+    if not math.isfinite(aep):
+        raise InputError("power_W: the annual energy of these powers exceeds the float range; expected powers "
+                         "a machine can deliver")
     mean = aep / hours
+    # a net consumer has no capacity factor (a negative share of its rating means nothing)
+    cf = None if rated is None or mean < 0 else mean / rated
     return AnnualEnergy(
-        aep_Wh=aep, mean_power_W=mean, rated_power_W=rated, capacity_factor=mean / cf_base,
+        aep_Wh=aep, mean_power_W=mean, rated_power_W=rated, capacity_factor=cf,
         hours_per_year=hours, distribution=distribution.describe(),
         missing_speeds_m_s=tuple(float(x) for x in v[np.isnan(p)]),
         bin_low_m_s=_readonly(low), bin_high_m_s=_readonly(high), bin_hours=_readonly(bin_hours),

@@ -13,9 +13,10 @@ What the schema requires, and what tetherwing writes there:
 * ``metadata``: ``name``, ``description``, ``note``, ``awesIO_version`` (``"0.1.0"``),
   ``schema`` (the constant ``power_curves_schema.yml``), ``time_created`` (ISO 8601 text, UTC)
   and ``model_config`` (an open section: what the caller passes, ``{}`` by default).
-* ``altitudes`` and ``reference_wind_speeds`` [m s⁻¹]: tetherwing's wind is uniform, so one
-  altitude (0 m) with the profile u = 1, v = 0 stands for every height; the reference wind
-  speeds are the curve's speeds.
+* ``altitudes`` and ``reference_wind_speeds`` [m s⁻¹]: the speeds are given at a reference height
+  (``metadata.wind_resource.reference_height``, as awesIO's example gives its 200 m), the
+  scenario's ``wind.height_m``; tetherwing's wind is uniform, so the profile is u = 1, v = 0 at
+  both altitudes, 0 m and the reference height; the reference wind speeds are the curve's speeds.
 * ``power_curves``: one profile (``profile_id`` 1, ``probability_weight`` 1) whose
   ``wind_speed_data`` holds, per speed, ``wind_speed`` [m s⁻¹] and
   ``performance.power.average_cycle_power`` [W]. A speed without feasible operation (NaN
@@ -23,8 +24,8 @@ What the schema requires, and what tetherwing writes there:
   the power) and is listed in the tetherwing block.
 
 The ``tetherwing`` top-level block carries what the schema has no place for: cut-in and rated
-points, the per-speed controls, the annual energy and the infeasible speeds, with units in the
-key names.
+points (on the curve the annual energy integrates, null where there are none), the per-speed
+controls, the annual energy and the infeasible speeds, with units in the key names.
 """
 
 from __future__ import annotations
@@ -54,24 +55,29 @@ class RatedPoint(NamedTuple):
     """Where a power curve first reaches its rated power."""
 
     speed_m_s: float | None  # None when the curve never reaches the rated power
-    power_W: float
+    power_W: float | None    # None when there is no rated power: the curve never delivers, none given
 
 
-def _feasible(speeds_m_s, power_W):
-    """The validated curve without its NaN points."""
+REACHED = 1e-3  # a curve reaches a given rated power within this fraction of it (an optimiser stops just below)
+
+
+def integrated_curve(speeds_m_s, power_W):
+    """The curve the annual energy integrates: speeds and power, a NaN (infeasible) point as zero power."""
     v, p = checked_curve(speeds_m_s, power_W)
-    keep = ~np.isnan(p)
-    return v[keep], p[keep]
+    return v, np.where(np.isnan(p), 0.0, p)
 
 
-def cut_in_speed(speeds_m_s, power_W):
-    """The lowest speed from which the power stays positive [m s⁻¹], or None.
+def _crossing(v, p, i, level):
+    """Where the curve, linear between points, reaches ``level`` between points i - 1 and i (i > 0)."""
+    return float(v[i - 1] + (v[i] - v[i - 1]) * (level - p[i - 1]) / (p[i] - p[i - 1]))
 
-    Only the feasible points count: a NaN point is a speed the system cannot fly (a gap in
-    operation, often at storm speeds), not the end of its low-wind losses, so it neither ends
-    the positive run nor serves as a zero to interpolate from. The crossing from the last
-    non-positive feasible point to the next one is interpolated linearly, as the curve is; a
-    curve positive from its first feasible point cuts in there.
+
+def rated_point(speeds_m_s, power_W, rated_power_W=None):
+    """Rated power and the lowest speed where the curve the annual energy integrates reaches it.
+
+    That curve is the one ``annual_energy`` integrates: linear between the points, an infeasible
+    point (NaN) at zero power. So a stalled speed between two others is a dip to zero, never
+    bridged.
 
     Parameters
     ----------
@@ -79,58 +85,90 @@ def cut_in_speed(speeds_m_s, power_W):
         [m s⁻¹].
     power_W : array_like
         [W]; NaN where infeasible.
+    rated_power_W : float, optional
+        The machine's rated power [W], > 0; by default the curve's maximum.
 
     Returns
     -------
-    float or None
-        None when the last feasible point is not positive, or there is none.
+    RatedPoint
+        Without ``rated_power_W``: the curve's maximum and the first speed at it, or (None, None)
+        when the maximum is not positive (a curve that never delivers has no rated point). With
+        it: the given power and the speed where the curve first reaches it (within ``REACHED``
+        of it, interpolated linearly), or (None, None) when no speed reaches it.
     """
-    v, p = _feasible(speeds_m_s, power_W)
-    if not p.size or p[-1] <= 0:
-        return None
-    off = np.flatnonzero(p <= 0)
-    if not off.size:
-        return float(v[0])
-    j = off[-1]  # the last non-positive point: p[j] <= 0 < p[j + 1]
-    return float(v[j] + (v[j + 1] - v[j]) * (-p[j]) / (p[j + 1] - p[j]))
+    v, p = integrated_curve(speeds_m_s, power_W)
+    if rated_power_W is None:
+        if not p.max() > 0:
+            return RatedPoint(None, None)
+        return RatedPoint(float(v[np.argmax(p)]), float(p.max()))
+    ok = isinstance(rated_power_W, (int, float, np.number)) and not isinstance(rated_power_W, bool)
+    rated = float(rated_power_W) if ok else math.nan
+    if not (rated > 0 and math.isfinite(rated)):
+        raise InputError(f"rated_power_W: expected a finite number > 0 [W], got {shown(rated_power_W)}")
+    reached = np.flatnonzero(p >= rated * (1.0 - REACHED))
+    if not reached.size:
+        return RatedPoint(None, None)
+    i = reached[0]
+    if i == 0 or p[i] >= rated:
+        at = float(v[0]) if i == 0 else _crossing(v, p, i, rated) if p[i] > rated else float(v[i])
+    else:  # within REACHED below the rated power: the point itself
+        at = float(v[i])
+    return RatedPoint(at, rated)
 
 
-def rated_point(speeds_m_s, power_W, rated_power_W=None):
-    """Rated power and the lowest speed where the curve reaches it.
+def cut_in_speed(speeds_m_s, power_W, rated_power_W=None):
+    """The cut-in speed of the curve the annual energy integrates [m s⁻¹], or None.
+
+    The lowest speed from which that curve (an infeasible point at zero power, as in
+    ``rated_point``) stays positive up to its rated point: where the power last crosses zero
+    below the rated speed, interpolated linearly, or the first speed when the curve is positive
+    from there on. An early positive blip below a loss does not count; a stalled speed below the
+    rated point does (the curve dips to zero there). None where there is no rated point (a curve
+    that never delivers).
 
     Parameters
     ----------
     speeds_m_s : array_like
         [m s⁻¹].
     power_W : array_like
-        [W]; NaN where infeasible (those points are left out, as in ``cut_in_speed``).
+        [W]; NaN where infeasible.
     rated_power_W : float, optional
-        Rated power [W], > 0; the curve's maximum by default.
+        As for ``rated_point``.
 
     Returns
     -------
-    RatedPoint
-        ``speed_m_s``: the first point at the maximum when the rated power is the maximum; else
-        interpolated linearly between the feasible points either side of the first crossing;
-        None when the curve never reaches the rated power. ``power_W`` is NaN for a curve with
-        no feasible point and no rated power given.
+    float or None
     """
-    v, p = _feasible(speeds_m_s, power_W)
-    if rated_power_W is None:
-        if not p.size:
-            return RatedPoint(None, math.nan)
-        return RatedPoint(float(v[np.argmax(p)]), float(p.max()))
-    ok = isinstance(rated_power_W, (int, float, np.number)) and not isinstance(rated_power_W, bool)
-    rated = float(rated_power_W) if ok else math.nan
-    if not (rated > 0 and math.isfinite(rated)):
-        raise InputError(f"rated_power_W: expected a finite number > 0 [W], got {shown(rated_power_W)}")
-    reached = np.flatnonzero(p >= rated)
-    if not reached.size:
-        return RatedPoint(None, rated)
-    i = reached[0]
-    if i == 0:
-        return RatedPoint(float(v[0]), rated)
-    return RatedPoint(float(v[i - 1] + (v[i] - v[i - 1]) * (rated - p[i - 1]) / (p[i] - p[i - 1])), rated)
+    v, p = integrated_curve(speeds_m_s, power_W)
+    rated = rated_point(v, p, rated_power_W)
+    if rated.speed_m_s is None:
+        return None
+    anchor = int(np.searchsorted(v, rated.speed_m_s, side="right")) - 1  # the point at or below the rated speed
+    anchor = max(anchor, 0)
+    if not p[anchor] > 0:
+        anchor += 1  # the rated speed lies inside a rising segment: its upper point is positive
+    off = np.flatnonzero(p[:anchor] <= 0)
+    if not off.size:
+        return float(v[0])
+    j = off[-1]  # p[j] <= 0 < p[j + 1]
+    return float(v[j] + (v[j + 1] - v[j]) * (-p[j]) / (p[j + 1] - p[j]))
+
+
+class CurveSummary(NamedTuple):
+    """What a power curve's summary says, each on the curve the annual energy integrates (None: there is none)."""
+
+    cut_in_m_s: float | None
+    rated_speed_m_s: float | None
+    rated_power_W: float | None
+    infeasible_speeds_m_s: tuple
+
+
+def curve_summary(speeds_m_s, power_W, rated_power_W=None):
+    """Cut-in, rated speed and rated power (``cut_in_speed``, ``rated_point``) and the infeasible speeds."""
+    v, p = checked_curve(speeds_m_s, power_W)
+    rated = rated_point(v, p, rated_power_W)
+    return CurveSummary(cut_in_speed(v, p, rated_power_W), rated.speed_m_s, rated.power_W,
+                        tuple(float(x) for x in v[np.isnan(p)]))
 
 
 def _plain(value, where, depth=0):
@@ -167,16 +205,17 @@ def _speed_or_given(name, given, computed):
     return x
 
 
-def _metadata(name, description, metadata, now):
+def _metadata(name, description, metadata, now, height):
     meta = {
         "name": name,
         "description": description,
-        "note": ("Written by tetherwing: cycle-averaged power of a 2D tethered wing in a uniform wind, "
-                 "the same at every altitude."),
+        "note": (f"Written by tetherwing: cycle-averaged power of a 2D tethered wing. Wind speeds at {height:g} m "
+                 "reference height; the wind is uniform, the same at every altitude."),
         "awesIO_version": AWESIO_VERSION,
         "schema": SCHEMA,
         "time_created": now,
         "model_config": {},
+        "wind_resource": {"reference_height": height},
     }
     extra = _plain(metadata or {}, "metadata")
     if not isinstance(extra, dict):
@@ -200,8 +239,12 @@ def _metadata(name, description, metadata, now):
     return meta
 
 
+DEFAULT_REFERENCE_HEIGHT_M = 100.0  # the scenario's default wind.height_m [m]
+
+
 def power_curve_document(*, name, description, speeds_m_s, power_W, controls=None, cut_in_m_s=None,
-                         rated_speed_m_s=None, rated_power_W=None, aep=None, metadata=None):
+                         rated_speed_m_s=None, rated_power_W=None, aep=None, metadata=None,
+                         reference_height_m=DEFAULT_REFERENCE_HEIGHT_M):
     """The power curve as an awesIO power-curves document (a plain dict, ready for YAML).
 
     Parameters
@@ -226,6 +269,11 @@ def power_curve_document(*, name, description, speeds_m_s, power_W, controls=Non
         (a section), ``wind_resource`` (a section with ``reference_height`` [m]) or any other
         (the schema leaves ``metadata`` open). ``name``, ``description``, ``awesIO_version``
         and ``schema`` are refused there.
+    reference_height_m : float
+        The height the wind speeds refer to [m], >= 0: ``metadata.wind_resource.reference_height``
+        and the top of ``altitudes`` (the awesIO examples give their speeds at a reference height;
+        tetherwing's wind is uniform, so the profile is 1 at every altitude). The command passes
+        the scenario's ``wind.height_m``.
 
     Returns
     -------
@@ -235,8 +283,17 @@ def power_curve_document(*, name, description, speeds_m_s, power_W, controls=Non
         if not isinstance(text, str) or not text.strip():
             raise InputError(f"{key}: expected non-empty text, got {shown(text)}")
     v, p = checked_curve(speeds_m_s, power_W)
-    rated = rated_point(v, p, rated_power_W)
-    cut_in = _speed_or_given("cut_in_m_s", cut_in_m_s, cut_in_speed(v, p))
+    given_resource = (metadata or {}).get("wind_resource") if isinstance(metadata, Mapping) else None
+    if isinstance(given_resource, Mapping) and "reference_height" in given_resource:
+        reference_height_m = given_resource["reference_height"]  # the caller's wind resource says it
+    height = _speed_or_given("reference_height_m", reference_height_m, None)
+    if height is None:
+        raise InputError("reference_height_m: expected a finite number >= 0 [m], got None")
+    if rated_power_W is not None and rated_speed_m_s is not None:
+        rated = RatedPoint(None, _speed_or_given("rated_power_W", rated_power_W, None))
+    else:
+        rated = rated_point(v, p, rated_power_W)
+    cut_in = _speed_or_given("cut_in_m_s", cut_in_m_s, cut_in_speed(v, p, rated_power_W))
     rated_speed = _speed_or_given("rated_speed_m_s", rated_speed_m_s, rated.speed_m_s)
     if controls is not None:
         if not isinstance(controls, Sequence) or isinstance(controls, str) or len(controls) != v.size:
@@ -267,13 +324,14 @@ def power_curve_document(*, name, description, speeds_m_s, power_W, controls=Non
     if aep is not None:
         tool["annual_energy"] = aep.to_dict()
     return {
-        "metadata": _metadata(name, description, metadata, now),
-        "altitudes": [0.0],
+        "metadata": _metadata(name, description, metadata, now, height),
+        "altitudes": [0.0, height] if height > 0 else [0.0],
         "reference_wind_speeds": [float(x) for x in v],
         "power_curves": [{
             "profile_id": 1,
             "probability_weight": 1.0,
-            "wind_profile": {"u_normalized": [1.0], "v_normalized": [0.0]},
+            "wind_profile": {"u_normalized": [1.0] * (2 if height > 0 else 1),
+                             "v_normalized": [0.0] * (2 if height > 0 else 1)},
             "wind_speed_data": [entry(s, w) for s, w in zip(v, p)],
         }],
         TOOL_BLOCK: tool,
