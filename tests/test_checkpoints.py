@@ -14,7 +14,6 @@ import os
 import shutil
 import signal
 from contextlib import contextmanager, redirect_stderr, redirect_stdout
-from pathlib import Path
 
 import pytest
 

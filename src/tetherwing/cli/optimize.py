@@ -9,10 +9,12 @@ from ..errors import InputError
 from ..optimize import METHODS, QUANTITIES, optimize, scenario_path
 from ..sweep.spec import vary_flag
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
+from .exit_codes import epilog
 
 
 def add_parser(sub):
     p = sub.add_parser("optimize", help="optimise parameters (DE, CMA-ES, Nelder-Mead) under constraints",
+                       epilog=epilog("optimize"),
                        description="Maximise an objective of a preset or scenario over --vary bounds, under "
                                    "--constraint bounds; writes the optimum as a scenario file.")
     p.add_argument("scenario", metavar="PRESET|FILE")

@@ -8,10 +8,12 @@ from ..analysis.robustness import robustness
 from ..engines import ENGINES
 from ..io import atomic_save_figure
 from .common import EXIT_OK, load_with_overrides
+from .exit_codes import epilog
 
 
 def add_parser(sub):
     p = sub.add_parser("robustness", help="average power over seeded IEC turbulence, against the steady wind",
+                       epilog=epilog("robustness"),
                        description="Fly a preset or scenario in --seeds turbulent winds (wind.model: turbulence at "
                                    "its wind.speed_m_s) and report the mean, spread and failures against the steady "
                                    "wind; --out writes the rows (a sweep over wind.seed) and a histogram.")

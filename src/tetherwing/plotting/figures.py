@@ -9,7 +9,6 @@ the others, the axis is scaled to the others and the clipped peak is annotated.
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
