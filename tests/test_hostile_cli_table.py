@@ -63,7 +63,7 @@ KINDS = {
                     "--budget": NUM, "--seed": NUM, "--workers": NUM, "--out": PATH, "--set": TEXT,
                     "--engine": CHOICE},
     "robustness": {"scenario": PATH, "--turbulence-intensity": NUM, "--seeds": NUM, "--first-seed": NUM,
-                   "--workers": NUM, "--out": PATH, "--set": TEXT, "--engine": CHOICE},
+                   "--objective": CHOICE, "--workers": NUM, "--out": PATH, "--set": TEXT, "--engine": CHOICE},
     "analyze": {"scenario": PATH, "--set": TEXT, "--engine": CHOICE},
     "animate": {"scenario": PATH, "--out": PATH, "--speed": NUM, "--sets": NUM, "--fps": NUM, "--max-frames": NUM,
                 "--dpi": NUM, "--set": TEXT, "--engine": CHOICE},

@@ -14,6 +14,12 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
+# The one default objective of optimize, power-curve and robustness: the electrical average power of the last
+# complete cycle or set, which is the mechanical one where no winch is modelled (exactly the same number)
+DEFAULT_OBJECTIVE = "average_power_electrical_W"
+DEFAULT_OBJECTIVE_HELP = (f"default {DEFAULT_OBJECTIVE}: the electrical average power where a winch is modelled, "
+                          "the mechanical one otherwise")
+
 METRICS = ("accurate", "thesis")
 
 
@@ -307,7 +313,8 @@ class Result:
         """What a time series file carries beside its columns: package version, scenario (YAML), metric, engine."""
         from ._version import __version__
         return {"tetherwing_version": __version__, "scenario_name": self.name,
-                "scenario_yaml": None if self.scenario is None else self.scenario.to_yaml(), "system": self.system,
+                "scenario_yaml": None if self.scenario is None else _self_contained_yaml(self.scenario),
+                "system": self.system,
                 "metric": self.metric, "engine": self.engine, "rtol": self.solver.get("rtol"),
                 "atol": self.solver.get("atol"), "sample_dt_s": self.sample_dt_s}
 
@@ -339,6 +346,15 @@ class Result:
         if directory is not None:
             return plotting.write_result_figures(self, directory, **kw)
         return plotting.overview(self, **kw)
+
+
+def _self_contained_yaml(scenario):
+    """The scenario as YAML with its file paths absolute, so that the copy in a time series file runs anywhere."""
+    from .errors import InputError
+    try:
+        return scenario.self_contained().to_yaml()
+    except InputError:  # a polar or wind file gone since the run: the scenario as it was given
+        return scenario.to_yaml()
 
 
 def json_ready(obj):

@@ -59,16 +59,51 @@ def simulate(system, schedule, initial, *, engine=None, metric="accurate", solve
 
 
 def run_scenario(scenario, *, engine=None, metric="accurate", record=True, sample_dt=None):
-    """Simulate a Scenario (see ``tetherwing.load``); ``engine`` overrides ``solver.engine``; ``sample_dt`` as for
-    ``simulate``.
+    """Run a scenario: simulate it with its solver options and return the Result (``tw.run`` is this function).
 
+    Parameters
+    ----------
+    scenario : Scenario, str, os.PathLike or mapping
+        A Scenario, a preset name (``"rrs"``), the path of a scenario file, or a mapping of sections
+        as a file holds them (``tetherwing.as_scenario``).
+    engine : str or Engine, optional
+        ``"compiled"`` or ``"scipy"`` (or an Engine of your own); by default the scenario's ``solver.engine``.
+    metric : {'accurate', 'thesis'}
+        Metric of the headline ``average_power_W``: the exact energy integral, or Appendix A's
+        trapezoidal rule; both are always computed.
+    record : bool
+        Keep the time series (needed for ``to_pandas``, ``plot`` and the CSV); False is faster.
+    sample_dt : float, optional
+        Sample the time series every ``sample_dt`` [s] from the integrator's dense output instead of at
+        its own steps (``simulate``).
+
+    Returns
+    -------
+    Result
+        The verdict (``completed``, ``failure``), the average power by each metric, the phases, sets or
+        cycles, the tension and the Loyd ratio; ``result.scenario`` is the scenario run.
+
+    Notes
+    -----
     A wind series shorter than the run is never held at its last value without a word: a turbulent
     series, periodic by construction, is repeated end to end as often as the run needs (the run is
     made again on the longer series, which is the same up to the first one's end) and the result's
     ``wind`` says so; a series from a file or a table is held at its last value, and ``wind`` says
     from when.
+
+    Examples
+    --------
+    >>> import tetherwing as tw
+    >>> res = tw.run("half-cycle", record=False)
+    >>> res.completed, round(res.average_power_W, 3)
+    (True, 4.317)
+    >>> tw.run(tw.load_preset("rrs").with_updates({"beta1_deg": 60}), record=False).completed
+    True
     """
+    from .scenario import as_scenario
     from .scenario.build import MAX_TILED_SAMPLES, build, turbulence_period
+
+    scenario = as_scenario(scenario)
 
     built = scenario.build()
     kw = dict(engine=engine or built.engine, metric=metric, solver=built.solver, record=record, name=scenario.name,

@@ -7,7 +7,7 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
-from ..scenario import Scenario, load
+from ..scenario import as_scenario
 from ..simulation import run_scenario
 from .returnmap import ReturnMap
 from .shooting import FixedPoint, jacobian, newton_fixed_point, verdict
@@ -119,11 +119,31 @@ def basin(rmap, x_star, max_iter=25, tol=1e-7):
 def analyze(scenario, engine="compiled", with_basin=True):
     """Periodic orbit of a repeating scenario by Newton shooting; stability from its Floquet multipliers.
 
+    Parameters
+    ----------
+    scenario : Scenario, str, os.PathLike or mapping
+        A Scenario, a preset name, the path of a scenario file or a mapping of sections
+        (``tetherwing.as_scenario``); cycles (rigid boom) or sets (tethered wing) that repeat.
+    engine : {'compiled', 'scipy'}
+        The engine of every run of the return map.
+    with_basin : bool
+        Also sample how far off the orbit the motion still returns to it (the slow part).
+
     Returns
     -------
     OrbitAnalysis
+        The fixed point of the cycle-to-cycle or set-to-set return map, the Newton residual and
+        iterations, the period and average power on the orbit, the Floquet multipliers and the
+        verdict (asymptotically stable, unstable, or not periodic), the steady state of the plain
+        run and the basin.
+
+    Examples
+    --------
+    >>> import tetherwing as tw
+    >>> tw.analyze("half-cycle").verdict
+    'not periodic'
     """
-    sc = scenario if isinstance(scenario, Scenario) else load(scenario)
+    sc = as_scenario(scenario)
     if sc.schedule_kind == "half-cycle":
         return OrbitAnalysis(scenario=sc.name, section="none", coordinates=[], fixed_point=[], converged=False,
                              residual=float("nan"), newton_iterations=0, period_s=None, average_power_W=None,

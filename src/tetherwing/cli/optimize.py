@@ -7,6 +7,7 @@ import warnings
 from ..engines import ENGINES
 from ..errors import InputError
 from ..optimize import METHODS, QUANTITIES, optimize, scenario_path
+from ..optimize.quantities import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..sweep.spec import vary_flag
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
 from .exit_codes import epilog
@@ -19,8 +20,8 @@ def add_parser(sub):
                                    "--constraint bounds; writes the optimum as a scenario file.")
     p.add_argument("scenario", metavar="PRESET|FILE")
     p.add_argument("--vary", action="append", default=[], metavar="KEY=LO:HI", help="a varied key and its bounds")
-    p.add_argument("--objective", default="average_power_W", choices=sorted(QUANTITIES),
-                   help="quantity to optimise (default average_power_W)")
+    p.add_argument("--objective", default=DEFAULT_OBJECTIVE, choices=sorted(QUANTITIES),
+                   help=f"quantity to optimise ({DEFAULT_OBJECTIVE_HELP})")
     p.add_argument("--minimize", action="store_true", help="minimise the objective instead")
     p.add_argument("--constraint", action="append", default=[], metavar="EXPR",
                    help="QUANTITY<=VALUE or QUANTITY>=VALUE, e.g. tension_min_N>=0 (repeatable)")

@@ -12,7 +12,8 @@ from ..errors import SEED_MAX, InputError, max_workers, require_int_in
 from ..optimize.driver import MAX_BUDGET
 from ..io import (STDOUT, atomic_save_figure, atomic_write_text, check_output_file, check_outputs, exclusive,
                   lock_path, make_dir)
-from ..optimize.power_curve import DEFAULT_OBJECTIVE, power_curve, wind_speeds
+from ..optimize.power_curve import power_curve, wind_speeds
+from ..optimize.quantities import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..power_curve import (annual_energy, curve_summary, parse_rayleigh, parse_weibull, power_curve_document,
                            read_histogram, write_power_curve_yaml)
 from ..sweep.store import _pandas, write_table
@@ -34,7 +35,7 @@ def add_parser(sub):
     p.add_argument("--constraint", action="append", default=[], metavar="EXPR",
                    help="QUANTITY<=VALUE or QUANTITY>=VALUE at every speed, e.g. tension_max_N<=2000")
     p.add_argument("--objective", default=DEFAULT_OBJECTIVE,
-                   help=f"power quantity maximised (default {DEFAULT_OBJECTIVE}: electrical where a winch is modelled)")
+                   help=f"power quantity maximised at each speed ({DEFAULT_OBJECTIVE_HELP})")
     p.add_argument("--rated-power", type=float, default=None, metavar="W",
                    help="the machine's rated power [W]: a constraint on the objective, the curve flat above it")
     dist = p.add_mutually_exclusive_group()
@@ -84,8 +85,8 @@ def _outputs(out, curve, scenario, aep, summary):
         data = dict(sc.data)
         data["name"] = f"{scenario.name or 'scenario'}-{speed:g}ms"
         data["description"] = f"power-curve point at {speed:g} m/s of {scenario.name or 'a scenario'}"
-        atomic_write_text(folder / _scenario_name(speed), type(sc)(data, base_dir=sc.base_dir).to_yaml(),
-                          own_dir=True)
+        written = type(sc)(data, base_dir=sc.base_dir).self_contained()  # runs from any folder
+        atomic_write_text(folder / _scenario_name(speed), written.to_yaml(), own_dir=True)
 
 
 def _scenario_name(speed):

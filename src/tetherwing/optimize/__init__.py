@@ -9,25 +9,27 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_file, check_outputs, exclusive, lock_path
-from ..scenario import Scenario, load
+from ..scenario import Scenario, as_scenario
 from ..sweep.store import _pandas
 from .driver import METHODS, Optimum, bound_axes, optimize_scenario
 from .evaluation import rounded_updates
-from .quantities import QUANTITIES, Constraint, parse_constraint, quantity
+from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constraint, quantity
 
 
-def optimize(scenario, bounds, *, objective="average_power_W", sense="max", constraints=(), method="de", budget=400,
+def optimize(scenario, bounds, *, objective=DEFAULT_OBJECTIVE, sense="max", constraints=(), method="de", budget=400,
              seed=0, workers=1, out=None, resume=False, polish=False, engine=None, progress=False):
     """Find the parameters that maximise (or minimise) ``objective`` within ``bounds``.
 
     Parameters
     ----------
-    scenario : Scenario or str
-        Base scenario (preset name or file).
+    scenario : Scenario, str, os.PathLike or mapping
+        The base scenario: a Scenario, a preset name, the path of a scenario file or a mapping of
+        sections (``tetherwing.as_scenario``).
     bounds : dict
         ``{key: (lo, hi)}`` for the varied keys (``beta1_deg`` or ``schedule.beta1_deg``).
     objective : str
-        A name of ``QUANTITIES`` (average power by default).
+        A name of ``QUANTITIES``; by default ``DEFAULT_OBJECTIVE``, the electrical average power where a
+        winch is modelled and the mechanical one otherwise (as for ``power_curve`` and ``robustness``).
     constraints : sequence of str or Constraint
         ``"tension_min_N>=0"``-style bounds on ``QUANTITIES``; infeasible and failing points
         are scored worse than every feasible one, never fatal.
@@ -45,9 +47,17 @@ def optimize(scenario, bounds, *, objective="average_power_W", sense="max", cons
     Optimum
         ``Optimum.feasible`` is False when no evaluation completed and met every constraint: the
         best infeasible point is returned (and written as ``OUT`` with ``.infeasible`` before its
-        suffix, see ``scenario_path``), and a RuntimeWarning says so.
+        suffix, see ``scenario_path``), and a RuntimeWarning says so. The scenario file written is
+        self-contained (``Scenario.self_contained``): it runs from any folder.
+
+    Examples
+    --------
+    >>> import tetherwing as tw
+    >>> best = tw.optimize("half-cycle", {"beta2_deg": (85.0, 105.0)}, budget=20, seed=1)
+    >>> best.feasible, sorted(best.parameters)
+    (True, ['schedule.beta2_deg'])
     """
-    sc = scenario if isinstance(scenario, Scenario) else load(scenario)
+    sc = as_scenario(scenario)
     try:
         quantity(objective)
     except InputError as exc:
@@ -121,11 +131,12 @@ def write_outputs(scenario, res, out):
         data["description"] = f"{what} of {res.objective} ({res.sense}) over {', '.join(res.keys)}"
         data["notes"] = (f"tetherwing optimize: method {res.method}, seed {res.seed}, {res.evaluations} evaluations; "
                          f"constraints: {cons}; value {res.value!r}; base scenario {scenario.name!r}.")
-        atomic_write_text(scenario_path(out, res.feasible), Scenario(data, base_dir=scenario.base_dir).to_yaml())
+        written = Scenario(data, base_dir=scenario.base_dir).self_contained()  # runs from any folder
+        atomic_write_text(scenario_path(out, res.feasible), written.to_yaml())
     atomic_write_text(out.with_suffix(".json"), json.dumps(res.to_dict(), indent=2, default=str))
     frame = history_frame(res)
     atomic_write_text(out.with_suffix(".history.csv"), frame.to_csv(index=False))
     atomic_save_figure(convergence_figure(frame, res.objective), out.with_suffix(".history.png"), dpi=100)
 
 
-__all__ = ["METHODS", "QUANTITIES", "Constraint", "Optimum", "optimize", "parse_constraint", "scenario_path"]
+__all__ = ["DEFAULT_OBJECTIVE", "METHODS", "QUANTITIES", "Constraint", "Optimum", "optimize", "parse_constraint", "scenario_path"]

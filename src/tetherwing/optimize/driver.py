@@ -13,6 +13,7 @@ from ..progress import progress_bar
 from ..sweep.spec import Axis, check_axes
 from ..sweep.workers import worker_pool
 from .evaluation import Checkpoint, _init, identity, score_many
+from .quantities import DEFAULT_OBJECTIVE
 
 METHODS = ("de", "cmaes", "nelder-mead")
 MAX_BUDGET = 1_000_000  # evaluations; every one is kept in the history
@@ -174,7 +175,7 @@ def _nelder_mead(evaluator, lower, upper, x0, budget):
                       "fatol": 1e-12})
 
 
-def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_W", sense="max", constraints=(),
+def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTIVE, sense="max", constraints=(),
                       method="de", budget=400, seed=0, workers=1, checkpoint=None, resume=False, polish=False,
                       engine=None, progress=False, de_x0=False):
     """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum.

@@ -20,10 +20,10 @@ from typing import Dict, List
 from ..errors import InputError, named
 from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 from ..progress import progress_bar
-from ..scenario import Scenario
+from ..scenario import Scenario, as_scenario
 from ..simulation import run_scenario
 from .driver import bound_axes, optimize_scenario
-from .quantities import QUANTITIES, Constraint, parse_constraint
+from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constraint
 
 MAX_SPEEDS = 1000
 REPORTED = ("average_power_W", "average_power_electrical_W", "loyd_ratio", "tension_max_N", "tension_min_N",
@@ -219,7 +219,6 @@ def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget
     return _row(speed, result, at_speed, keys, values, objective, not reason, reason), dict(zip(keys, values))
 
 
-DEFAULT_OBJECTIVE = "average_power_electrical_W"  # electrical where a winch is modelled, else the mechanical power
 
 
 def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIVE, constraints=(), budget=120,
@@ -228,7 +227,9 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
 
     Parameters
     ----------
-    scenario : Scenario
+    scenario : Scenario, str, os.PathLike or mapping
+        A Scenario, a preset name, the path of a scenario file or a mapping of sections
+        (``tetherwing.as_scenario``).
     speeds_m_s : sequence of float
         Wind speeds, increasing, in [0.01, 200] m s⁻¹.
     bounds : dict, optional
@@ -245,7 +246,17 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     Returns
     -------
     PowerCurve
+        One row per speed, an infeasible one with its reason; ``speeds_m_s`` and ``power_W`` give the
+        curve (NaN where infeasible) for ``tetherwing.power_curve.annual_energy``.
+
+    Examples
+    --------
+    >>> import tetherwing as tw
+    >>> curve = tw.power_curve("half-cycle", [4.0, 6.0])
+    >>> [r["feasible"] for r in curve.rows]
+    [True, True]
     """
+    scenario = as_scenario(scenario)
     speeds = [float(v) for v in speeds_m_s]
     if not speeds or any(not (math.isfinite(v) and 0.01 <= v <= 200.0) for v in speeds) or \
             any(b <= a for a, b in zip(speeds, speeds[1:])) or len(speeds) > MAX_SPEEDS:

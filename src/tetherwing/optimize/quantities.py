@@ -20,6 +20,8 @@ def _seg(result, attr):
     return None if s is None else getattr(s, attr)
 
 
+from ..results import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP  # noqa: F401 (the optimiser's default, re-exported)
+
 QUANTITIES = {
     # name: (unit, function(result, scenario) -> float or None, meaning)
     "average_power_W": ("W", lambda r, s: r.average_power("accurate"),

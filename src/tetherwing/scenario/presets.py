@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping
 from importlib import resources
 from pathlib import Path
 
-from ..errors import InputError, named
-from .scenario import load_scenario, scenario_from_text
+from ..errors import InputError, named, shown
+from .scenario import Scenario, load_scenario, scenario_from_text
 
 
 def _files():
@@ -43,3 +44,40 @@ def load(spec):
     if spec in _files():
         return load_preset(spec)
     raise InputError(f"{spec} is neither a scenario file nor a preset; presets: {', '.join(preset_names())}")
+
+
+def as_scenario(spec):
+    """A Scenario from anything an entry point takes: every public function that runs a scenario reads it so.
+
+    Parameters
+    ----------
+    spec : Scenario, str, os.PathLike or mapping
+        A Scenario (returned as it is); a preset name (``"rrs"``, see ``preset_names``) or the path of a
+        scenario file (as ``load``); or a mapping of sections, as a scenario file holds them
+        (``{"system": "tethered-wing", "schedule": {"kind": "set"}, ...}``), validated like a file
+        (relative paths in it are relative to the current folder).
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    InputError
+        One line: an unknown preset, a file that cannot be read, a mapping that is not a valid
+        scenario, or anything else.
+
+    Examples
+    --------
+    >>> import tetherwing as tw
+    >>> tw.as_scenario("rrs").name
+    'rrs'
+    """
+    if isinstance(spec, Scenario):
+        return spec
+    if isinstance(spec, Mapping):
+        return Scenario(dict(spec), origin="scenario mapping")
+    if isinstance(spec, (str, os.PathLike)):
+        return load(spec)
+    raise InputError("scenario: expected a preset name, the path of a scenario file, a mapping of sections or a "
+                     f"Scenario, got {shown(spec)}")

@@ -228,6 +228,32 @@ class Scenario:
         """(system, schedule, initial state, solver options, engine name) for ``simulate``."""
         return self._built
 
+    def self_contained(self):
+        """This scenario with every relative file path it names (``polar.table``, ``wind.file``) made absolute.
+
+        A relative path is relative to the scenario file's folder (``base_dir``), or to the current
+        folder for a scenario that came from no file: written out as it is, the file would resolve it
+        against the folder it is written to. The copy runs from anywhere with the same result.
+
+        Returns
+        -------
+        Scenario
+        """
+        from ..io import BUILTIN_POLARS
+
+        data = copy.deepcopy(self.data)
+        base = self.base_dir if self.base_dir is not None else Path.cwd()
+        changed = False
+        for section, key in (("polar", "table"), ("wind", "file")):
+            value = data.get(section, {}).get(key)
+            if not value or (section == "polar" and value in BUILTIN_POLARS):
+                continue
+            path = Path(value)
+            if not path.is_absolute():
+                data[section][key] = str((Path(base) / path).resolve())
+                changed = True
+        return Scenario(data, base_dir=self.base_dir, origin=self.origin) if changed else self
+
     # -- output -------------------------------------------------------------
     def to_yaml(self):
         """The complete scenario as commented YAML that ``tetherwing run`` accepts."""

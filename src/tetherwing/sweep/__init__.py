@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numbers
 
-from ..scenario import Scenario, load
+from ..scenario import as_scenario
 from .rows import RESULT_COLUMNS
 from .runner import EXECUTORS, run_sweep
 from ..errors import SEED_MAX, InputError, require_int_at_least, require_int_in
@@ -18,8 +18,9 @@ def sweep(scenario, vary, *, random=None, lhs=None, seed=0, workers=1, out=None,
 
     Parameters
     ----------
-    scenario : Scenario or str
-        A Scenario, a preset name or a scenario file.
+    scenario : Scenario, str, os.PathLike or mapping
+        A Scenario, a preset name, the path of a scenario file or a mapping of sections
+        (``tetherwing.as_scenario``).
     vary : dict
         ``{key: (start, stop, n)}`` for a grid, or ``{key: (lo, hi)}`` with ``random`` or ``lhs``.
         Keys as for ``Scenario.with_updates`` (``beta1_deg`` or ``schedule.beta1_deg``).
@@ -37,9 +38,17 @@ def sweep(scenario, vary, *, random=None, lhs=None, seed=0, workers=1, out=None,
     Returns
     -------
     pandas.DataFrame
-        One row per point: ``point``, the varied keys, then ``RESULT_COLUMNS``.
+        One row per point: ``point``, the varied keys, then ``RESULT_COLUMNS`` (a point that did not
+        complete, or is not a valid scenario, is a row with its reason).
+
+    Examples
+    --------
+    >>> import tetherwing as tw
+    >>> frame = tw.sweep("half-cycle", {"beta1_deg": (0.0, 10.0, 3)})
+    >>> list(frame["schedule.beta1_deg"]), int(frame["completed"].sum())
+    ([0.0, 5.0, 10.0], 3)
     """
-    sc = scenario if isinstance(scenario, Scenario) else load(scenario)
+    sc = as_scenario(scenario)
     axes = []
     for key, rng in vary.items():
         rng = tuple(rng)
