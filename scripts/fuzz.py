@@ -1,6 +1,6 @@
-"""Fuzz the scenario schema: thousands of random scenarios, counted by outcome.
+"""Fuzz the scenario schema and the command line: random scenarios and hostile command lines, counted by outcome.
 
-Usage: python scripts/fuzz.py [--n 3000] [--seed 0] [--workers 2] [--keys 4] [--scipy 0.05]
+Usage: python scripts/fuzz.py [--n 3000] [--seed 0] [--workers 2] [--keys 4] [--scipy 0.05] [--hostile 300]
 
 Each scenario is a preset with 1 to ``--keys`` keys set to values drawn from the whole schema:
 the edges of each key's accepted range (open edges just inside), values inside it, null where a
@@ -9,7 +9,13 @@ one InputError line, or run and complete with a finite average power, or fail wi
 anything else (another exception, a non-finite completed power, a run over the time limit) is
 counted as a defect and printed with the --set line that reproduces it. A fraction ``--scipy`` of
 the valid scenarios with rtol and atol at most 1e-6 is also run with the scipy engine, and a
-different verdict is a defect too.
+different verdict is a defect too (unless the scipy run ended on its wall-time budget, which depends on the
+machine by design).
+
+``--hostile N`` more cases come from ``scripts/hostile.py``: planted links, folders and FIFOs beside every output
+of every writing command, tampered checkpoints under ``--resume``, canary strings in every kind of input, and
+option values at and beyond the edges of their ranges, drawn at random and combined; each is judged by the
+README's contract (see that module).
 Prints counts by outcome, the slowest runs and the defects; exit status 1 if there are defects.
 """
 
@@ -100,8 +106,9 @@ def run_case(case, with_scipy):
         elif with_scipy and max(scenario.get("rtol"), scenario.get("atol")) <= 1e-6:
             # the engines agree on verdicts to their tolerance; at looser tolerances their errors differ by design
             other = tw.run(scenario, engine="scipy", record=False)
-            checked = True
-            if verdict(other) != outcome:
+            on_the_clock = other.failure is not None and "wall-time budget" in other.failure.message
+            checked = not on_the_clock
+            if verdict(other) != outcome and not on_the_clock:
                 defect = f"scipy engine: {verdict(other)}"
         return case, outcome, wall, defect, checked
     except Exception:  # the point of fuzzing: any other exception is a defect, reported with its traceback
@@ -121,6 +128,7 @@ def main(argv=None):
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--keys", type=int, default=4, help="most keys changed per scenario (default 4)")
     parser.add_argument("--scipy", type=float, default=0.05, help="fraction also run with the scipy engine")
+    parser.add_argument("--hostile", type=int, default=300, help="hostile command lines (default 300)")
     args = parser.parse_args(argv)
     rng = np.random.default_rng(args.seed)
     cases = [draw_case(rng, args.keys) for _ in range(args.n)]
@@ -139,8 +147,30 @@ def main(argv=None):
     defects = [r for r in rows if r[3] or r[1] == "exception"]
     for case, outcome, _, what, _ in defects:
         print(f"DEFECT ({outcome}: {what}): {set_line(case)}")
-    print(f"defects: {len(defects)}")
-    return 1 if defects else 0
+    hostile_defects = run_hostile(args) if args.hostile else []
+    print(f"defects: {len(defects) + len(hostile_defects)}")
+    return 1 if defects or hostile_defects else 0
+
+
+def run_hostile(args):
+    """The hostile command lines (scripts/hostile.py): counts by class and outcome; returns the defects."""
+    import hostile
+
+    rng = np.random.default_rng([args.seed, 1])
+    cases = [hostile.draw(rng) for _ in range(args.hostile)]
+    t0 = time.perf_counter()
+    with ProcessPoolExecutor(args.workers) as pool:
+        rows = list(pool.map(hostile.run, cases, chunksize=4))
+    print(f"{args.hostile} hostile command lines (seed {args.seed}) in {time.perf_counter() - t0:.0f} s:")
+    counts = Counter((row[0]["class"], row[1]) for row in rows)
+    for (klass, outcome), n in sorted(counts.items()):
+        print(f"  {klass:<20} {outcome:<14} {n:>6}")
+    for case, outcome, wall, _ in sorted(rows, key=lambda r: -r[2])[:3]:
+        print(f"slowest: {wall:.2f} s ({outcome}): {hostile.line(case)}")
+    defects = [r for r in rows if r[3]]
+    for case, outcome, _, what in defects:
+        print(f"DEFECT ({outcome}: {what}): {hostile.line(case)}")
+    return defects
 
 
 if __name__ == "__main__":

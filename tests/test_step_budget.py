@@ -40,7 +40,7 @@ def test_a_phase_that_would_run_for_a_minute_on_scipy_is_cut_by_its_budget():
     res = tw.run(sc, engine="scipy", record=False)
     wall = time.perf_counter() - t0
     assert res.failure.reason == "step_budget" and "wall-time budget" in res.failure.message
-    assert wall < 40.0, wall  # was 50 s on an idle machine; now the 3 s budget plus the phase's bookkeeping
+    assert wall < 60.0, wall  # was 50-95 s; now the budget plus the phase's bookkeeping (about 15 s idle)
 
 
 def test_ordinary_phases_never_meet_the_wall_time_budget(monkeypatch):

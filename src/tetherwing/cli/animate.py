@@ -96,17 +96,20 @@ def main(args):
               file=sys.stderr)
         return EXIT_INCOMPLETE
     plan = timing(t0, t_end, speed, fps, max_frames)
+    notes = []  # said once the file is written: a failed write is then the one line on standard error
     if speed is not None and plan.speed < speed * (1 - 1e-9):
-        print(f"animate: --speed {speed:g} would show the {t_end - t0:.4g} s animated in less than a frame: its two "
-              f"ends instead, at {plan.speed:.3g} simulated seconds per second", file=sys.stderr)
+        notes.append(f"animate: --speed {speed:g} would show the {t_end - t0:.4g} s animated in less than a frame: "
+                     f"its two ends instead, at {plan.speed:.3g} simulated seconds per second")
     if plan.capped:
-        print(f"animate: {plan.n} frames at most (--max-frames): {plan.fps:.3g} frames per second at "
-              f"{plan.speed:.3g} simulated seconds per second", file=sys.stderr)
+        notes.append(f"animate: {plan.n} frames at most (--max-frames): {plan.fps:.3g} frames per second at "
+                     f"{plan.speed:.3g} simulated seconds per second")
     motion = run_scenario(scenario, sample_dt=plan.dt_s / FINE)
     animator = Animator(motion, traces, plan, dpi=dpi)
     plan = animator.timing
     data = animation_bytes(animator, kind, "--out", args.out)
     atomic_write_bytes(args.out, data, stream_ok=True)
+    for note in notes:
+        print(note, file=sys.stderr)
     verdict = "" if traces.completed else f" (the run did not complete: {traces.failure.reason})"
     print(f"animation: {args.out}, {plan.n} frames over {t_end - plan.t0_s:.4g} s at {plan.speed:.3g} simulated "
           f"s per second, {plan.fps:.3g} frames per second, {len(data) / 1e6:.2f} MB{verdict}")

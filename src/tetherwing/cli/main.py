@@ -38,7 +38,8 @@ def unquoted(message, argv, known):
     argparse quotes what it did not understand (``invalid choice: 'x'``, ``unrecognized arguments:
     ...``); the command line may carry anything, so its words are named by length only.
     """
-    for word in sorted({w for w in argv if w not in known and len(w) >= 2}, key=len, reverse=True):
+    words = set(argv) | {w.partition("=")[2] for w in argv if w.startswith("-") and "=" in w}  # --opt=value
+    for word in sorted({w for w in words if w not in known and len(w) >= 2}, key=len, reverse=True):
         for form in (repr(word), word):
             message = message.replace(form, f"({len(word)} characters)")
     return message

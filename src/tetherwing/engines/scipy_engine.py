@@ -86,8 +86,8 @@ class _Model:
         return (self.alpha(t + eps, y + eps * f) - self.alpha(t, y)) / eps
 
 
-WALL_S_PER_STEP = 3e-5   # wall-time budget of a phase per step of its budget [s]: 3 s at max_steps = 100000
-WALL_AFTER_ATTEMPTS = 10_000  # ... which applies only beyond this many attempts: no ordinary phase depends on it
+WALL_S_PER_STEP = 5e-5   # wall-time budget of a phase per step of its budget [s]: 5 s at max_steps = 100000
+WALL_AFTER_ATTEMPTS = 20_000  # ... which applies only beyond this many attempts: no ordinary phase depends on it
 
 
 class _OverBudget(Exception):
@@ -101,8 +101,8 @@ class _Budget:
     A scipy step costs 0.3-1 ms of Python against the compiled engine's 20 us, and the bookkeeping of
     the phase after it (tension extremes, records) as much again, so the attempts alone would let a
     phase run for a minute; the wall time bounds it, as the compiled engine's budget bounds its phases.
-    Below ``WALL_AFTER_ATTEMPTS`` attempts (every preset's phases take fewer than 3000) the outcome
-    does not depend on the machine's speed.
+    Below ``WALL_AFTER_ATTEMPTS`` attempts (every preset's phases take fewer than 3000; reeling in
+    to a tether floor of 1e-6 m about 11 000) the outcome does not depend on the machine's speed.
     """
 
     def __init__(self, max_steps):
@@ -464,7 +464,9 @@ class ScipyEngine(Engine):
         tt = (steps[:-1, None] + np.diff(steps)[:, None] * frac[None, :])
         tension = np.array([[aux(x)[A_TENSION] for x in row] for row in tt])
         ext = [aux(t0, y0)[A_TENSION], aux(t1, y1)[A_TENSION], float(tension.min()), float(tension.max())]
-        for k, row in enumerate(tension):
+        # a phase cut by its budget has taken tens of thousands of steps: a search per step would cost more than
+        # they did, so its extremes are the sampled ones (no preset's phase ends so)
+        for k, row in enumerate(tension if verdict != OUTCOME_STEP_BUDGET else ()):
             for sign in (1.0, -1.0):
                 q = int(np.argmax(sign * row))
                 if 0 < q < n + 1:
