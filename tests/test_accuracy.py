@@ -19,6 +19,7 @@ from tetherwing.physics.layout import SYSTEM_TETHER
 TIGHT = {"rtol": 1e-12, "atol": 1e-12}
 
 
+@pytest.mark.slow
 def test_energy_state_equals_integral_of_tension_times_reel_speed():
     sc = tw.load_preset("rrs").with_updates({"sets": 1, **TIGHT})
     res = tw.run(sc, record=False)

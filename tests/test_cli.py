@@ -112,6 +112,7 @@ def test_presets_one_line_each(capsys):
                                                "rrs", "rrs-realistic", "rrs-realistic-tuned"]
 
 
+@pytest.mark.slow
 def test_plots_and_csv(tmp_path, capsys):
     assert main(["run", "rrs", "--set", "sets=1", "--plots", str(tmp_path / "figs"), "--csv",
                  str(tmp_path / "ts.csv")]) == 0

@@ -149,6 +149,7 @@ RECROSSING = {"beta1_deg": 74.072, "beta2_deg": 93.819, "beta3_deg": None, "beta
               "start.theta_deg": -53.207}
 
 
+@pytest.mark.slow
 def test_a_node_crossed_and_recrossed_inside_a_step_is_not_missed():
     sc = tw.load_preset("rrs").with_updates(RECROSSING)
     ref = assert_accurate(sc)

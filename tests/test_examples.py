@@ -9,6 +9,7 @@ import pytest
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name,needle", [
     ("quick_api.py", "completed: True - engine: compiled"),  # the engine its comment names
     ("custom_schedule.py", "completed: True"),

@@ -258,6 +258,7 @@ def test_engines_agree_on_the_realistic_presets(preset):
     agree(tw.load_preset(preset).with_updates({"sets": 1}))
 
 
+@pytest.mark.slow
 @settings(max_examples=8, deadline=None)
 @given(diameter=st.floats(0.0, 0.001), slack=st.booleans(), tau=st.floats(0.05, 0.5), rate=st.floats(30.0, 300.0),
        time_constant=st.floats(0.1, 0.5), added=st.booleans(), control=st.sampled_from(["speed", "generator"]))

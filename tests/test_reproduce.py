@@ -40,6 +40,7 @@ def report(tmp_path_factory):
     return out, items, headline
 
 
+@pytest.mark.slow
 def test_every_item_present(report):
     out, items, _ = report
     assert [it.id for it in items] == ITEMS
@@ -53,6 +54,7 @@ def test_every_item_present(report):
     assert "## Discrepancies, explained" in md
 
 
+@pytest.mark.slow
 def test_headline_numbers_equal_tetherwing_run(report):
     _, _, headline = report
     rows = {r[0]: r for r in headline}
@@ -66,6 +68,7 @@ def test_headline_numbers_equal_tetherwing_run(report):
     assert rows["CLRS (Tables 4.1/4.2)"][2] == "does not complete"
 
 
+@pytest.mark.slow
 def test_page_is_self_contained(report):
     out, items, _ = report
     page = (out / "report.html").read_text()
@@ -75,6 +78,7 @@ def test_page_is_self_contained(report):
     assert "<link" not in page and "<script src" not in page
 
 
+@pytest.mark.slow
 def test_page_embeds_the_animations_of_the_rrs_and_the_boom(report):
     out, items, _ = report
     page = (out / "report.html").read_text()
@@ -89,6 +93,7 @@ def test_page_embeds_the_animations_of_the_rrs_and_the_boom(report):
         assert f"]({name})" in (out / "report.md").read_text()
 
 
+@pytest.mark.slow
 def test_page_shows_no_literal_backticks_nor_key_names_on_axes(report):
     out, items, _ = report
     page = (out / "report.html").read_text()
@@ -124,6 +129,7 @@ def test_scan_figures_mark_failures_by_reason_and_overlay_the_thesis():
     assert markers["stalled (reversed) (2)"] != markers["time_limit (1)"]
 
 
+@pytest.mark.slow
 @pytest.mark.browser
 def test_page_opens_in_headless_chromium(report, tmp_path):
     exe = shutil.which("chromium") or shutil.which("chromium-browser")

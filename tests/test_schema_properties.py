@@ -13,6 +13,7 @@ import datetime
 import math
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -70,6 +71,7 @@ def scenarios(draw):
     return base, updates
 
 
+@pytest.mark.slow
 @settings(max_examples=150, deadline=datetime.timedelta(seconds=60),
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(scenarios())

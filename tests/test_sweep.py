@@ -72,6 +72,7 @@ def test_csv_output(tmp_path):
     assert list(df.columns[:2]) == ["point", "schedule.beta1_deg"] and len(df) == 2
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_equals_local(tmp_path, capsys):
     try:
         import distributed
@@ -125,6 +126,7 @@ def _time_to_exit(pids, give_up_s=30.0):
     return time.monotonic() - t0
 
 
+@pytest.mark.slow
 def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
     out = tmp_path / "k.parquet"
     args = ["sweep", "half-cycle", "--vary", "beta1_deg=0:40:20", "--vary", "reel_speed2_m_s=0.5:4:6",
@@ -223,6 +225,7 @@ def test_a_second_writer_of_the_same_output_is_refused(tmp_path):
     assert not out.with_name(out.name + ".lock").exists() and out.exists()
 
 
+@pytest.mark.slow
 def test_a_second_process_resuming_at_once_is_refused(tmp_path):
     out = tmp_path / "k.parquet"
     # long enough (300 rrs points, one part each: seconds) that the second process, whose start-up alone takes
