@@ -219,6 +219,15 @@ def _invoke(args, seconds):
     return code, out.buffer.getvalue().decode("utf-8", "replace"), lines
 
 
+PATH_OPTIONS = {"--out", "--csv", "--timeseries", "--plots", "--plot", "--wind-histogram"}
+
+
+def _named_as_a_path(case):
+    """Whether the canary is only in the name of a file the user gave: naming the file is the contract."""
+    values = [v for f, v in case.get("set", []) if CANARY in v]
+    return bool(values) and all(f in PATH_OPTIONS for f, v in case.get("set", []) if CANARY in v)
+
+
 def run(case):
     """(case, outcome, wall [s], defect or "") of one hostile case."""
     t0 = time.perf_counter()
@@ -261,7 +270,7 @@ def run(case):
             defect = f"exit {code!r}"
         elif code == 2 and not (len(err) == 1 and err[0].startswith("tetherwing: error: ")):
             defect = f"exit 2 with {len(err)} stderr lines"
-        elif CANARY in text:
+        elif CANARY in text and not _named_as_a_path(case):
             defect = "a canary in the output"
         elif _state(elsewhere) != before:
             defect = "a file outside the outputs changed"
