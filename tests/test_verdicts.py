@@ -100,6 +100,7 @@ def test_failure_record_is_json_ready():
     assert d["average_power_W"] is None
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("length, reel", [(2.0, -50.0), (5.0, -12.0), (20.0, -30.0)])
 def test_both_engines_reach_the_tether_floor_near_l_0(length, reel):
     """Reeling in to the smallest floor the schema accepts (1e-6 m): the same verdict from both engines."""
