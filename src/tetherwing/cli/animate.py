@@ -10,6 +10,7 @@ from ..errors import InputError, require_int_in, shown
 from ..io import atomic_write_bytes, check_output_file
 from ..simulation import run_scenario
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
+from .exit_codes import epilog
 
 SPEED_RANGE = (1e-3, 1e6)   # simulated seconds per second of animation
 FPS_RANGE = (1, 60)
@@ -32,6 +33,7 @@ def add_parser(sub):
     from ..plotting.animation import DEFAULT_FPS, MAX_FRAMES
 
     p = sub.add_parser("animate", help="animate a run: wing, tether, forces, traces (.gif, .mp4, .html)",
+                       epilog=epilog("animate"),
                        description="Animate a preset or scenario file: the wing (its chord line), the tether, the "
                                    "lift, drag and apparent-wind vectors, the ground station and a trail, beside "
                                    "theta, tension and power against time with a moving cursor and the phase "
@@ -87,15 +89,27 @@ def main(args):
     scenario = load_with_overrides(args.scenario, args.set, args.engine)
     traces = run_scenario(scenario, record=True)
     t_end = end_of(traces, sets)
-    plan = timing(traces.phases[0].t_start_s if traces.phases else 0.0, t_end, speed, fps, max_frames)
+    t0 = traces.phases[0].t_start_s if traces.phases else 0.0
+    if not t_end > t0:  # the run ended where it began: there is no motion to draw
+        why = traces.failure.reason if traces.failure is not None else "no motion"
+        print(f"animate: nothing to animate: the run ends where it starts ({why}); no file written",
+              file=sys.stderr)
+        return EXIT_INCOMPLETE
+    plan = timing(t0, t_end, speed, fps, max_frames)
+    notes = []  # said once the file is written: a failed write is then the one line on standard error
+    if speed is not None and plan.speed < speed * (1 - 1e-9):
+        notes.append(f"animate: --speed {speed:g} would show the {t_end - t0:.4g} s animated in less than a frame: "
+                     f"its two ends instead, at {plan.speed:.3g} simulated seconds per second")
     if plan.capped:
-        print(f"animate: {plan.n} frames at most (--max-frames): {plan.fps:.3g} frames per second at "
-              f"{plan.speed:.3g} simulated seconds per second", file=sys.stderr)
+        notes.append(f"animate: {plan.n} frames at most (--max-frames): {plan.fps:.3g} frames per second at "
+                     f"{plan.speed:.3g} simulated seconds per second")
     motion = run_scenario(scenario, sample_dt=plan.dt_s / FINE)
     animator = Animator(motion, traces, plan, dpi=dpi)
     plan = animator.timing
     data = animation_bytes(animator, kind, "--out", args.out)
-    atomic_write_bytes(args.out, data)
+    atomic_write_bytes(args.out, data, stream_ok=True)
+    for note in notes:
+        print(note, file=sys.stderr)
     verdict = "" if traces.completed else f" (the run did not complete: {traces.failure.reason})"
     print(f"animation: {args.out}, {plan.n} frames over {t_end - plan.t0_s:.4g} s at {plan.speed:.3g} simulated "
           f"s per second, {plan.fps:.3g} frames per second, {len(data) / 1e6:.2f} MB{verdict}")

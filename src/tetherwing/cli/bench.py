@@ -2,12 +2,17 @@
 
 from __future__ import annotations
 
+import math
+
 from ..bench import run_bench, to_json
+from ..errors import InputError, require_int_in, shown
 from .common import EXIT_OK
+from .exit_codes import epilog
 
 
 def add_parser(sub):
     p = sub.add_parser("bench", help="time both engines at matched accuracy and print the figures",
+                       epilog=epilog("bench"),
                        description="Time rrs (3 sets), clrs and boom-fixed (4 cycles) with both engines, each at "
                                    "the loosest tolerance within --accuracy of scipy DOP853 at rtol 1e-12.")
     p.add_argument("--repeats", type=int, default=7, help="timed repeats per compiled case (median)")
@@ -20,6 +25,9 @@ def add_parser(sub):
 
 
 def main(args):
+    require_int_in("--repeats", args.repeats, 1, 1000)
+    if not (math.isfinite(args.accuracy) and 0.0 < args.accuracy < 1.0):
+        raise InputError(f"--accuracy: expected a relative accuracy |dP/P| in (0, 1), got {shown(args.accuracy)}")
     figures = run_bench(repeats=args.repeats, accuracy=args.accuracy, quick=args.quick)
     if args.json:
         print(to_json(figures))

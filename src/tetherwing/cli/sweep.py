@@ -13,10 +13,12 @@ from ..io import atomic_save_figure, check_output_file
 from ..sweep import EXECUTORS, make_spec, parse_vary, read_table, run_sweep
 from ..sweep.store import csv_text
 from .common import EXIT_OK, load_with_overrides
+from .exit_codes import epilog
 
 
 def add_parsers(sub):
     p = sub.add_parser("sweep", help="run a parameter sweep (grid, random or Latin hypercube), resumable",
+                       epilog=epilog("sweep"),
                        description="Evaluate a preset or scenario over a grid of keys (or random/LHS samples "
                                    "within bounds), in parallel; results are written incrementally.")
     p.add_argument("scenario", metavar="PRESET|FILE")
@@ -37,6 +39,7 @@ def add_parsers(sub):
     p.set_defaults(func=sweep_main)
 
     p = sub.add_parser("plot-sweep", help="plot a sweep: curves against one key, or a map over two",
+                       epilog=epilog("plot-sweep"),
                        description="1D: a column against --x, one line per value of --y; 2D (--map): a heatmap "
                                    "over --x and --y. Failed points are marked, not hidden.")
     p.add_argument("file", metavar="FILE")
@@ -69,7 +72,7 @@ def sweep_main(args):
 def plot_main(args):
     from ..plotting import sweep_figure
     path = Path(args.file)
-    out = args.out or str(path.with_suffix(".png"))
+    out = args.out if args.out is not None else str(path.with_suffix(".png"))
     check_output_file("--out", out)
     if os.path.realpath(out) == os.path.realpath(path):
         raise InputError(f"--out {out}: is the sweep file itself; expected another file name")
@@ -79,7 +82,10 @@ def plot_main(args):
                          "file written by tetherwing sweep --out")
     if len(frame) == 0:
         raise InputError(f"{args.file}: the sweep has no rows; expected at least one point")
-    fig = sweep_figure(frame, args.x, args.y, args.z, heatmap=args.map)
-    atomic_save_figure(fig, out, dpi=110)
+    from ..scenario.schema import schema_names
+    from ..sweep import RESULT_COLUMNS
+    fig = sweep_figure(frame, args.x, args.y, args.z, heatmap=args.map,
+                       known=schema_names() | set(RESULT_COLUMNS) | {"point"})
+    atomic_save_figure(fig, out, dpi=110, stream_ok=True)
     print(f"figure: {out}")
     return EXIT_OK

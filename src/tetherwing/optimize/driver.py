@@ -8,11 +8,12 @@ from typing import Dict, List
 
 import numpy as np
 
-from ..errors import SEED_MAX, InputError, max_workers, require_int_in
+from ..errors import SEED_MAX, InputError, max_workers, require_int_in, shown
 from ..progress import progress_bar
 from ..sweep.spec import Axis, check_axes
 from ..sweep.workers import worker_pool
 from .evaluation import Checkpoint, _init, identity, score_many
+from .quantities import DEFAULT_OBJECTIVE
 
 METHODS = ("de", "cmaes", "nelder-mead")
 MAX_BUDGET = 1_000_000  # evaluations; every one is kept in the history
@@ -153,7 +154,7 @@ def run_method(method, evaluator, lower, upper, x0, budget, seed, polish, de_x0=
     elif method == "nelder-mead":
         _nelder_mead(evaluator, lower, upper, x0, budget)
     else:
-        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
+        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {shown(method, METHODS)}")
     if polish:
         best = evaluator.best()
         if best is not None and best["feasible"]:
@@ -174,7 +175,7 @@ def _nelder_mead(evaluator, lower, upper, x0, budget):
                       "fatol": 1e-12})
 
 
-def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_W", sense="max", constraints=(),
+def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTIVE, sense="max", constraints=(),
                       method="de", budget=400, seed=0, workers=1, checkpoint=None, resume=False, polish=False,
                       engine=None, progress=False, de_x0=False):
     """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum.
@@ -182,15 +183,16 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective="average_power_
     ``de_x0`` seeds differential evolution's population with the scenario's own values of the keys.
     """
     if method not in METHODS:
-        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {method!r}")
+        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {shown(method, METHODS)}")
     require_int_in("--budget", budget, 4, MAX_BUDGET)
     require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
     require_int_in("--seed", seed, 0, SEED_MAX)
     if sense not in ("max", "min"):
-        raise InputError(f"sense: expected max or min, got {sense!r}")
+        raise InputError(f"sense: expected max or min, got {shown(sense, ('max', 'min'))}")
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
           for k, lo, hi in zip(keys, lower, upper)]
-    cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine))
+    cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),
+                    keys=keys)
     init_args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, list(keys), objective, sense,
                  list(constraints), engine)
     ev = Evaluator(init_args, workers, cp, progress, budget)
