@@ -7,6 +7,7 @@ the curve's; the hours of the distribution outside the curve are said; an infeas
 stderr line saying where and why; the awesIO file gives the height its wind speeds refer to.
 """
 
+import csv
 import io
 from contextlib import redirect_stderr, redirect_stdout
 
@@ -34,9 +35,15 @@ def test_cut_in_does_not_interpolate_across_a_stalled_row(tmp_path):
 
 
 def test_a_consuming_curve_has_no_rated_power_and_no_capacity_factor(tmp_path):
+    # rrs-realistic-tuned behind a poor machine (efficiencies 0.3): the wing works, the drum's losses take more than
+    # all of it, so the one feasible row (10 m/s) consumes; 8 m/s is unreachable
     code, out, err = invoke(["power-curve", "rrs-realistic-tuned", "--wind", "8:10:2", "--rayleigh", "6", "--quiet",
+                             "--set", "winch.generator_efficiency=0.3", "--set", "winch.motor_efficiency=0.3",
                              "--out", tmp_path / "c.csv"])
-    assert "-21.4089" in out  # the 10 m/s row consumes
+    rows = list(csv.DictReader((tmp_path / "c.csv").open()))
+    consumed = float(rows[1]["power_W"])
+    assert rows[1]["wind_speed_m_s"] == "10.0" and consumed < 0 and rows[0]["power_W"] == ""
+    assert f"{consumed:.6g}" in out  # the row printed is the row written
     assert "rated power none (the curve never delivers)" in out and "cut-in none" in out
     assert "capacity factor none (the curve consumes on average)" in out and "-3.65" not in out
     doc = yaml.safe_load((tmp_path / "c.awesio.yaml").read_text())

@@ -254,7 +254,11 @@ def agree(sc, rel=1e-7):
         if x.outcome == "step_budget":  # cut after a number of steps: where is each engine's own, not the physics'
             break
         assert y.snaps == x.snaps
-        assert y.energy_J == pytest.approx(x.energy_J, rel=rel, abs=1e-6)
+        # a phase's net mechanical energy can be a small difference of the flows it is made of (a stalled reel-out
+        # behind a winch: -15 J net beside 257 J electrical and 47 J lost), and an integral's error scales with
+        # its flows: the net is compared at the size of the largest flow of the phase's books
+        flows = max(abs(x.energy_J), abs(x.electrical_energy_J or 0.0), abs(x.winch_loss_J or 0.0))
+        assert y.energy_J == pytest.approx(x.energy_J, rel=0, abs=rel * flows + 1e-6)
     return b
 
 
