@@ -27,7 +27,8 @@ Model = namedtuple("Model", (
 
 # The same record for a run with an effect beyond the thesis on (layout.P_EFFECTS > 0). numba types a
 # named tuple by its class, so the engine is compiled once per class and a thesis run (a Model) never
-# compiles the general right-hand side (physics.realistic): that halves the cold start of `run rrs`.
+# compiles the general right-hand sides (tethered_wing.general_rhs, rigid_boom.general_rhs): that halves the cold
+# start of `run rrs`.
 GeneralModel = namedtuple("GeneralModel", Model._fields)
 
 

@@ -1,24 +1,23 @@
-"""The right-hand side: the one function both engines integrate, and what it is built from.
+"""The right-hand side: the one function both engines integrate, and its entry points.
 
 ``rhs(t, y, model, phase, piece, dydt, aux)`` writes dy/dt for the state slots of ``layout``
-and the auxiliary outputs (tension, angle of attack, ...) at time t. ``model`` and ``phase``
-are the records of ``bundles``; ``piece`` is the polar segment of the smooth piece being
-integrated (-1: look it up at each call).
+and the auxiliary outputs (tension, angle of attack, ...) at time t: the system's own right-hand
+side, ``tethered_wing`` or ``rigid_boom``. ``model`` and ``phase`` are the records of ``bundles``;
+``piece`` is the polar segment of the smooth piece being integrated (-1: look it up at each call).
+``evaluate`` is the thesis's model at a state, for callers outside the engines.
 """
 
 from numba.extending import overload
 
+from . import rigid_boom, tethered_wing
 from .aerodynamics import flow, wing_force
 from .boom import boom_angular_acceleration, generator_power, torque_of_force
 from .bundles import GeneralModel, Model, PhaseSpec
 from .jit import inlined, kernel
 from .laws import bridle_command
-from .layout import (A_ALPHA, A_BETA, A_BETA_COMMAND, A_DRAG, A_DRAG_COEFFICIENT, A_ELECTRICAL_POWER, A_LIFT,
-                     A_LIFT_COEFFICIENT, A_LIMIT_DEMAND, A_MACHINE_FORCE, A_POWER, A_REEL_SPEED, A_SPEED,
-                     A_TAUT_TENSION, A_TENSION, A_WIND_DIRECTION, A_WIND_SPEED, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH,
-                     P_DENSITY, P_EFFECTS, P_GENERATOR_CONSTANT, P_INERTIA, P_LIFT_FACTOR, P_SPAN_EFFICIENCY,
-                     P_WIND_SPEED, P_WING_MASS, SYSTEM_BOOM, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
-from .realistic import general_kinematics, general_rhs_at
+from .layout import P_BOOM_LENGTH, P_DENSITY, P_AREA, P_ASPECT_RATIO, P_EFFECTS, P_GENERATOR_CONSTANT, P_INERTIA, \
+    P_LIFT_FACTOR, P_SPAN_EFFICIENCY, P_WIND_SPEED, P_WING_MASS, SYSTEM_BOOM, Y_LENGTH, Y_THETA, Y_THETA_DOT
+from .loads import general_kinematics
 from .tether import drum_power, tether_angular_acceleration, tether_tension
 from .wind import free_stream
 
@@ -83,43 +82,27 @@ def evaluate(system, theta, theta_dot, length, length_rate, beta, p, nodes, cl_n
 def rhs(t, y, model, phase, piece, dydt, aux):
     """dy/dt into ``dydt`` and the auxiliary outputs into ``aux`` (slots of ``layout``) at (t, y).
 
-    The thesis's model, or with any effect beyond it on (``P_EFFECTS``) the general one of
-    ``realistic``, compiled once (``general_rhs_at``: inlined at every stage, it made a cold
-    start take minutes). Inlined where the integrator evaluates its stages; ``rhs_at`` is the
-    same function compiled once for every other caller.
+    The system's right-hand side (``tethered_wing``, ``rigid_boom``): the thesis's, or with any effect
+    beyond it on (``P_EFFECTS``) the system's general one, compiled once (``general_rhs_at``: inlined at
+    every stage, it made a cold start take minutes). Inlined where the integrator evaluates its stages;
+    ``rhs_at`` is the same function compiled once for every other caller.
     """
     if model.params[P_EFFECTS] > 0.0:
         general_part(t, y, model, phase, piece, dydt, aux)
         return
-    beta = bridle_command(t, y, model, phase)
-    r, r_dot = wing_radius(model.kind, y[Y_LENGTH], phase.reel_speed, model.params)
-    theta_dot = y[Y_THETA_DOT]
-    wind, direction = free_stream(t, model, phase)
-    # the forces in the wind's frame (physics.wind); theta - 0.0 is theta: a steady wind changes no bit
-    acc, power, tension, alpha, speed, c_l, c_d, lift, drag = derivatives_at(
-        model.kind, y[Y_THETA] - direction, theta_dot, r, r_dot, beta, wind, model.params, model.nodes,
-        model.cl, model.cd, piece)
-    dydt[Y_THETA] = theta_dot
-    dydt[Y_THETA_DOT] = acc
-    dydt[Y_LENGTH] = phase.reel_speed
-    dydt[Y_ENERGY] = power
-    aux[A_TENSION] = tension
-    aux[A_ALPHA] = alpha
-    aux[A_SPEED] = speed
-    aux[A_BETA] = beta
-    aux[A_POWER] = power
-    aux[A_LIFT_COEFFICIENT] = c_l
-    aux[A_DRAG_COEFFICIENT] = c_d
-    aux[A_LIFT] = lift
-    aux[A_DRAG] = drag
-    aux[A_ELECTRICAL_POWER] = power
-    aux[A_MACHINE_FORCE] = tension
-    aux[A_REEL_SPEED] = r_dot
-    aux[A_BETA_COMMAND] = beta
-    aux[A_TAUT_TENSION] = tension
-    aux[A_LIMIT_DEMAND] = 0.0
-    aux[A_WIND_SPEED] = wind
-    aux[A_WIND_DIRECTION] = direction
+    if model.kind == SYSTEM_BOOM:
+        rigid_boom.thesis_rhs(t, y, model, phase, piece, dydt, aux)
+    else:
+        tethered_wing.thesis_rhs(t, y, model, phase, piece, dydt, aux)
+
+
+@kernel
+def general_rhs_at(t, y, model, phase, piece, dydt, aux):
+    """The general right-hand side of the model's system, compiled once and called (see ``rhs``)."""
+    if model.kind == SYSTEM_BOOM:
+        rigid_boom.general_rhs(t, y, model, phase, piece, dydt, aux)
+    else:
+        tethered_wing.general_rhs(t, y, model, phase, piece, dydt, aux)
 
 
 def general_part(t, y, model, phase, piece, dydt, aux):

@@ -22,7 +22,7 @@ P_BOOM_LENGTH = 7         # l_b [m] (rigid boom)
 P_INERTIA = 8             # I_boom + I_kite [kg m2] (rigid boom)
 P_GENERATOR_CONSTANT = 9  # k_gen [N m s] (rigid boom)
 P_MIN_LENGTH = 10         # tether floor [m] (tethered wing)
-# --- beyond the thesis (physics.realistic); each neutral by default
+# --- beyond the thesis (the general right-hand sides of tethered_wing and rigid_boom); each neutral by default
 P_EFFECTS = 11            # 1 when any effect below is on: the right-hand side takes the general path
 P_SLACK = 12              # 1: the tether cannot push; it goes slack and snaps taut again
 P_TETHER_DIAMETER = 13    # d [m]

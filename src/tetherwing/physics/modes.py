@@ -32,7 +32,7 @@ from .jit import kernel
 from .layout import (A_DRAG, A_LIFT, A_TAUT_TENSION, M_SLACKEN, M_SNAP, P_ADDED_MASS, P_DRUM_MASS, P_TETHER_LINE_DENSITY, P_WING_MASS,
                      S_ELECTRICAL, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, S_SNAP_LOSS, S_SNAPS,
                      S_WINCH_LOSS, Y_ENERGY, Y_LENGTH, Y_THETA_DOT)
-from .realistic import general_kinematics
+from .loads import general_kinematics
 from .winch import electrical_power
 
 

@@ -1,9 +1,11 @@
-"""The tethered wing beyond the thesis's idealisations: the general right-hand side.
+"""The tethered wing (chapters 3-4 and beyond): its right-hand side, the thesis's and with the effects.
 
-With every effect at its neutral value the right-hand side is the thesis's (``dynamics``); with
-any effect on (``P_EFFECTS``), this one: a tether that cannot push (``modes``), a winch with
-inertia, limits and efficiencies (``winch``), the tether's drag (``tether_drag``) and mass, a bridle
-actuator (``actuator``) and the added mass of the wing (``added_mass``).
+``thesis_rhs``: the point-mass wing on a massless straight tether, reel speed prescribed per phase
+(Appendix A.3.2), exactly the thesis's operations. ``general_rhs``: with the effects beyond it on
+(``P_EFFECTS``): a tether that cannot push (``modes``), a winch with inertia, limits and
+efficiencies (``winch``), the tether's distributed drag (``tether_drag``) and mass, a bridle
+actuator (``actuator``) and the added mass of the wing (``added_mass``); the loads on the wing
+come from ``loads.wing_loads``.
 
 Equations (docs/realistic.md derives them). The wing (mass m, added mass m_a along the chord
 normal n = (n_r, n_theta)) sits at r = l u_r while the tether is taut; the tether is straight, of
@@ -11,7 +13,8 @@ line density mu, rotating with theta, its material paid out at the drum speed l'
 a_r = l'' - l theta'^2 and a_theta = l theta'' + 2 l' theta':
 
 - angular momentum of wing and tether about the ground station (material leaves the drum with
-  none):  m a_theta + m_a n_theta (n . a) + mu l l' theta' + mu l^2 theta'' / 3 = F_theta;
+  none):  m a_theta + m_a n_theta (n . a) + mu l l' theta' + mu l^2 theta'' / 3 = F_theta + M_t / l,
+  M_t the tether's drag moment;
 - the wing's radial balance gives the tension at the wing, T_l = F_r - m a_r - m_a n_r (n . a), and
   the tether's, element by element, the tension at the drum T_0 = T_l + mu l^2 theta'^2 / 2 - mu l l'';
 - the drum (winch): (J / r_d^2) l'' = T_0 - F_m - F_f, or l'' = 0 with the reel speed prescribed.
@@ -19,31 +22,51 @@ a_r = l'' - l theta'^2 and a_theta = l theta'' + 2 l' theta':
 Where l'' is known (prescribed reel speed, or speed control within the machine's limits) the
 first equation gives theta''; where the machine force is (torque control, or a limit reached) the
 first and the drum's are solved together for theta'' and l''. While slack, the wing flies free:
-(m + m_a n n^T) a = F, with a = (r'' - r theta'^2, r theta'' + 2 r' theta'), and T_0 = 0.
+(m + m_a n n^T) a = F, with a = (r'' - r theta'^2, r theta'' + 2 r' theta').
 """
 
 import math
 
-from .actuator import bridle_rate
-from .aerodynamics import aerodynamic_force, flow
-from .added_mass import chord_normal, fluid_force
-from .jit import inlined, kernel
-from .kinematics import wing_motion
+from .aerodynamics import wing_force
+from .jit import inlined
 from .laws import bridle_command
-from .layout import (A_ALPHA, A_BETA, A_BETA_COMMAND, A_DRAG, A_DRAG_COEFFICIENT, A_ELECTRICAL_POWER, A_LIFT,
-                     A_LIFT_COEFFICIENT, A_LIMIT_DEMAND, A_MACHINE_FORCE, A_POWER, A_REEL_SPEED, A_SPEED,
-                     A_TAUT_TENSION, A_TENSION, A_WIND_DIRECTION, A_WIND_SPEED, CONTROL_SPEED, P_ADDED_MASS, P_AREA,
-                     P_ASPECT_RATIO, P_DENSITY, P_DRUM_MASS, P_GENERATOR_CONSTANT, P_INERTIA, P_LIFT_FACTOR,
+from .layout import (CONTROL_SPEED, P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_DRUM_MASS, P_LIFT_FACTOR,
                      P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_LINE_DENSITY, P_WINCH_SPEED_LIMIT,
-                     P_WING_MASS, SYSTEM_BOOM, S_BETA, S_ELECTRICAL, S_LIMIT_TIME, S_RADIUS, S_RADIUS_RATE,
-                     S_LINE_LOSS, S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_WINCH_LOSS, Y_ENERGY, Y_LENGTH,
-                     Y_THETA, Y_THETA_DOT)
-from .polar import piece_coefficients
-from .tether import tether_angular_acceleration, tether_tension
-from .tether_drag import tether_drag_coefficient, tether_drag_moment
-from .wind import free_stream, free_stream_rate
+                     P_WING_MASS, S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED,
+                     S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_BETA, S_WINCH_LOSS, Y_ENERGY, Y_LENGTH, Y_THETA,
+                     Y_THETA_DOT)
+from .loads import wing_loads
+from .outputs import write_outputs
+from .tether import drum_power, tether_angular_acceleration, tether_tension
+from .tether_drag import tether_drag_moment
+from .wind import free_stream
 from .winch import (electrical_power, force_limit, friction_force, speed_control_acceleration,
                     speed_limit_acceleration, torque_control_force)
+
+
+@inlined
+def thesis_rhs(t, y, model, phase, piece, dydt, aux):
+    """dy/dt and the auxiliary outputs of the thesis's tethered wing (A.3.2): the reel speed is the phase's."""
+    p = model.params
+    beta = bridle_command(t, y, model, phase)
+    r_dot = phase.reel_speed
+    theta_dot = y[Y_THETA_DOT]
+    wind, direction = free_stream(t, model, phase)
+    # the forces in the wind's frame (physics.wind); theta - 0.0 is theta: a steady wind changes no bit
+    theta = y[Y_THETA] - direction
+    fx, fy, alpha, speed, c_l, c_d, q = wing_force(theta, theta_dot, y[Y_LENGTH], r_dot, beta, wind, p[P_DENSITY],
+                                                   p[P_AREA], p[P_ASPECT_RATIO], p[P_SPAN_EFFICIENCY],
+                                                   p[P_LIFT_FACTOR], model.nodes, model.cl, model.cd, piece)
+    mass = p[P_WING_MASS]
+    acc = tether_angular_acceleration(theta, theta_dot, y[Y_LENGTH], r_dot, fx, fy, mass)
+    tension = tether_tension(theta, theta_dot, y[Y_LENGTH], fx, fy, mass, 0.0)
+    power = drum_power(tension, r_dot)
+    dydt[Y_THETA] = theta_dot
+    dydt[Y_THETA_DOT] = acc
+    dydt[Y_LENGTH] = r_dot
+    dydt[Y_ENERGY] = power
+    write_outputs(aux, tension, alpha, speed, beta, power, c_l, c_d, q * c_l, q * c_d, power, tension, r_dot, beta,
+                  tension, 0.0, wind, direction)
 
 
 @inlined
@@ -114,16 +137,6 @@ def reel_control(phase, p):
 
 
 @inlined
-def general_kinematics(t, y, model, phase):
-    """(beta [rad], beta command [rad], l' [m s⁻¹], slack, r [m], r' [m s⁻¹]) at (t, y)."""
-    slots = model.slots
-    beta_command = bridle_command(t, y, model, phase)
-    beta = y[slots[S_BETA]] if slots[S_BETA] >= 0 else beta_command
-    l_dot, slack, r, r_dot = wing_motion(y, model, phase)
-    return beta, beta_command, l_dot, slack, r, r_dot
-
-
-@inlined
 def _drum_without_load(control, phase, l_dot, p, drum_mass, friction):
     """Machine force [N], l'' [m s⁻²] and whether a limit acts, for a drum whose tether carries no load from the
     wing (slack); ``drum_mass``: the drum's with the slack line's it hauls [kg]."""
@@ -147,85 +160,16 @@ def _drum_without_load(control, phase, l_dot, p, drum_mass, friction):
 
 
 @inlined
-def _boom_rhs(theta_dot, f_theta, arm, m_a, n_r, n_theta, beta_rate, p, slots, dydt):
-    """The rigid boom with added mass and a bridle actuator:
-    (I + m_a l_b^2 n_theta^2) theta'' = l_b F_theta - k_gen theta' + m_a l_b^2 n_theta n_r theta'^2, F_theta with
-    the added-mass force beyond the added inertia."""
-    k_gen = p[P_GENERATOR_CONSTANT]
-    inertia = p[P_INERTIA] + m_a * arm * arm * n_theta * n_theta
-    torque = arm * f_theta - k_gen * theta_dot + m_a * arm * arm * n_theta * n_r * theta_dot * theta_dot
-    dydt[Y_THETA] = theta_dot
-    dydt[Y_THETA_DOT] = torque / inertia
-    dydt[Y_LENGTH] = 0.0
-    dydt[Y_ENERGY] = k_gen * theta_dot * theta_dot
-    if slots[S_BETA] >= 0:
-        dydt[slots[S_BETA]] = beta_rate
-
-
-@inlined
-def _outputs(aux, tension, alpha, vax, vay, beta, beta_command, power, electrical, c_l, c_d, q, machine, l_dot, demand,
-             taut_tension, wind, direction, p):
-    """Every auxiliary output, written once (the boom and the tethered wing both end here)."""
-    aux[A_TENSION] = max(tension, 0.0) if p[P_SLACK] > 0.0 else tension
-    aux[A_ALPHA] = alpha
-    aux[A_SPEED] = math.sqrt(vax * vax + vay * vay)
-    aux[A_BETA] = beta
-    aux[A_POWER] = power
-    aux[A_LIFT_COEFFICIENT] = c_l
-    aux[A_DRAG_COEFFICIENT] = c_d
-    aux[A_LIFT] = q * c_l
-    aux[A_DRAG] = q * c_d
-    aux[A_MACHINE_FORCE] = machine
-    aux[A_REEL_SPEED] = l_dot
-    aux[A_BETA_COMMAND] = beta_command
-    aux[A_TAUT_TENSION] = taut_tension
-    aux[A_LIMIT_DEMAND] = demand
-    aux[A_ELECTRICAL_POWER] = electrical
-    aux[A_WIND_SPEED] = wind
-    aux[A_WIND_DIRECTION] = direction
-
-
-@inlined
 def general_rhs(t, y, model, phase, piece, dydt, aux):
     """dy/dt and the auxiliary outputs of the tethered wing with the effects of the model's parameters."""
     p = model.params
     slots = model.slots
-    theta = y[Y_THETA]
     theta_dot = y[Y_THETA_DOT]
     length = y[Y_LENGTH]
-    beta, beta_command, l_dot, slack, r, r_dot = general_kinematics(t, y, model, phase)
-    wind, direction = free_stream(t, model, phase)
-    theta = theta - direction  # the aerodynamics and their projections in the wind's frame (physics.wind)
-    vax, vay, alpha = flow(theta, theta_dot, r, r_dot, beta, wind)
-    c_l, c_d = piece_coefficients(alpha, piece, model.nodes, model.cl, model.cd, p[P_ASPECT_RATIO],
-                                  p[P_SPAN_EFFICIENCY], p[P_LIFT_FACTOR])
-    if not slack:
-        c_d += tether_drag_coefficient(length, p)
-    fx, fy, q = aerodynamic_force(vax, vay, c_l, c_d, p[P_DENSITY], p[P_AREA])
-    c = math.cos(theta)
-    s = math.sin(theta)
-    f_r = c * fx + s * fy
-    f_theta = c * fy - s * fx
+    (beta, beta_command, beta_rate, l_dot, slack, r, r_dot, theta, c, s, vax, vay, alpha, c_l, c_d, q, fx, fy, f_r,
+     f_theta, n_r, n_theta, wind, direction) = wing_loads(t, y, model, phase, piece)
     m = p[P_WING_MASS]
     m_a = p[P_ADDED_MASS]
-    n_r, n_theta = chord_normal(beta)
-    beta_rate = bridle_rate(beta_command, beta, p) if slots[S_BETA] >= 0 else 0.0
-    if m_a != 0.0:
-        # the added-mass force beyond the added inertia: the chord turning at theta' - beta', the fluid accelerating
-        dv, dphi = free_stream_rate(t, model, phase)
-        g_r, g_theta = fluid_force(m_a, n_r, n_theta, theta_dot - beta_rate, -(c * vax + s * vay),
-                                   -(c * vay - s * vax), dv * c + wind * dphi * s, wind * dphi * c - dv * s)
-        f_r += g_r
-        f_theta += g_theta
-    if model.kind == SYSTEM_BOOM:
-        _boom_rhs(theta_dot, f_theta, r, m_a, n_r, n_theta, beta_rate, p, slots, dydt)
-        # the wing's radial pull on the boom tip: its radial balance with a = (-r theta'^2, r theta'')
-        a_r = -r * theta_dot * theta_dot
-        pull = f_r - m * a_r - m_a * n_r * (n_r * a_r + n_theta * r * dydt[Y_THETA_DOT])
-        power = p[P_GENERATOR_CONSTANT] * theta_dot * theta_dot
-        _outputs(aux, pull, alpha, vax, vay, beta, beta_command, power, power, c_l, c_d, q, 0.0, 0.0, 0.0, pull, wind,
-                 direction, p)
-        return
     mu = p[P_TETHER_LINE_DENSITY]
     drum_mass = p[P_DRUM_MASS]
     friction = friction_force(l_dot, p)
@@ -308,12 +252,6 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         dydt[slots[S_SNAP_LOSS]] = 0.0
         if slots[S_LINE_LOSS] >= 0:
             dydt[slots[S_LINE_LOSS]] = 0.0
-    _outputs(aux, tension, alpha, vax, vay, beta, beta_command, mechanical, electrical, c_l, c_d, q, machine, l_dot,
-             demand, least, wind, direction, p)
-
-
-@kernel
-def general_rhs_at(t, y, model, phase, piece, dydt, aux):
-    """``general_rhs`` compiled once and called: inlined into every stage of the integrator and every event
-    function, as the thesis's right-hand side is, it multiplied the compile time by ten (3.5 min cold)."""
-    general_rhs(t, y, model, phase, piece, dydt, aux)
+    write_outputs(aux, max(tension, 0.0) if p[P_SLACK] > 0.0 else tension, alpha, math.sqrt(vax * vax + vay * vay),
+                  beta, mechanical, c_l, c_d, q * c_l, q * c_d, electrical, machine, l_dot, beta_command, least, demand,
+                  wind, direction)
