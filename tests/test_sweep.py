@@ -72,6 +72,7 @@ def test_csv_output(tmp_path):
     assert list(df.columns[:2]) == ["point", "schedule.beta1_deg"] and len(df) == 2
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_equals_local(tmp_path, capsys):
     try:
         import distributed
@@ -125,6 +126,7 @@ def _time_to_exit(pids, give_up_s=30.0):
     return time.monotonic() - t0
 
 
+@pytest.mark.slow
 def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
     out = tmp_path / "k.parquet"
     args = ["sweep", "half-cycle", "--vary", "beta1_deg=0:40:20", "--vary", "reel_speed2_m_s=0.5:4:6",
@@ -175,7 +177,7 @@ def test_resume_refuses_another_sweep(tmp_path):
     ("beta1_deg=1:2", "a grid needs N"),
     ("beta1_deg=a:2:3", "START and STOP must be numbers"),
     ("beta1_deg=1:2:0", "N must be an integer >= 1"),
-    ("beta9_deg=1:2:3", "beta9_deg: unknown key"),
+    ("beta9_deg=1:2:3", "--vary: (9 characters): unknown key"),
     ("polar.table=1:2:3", "not a number"),
 ])
 def test_bad_vary_exits_2(vary, needle):
@@ -223,6 +225,7 @@ def test_a_second_writer_of_the_same_output_is_refused(tmp_path):
     assert not out.with_name(out.name + ".lock").exists() and out.exists()
 
 
+@pytest.mark.slow
 def test_a_second_process_resuming_at_once_is_refused(tmp_path):
     out = tmp_path / "k.parquet"
     # long enough (300 rrs points, one part each: seconds) that the second process, whose start-up alone takes

@@ -9,7 +9,7 @@ import numpy as np
 
 from .engines import SolverOptions, build_plan, get_engine
 from .engines.signals import aux_at_samples
-from .errors import InputError
+from .errors import InputError, shown
 from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SPEED, A_SPEED, A_TENSION, AUX_NAMES,
                              OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME,
                              S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH,
@@ -45,7 +45,7 @@ def simulate(system, schedule, initial, *, engine=None, metric="accurate", solve
     Result
     """
     if metric not in METRICS:
-        raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {metric!r}")
+        raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {shown(metric, METRICS)}")
     solver = solver or SolverOptions()
     if sample_dt is not None:
         sample_dt = check_dt(sample_dt, "sample_dt")
@@ -59,13 +59,84 @@ def simulate(system, schedule, initial, *, engine=None, metric="accurate", solve
 
 
 def run_scenario(scenario, *, engine=None, metric="accurate", record=True, sample_dt=None):
-    """Simulate a Scenario (see ``tetherwing.load``); ``engine`` overrides ``solver.engine``; ``sample_dt`` as for
-    ``simulate``."""
+    """Run a scenario: simulate it with its solver options and return the Result (``tw.run`` is this function).
+
+    Parameters
+    ----------
+    scenario : Scenario, str, os.PathLike or mapping
+        A Scenario, a preset name (``"rrs"``), the path of a scenario file, or a mapping of sections
+        as a file holds them (``tetherwing.as_scenario``).
+    engine : str or Engine, optional
+        ``"compiled"`` or ``"scipy"`` (or an Engine of your own); by default the scenario's ``solver.engine``.
+    metric : {'accurate', 'thesis'}
+        Metric of the headline ``average_power_W``: the exact energy integral, or Appendix A's
+        trapezoidal rule; both are always computed.
+    record : bool
+        Keep the time series (needed for ``to_pandas``, ``plot`` and the CSV); False is faster.
+    sample_dt : float, optional
+        Sample the time series every ``sample_dt`` [s] from the integrator's dense output instead of at
+        its own steps (``simulate``).
+
+    Returns
+    -------
+    Result
+        The verdict (``completed``, ``failure``), the average power by each metric, the phases, sets or
+        cycles, the tension and the Loyd ratio; ``result.scenario`` is the scenario run.
+
+    Notes
+    -----
+    A wind series shorter than the run is never held at its last value without a word: a turbulent
+    series, periodic by construction, is repeated end to end as often as the run needs (the run is
+    made again on the longer series, which is the same up to the first one's end) and the result's
+    ``wind`` says so; a series from a file or a table is held at its last value, and ``wind`` says
+    from when.
+
+    Examples
+    --------
+    >>> import tetherwing as tw
+    >>> res = tw.run("half-cycle", record=False)
+    >>> res.completed, round(res.average_power_W, 3)
+    (True, 4.317)
+    >>> tw.run(tw.load_preset("rrs").with_updates({"beta1_deg": 60}), record=False).completed
+    True
+    """
+    from .scenario import as_scenario
+    from .scenario.build import MAX_TILED_SAMPLES, build, turbulence_period
+
+    scenario = as_scenario(scenario)
+
     built = scenario.build()
-    result = simulate(built.system, built.schedule, built.initial, engine=engine or built.engine, metric=metric,
-                      solver=built.solver, record=record, name=scenario.name, sample_dt=sample_dt)
+    kw = dict(engine=engine or built.engine, metric=metric, solver=built.solver, record=record, name=scenario.name,
+              sample_dt=sample_dt)
+    result = simulate(built.system, built.schedule, built.initial, **kw)
+    period = turbulence_period(scenario)
+    if period is not None:
+        duration, samples = period
+        cap, repeats = max(1, MAX_TILED_SAMPLES // max(samples, 1)), 1
+        while repeats < cap:
+            t_end = result.phases[-1].t_end_s if result.phases else 0.0
+            need = math.ceil(t_end / duration * (1 - 1e-12))
+            if need <= repeats:
+                break
+            repeats = min(max(need, 2 * repeats), cap)  # doubling: a run that goes on further needs few reruns
+            built = build(scenario, wind_repeats=repeats)
+            result = simulate(built.system, built.schedule, built.initial, **kw)
+    _note_held_wind(result, built.system.wind, scenario)
     result.scenario = scenario
     return result
+
+
+def _note_held_wind(result, wind, scenario):
+    """Say in ``result.wind`` where the run went past the end of its wind series (held at its last value)."""
+    history = wind.history
+    times = getattr(history, "t_s", None)
+    if times is None or not result.phases or getattr(history, "label", "") in ("steps",):
+        return
+    end, t_end = float(times[-1]), float(result.phases[-1].t_end_s)
+    if t_end > end * (1 + 1e-12) + 1e-12:
+        result.wind += (f"; held at its last value from {end:g} s to the run's end at {t_end:.6g} s"
+                        + (" (the repeats it would take exceed the samples a series may hold)"
+                           if scenario.data["wind"]["model"] == "turbulence" else ""))
 
 
 def assemble(system, schedule, plan, out, *, engine, metric, name="", record=True, sample_dt=None):
@@ -228,8 +299,10 @@ def _failure(i, ph, code, out, plan):
         "solver_failed": f"{where}: the integrator failed before {goal}: {out.message}",
         "unreachable": f"{where}: {goal} cannot be reached from l = {y[Y_LENGTH]:.6g} m at "
                        f"l' = {ph.reel_speed_m_s:g} m/s",
-        "step_budget": f"{where}: {plan.run.max_steps} integration steps did not reach {goal} "
-                       "(solver.max_steps)",
+        "step_budget": (f"{where} did not reach {goal} within the scipy engine's wall-time budget of "
+                        f"{out.message.partition('scipy engine: ')[2]}"
+                        if "wall-time budget" in (out.message or "") else
+                        f"{where}: {plan.run.max_steps} integration steps did not reach {goal} (solver.max_steps)"),
     }
     return Failure(phase_index=i, phase_name=ph.name, reason=reason, message=messages[reason], t_s=t,
                    theta_deg=math.degrees(y[Y_THETA]), theta_dot_rad_s=float(y[Y_THETA_DOT]),

@@ -8,10 +8,12 @@ from ..control import TorqueMaxBridle
 from ..errors import InputError
 from ..io import atomic_save_figure, atomic_write_text, check_output_file
 from .common import EXIT_OK, load_with_overrides, output_name, report_stream
+from .exit_codes import epilog
 
 
 def add_parser(sub):
     p = sub.add_parser("bridle-table", help="compute, export and plot the torque-maximising bridle table",
+                       epilog=epilog("bridle-table"),
                        description="The quasi-static law of section 2.4 for a rigid-boom scenario with "
                                    "bridle.law: torque-max (grid from its bridle.table_* keys).")
     p.add_argument("scenario", metavar="PRESET|FILE")
@@ -46,11 +48,11 @@ def main(args):
           f"theta' {table.theta_dot_rad_s[0]:g}..{table.theta_dot_rad_s[-1]:g} rad/s; "
           f"beta*(0, 0) = {math.degrees(table.beta_rad[i0, j0]):.3f} deg", file=report)
     if args.csv:
-        atomic_write_text(args.csv, frame.to_csv(index=False))
+        atomic_write_text(args.csv, frame.to_csv(index=False), stream_ok=True)
         print(f"table: {output_name(args.csv)}", file=report)
     if args.plot:
         from ..plotting import bridle_table_figure  # here: matplotlib slows every command's start
 
-        atomic_save_figure(bridle_table_figure(table), args.plot, dpi=110)
+        atomic_save_figure(bridle_table_figure(table), args.plot, dpi=110, stream_ok=True)
         print(f"plot: {args.plot}", file=report)
     return EXIT_OK
