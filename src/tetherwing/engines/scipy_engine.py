@@ -2,10 +2,12 @@
 
 Each phase is integrated as a chain of scipy ``OdeSolver`` runs (``DOP853``, ``RK45``), one per
 smooth piece of the right-hand side (see ``rules``: the polar has kinks). After every step the
-rules of ``rules`` are checked at its ends, and where one fired its time is found by
-``brentq`` on the step's dense output, as ``solve_ivp`` locates events; a piece edge that alpha
-crossed and recrossed inside the step is found by the Hermite test and a bounded minimisation.
-Energy is a state, so phase energies do not depend on output sampling.
+residuals of ``rules`` are taken at its ends and ``policy`` (the event policy both engines share)
+says what each did; a crossing is located by ``brentq`` on the step's dense output, as
+``solve_ivp`` locates events, and a piece edge that alpha crossed and recrossed inside the step by
+a bounded minimisation. What happens at an event (a phase's end, a mode's reset, the next polar
+piece, a wind knot) is ``policy``'s too. Energy is a state, so phase energies do not depend on
+output sampling.
 """
 
 from __future__ import annotations
@@ -14,23 +16,23 @@ import bisect
 
 import numpy as np
 
-from ..physics import (angle_of_attack_tuples, controlled_states, has_modes, mode_residual, rhs_tuples,
-                       settle_after, settle_mode, switch_mode)
-from ..physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NON_FINITE,
-                              OUTCOME_NOT_RUN, OUTCOME_REVERSED, OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET,
-                              OUTCOME_TETHER_LENGTH, OUTCOME_TIME_LIMIT, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH, Y_THETA,
+from ..physics import angle_of_attack_tuples, controlled_states, has_modes, mode_residual, rhs_tuples
+from ..physics.wind import next_knot
+from ..physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
+                              OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET, OUTCOME_TIME_LIMIT, SYSTEM_TETHER, Y_ENERGY,
                               Y_THETA_DOT)
 from .base import Engine
 from .output import EngineOutput
-from .rules import (EDGE_TOL, current_segment, detector_crossed, edges_of, end_crossed, end_residual_at, enters,
-                    floor_residual, hidden_dip, next_segment, rest_residual_at, reversal_residual, rule_before_edge,
-                    splits, start_check, thesis_grid, trapezoid, watch_for)
+from .policy import (EV_DIP, EV_LOCATE, EV_NONE, EV_ON_NODE, N_RES, R_EDGE, R_MODE, after_edge, apply_mode,
+                     begin_phase, classify, cross_knot, is_bounce, phase_rules, rule_outcome, unsplit_end)
+from .rules import (EDGE_TOL, current_segment, edges_of, end_residual_at, floor_residual, rest_residual_at,
+                    reversal_residual, rule_before_edge, thesis_grid, trapezoid)
 
 # the rules are tiny compiled functions; from Python their own source runs faster than a compiled call
 _end, _reversal, _rest, _floor, _tie, _mode = (f.py_func for f in (end_residual_at, reversal_residual,
                                                                    rest_residual_at, floor_residual, rule_before_edge,
                                                                    mode_residual))
-MODES = (6, 7)  # slots of the model's mode events (physics.modes), after the rules (0-3) and the edges (4, 5)
+MODES = tuple(range(R_MODE, N_RES))  # slots of the model's mode events (physics.modes), after the rules and the edges
 EPS = np.finfo(float).eps
 
 
@@ -54,14 +56,13 @@ class _Model:
 
     @property
     def next_knot(self):
-        """Time [s] where the wind's row in force ends (inf: no further knot)."""
-        row, knots = self.spec.wind, self.plan.model.wind_knots
-        return float(knots[row]) if 0 <= row < knots.size else np.inf
+        """Time [s] where the wind's row in force ends (inf: no further knot; ``physics.wind.next_knot``)."""
+        return float(next_knot(self.spec.wind, self.plan.model.wind_knots))
 
-    def next_row(self):
-        """Move on to the wind's next row (at its knot)."""
-        self.spec = self.spec._replace(wind=self.spec.wind + 1)
-        self.phase = tuple(self.spec)
+    def set_spec(self, spec):
+        """The phase record from here on (the wind's next row at its knot)."""
+        self.spec = spec
+        self.phase = tuple(spec)
 
     def at(self, t, y):
         """(dy/dt, aux) at (t, y) with the wind's row in force at t, for records after the integration."""
@@ -236,26 +237,19 @@ class ScipyEngine(Engine):
         bases = {"DOP853": DOP853, "RK45": RK45}
         model = _Model(plan, i, t0)
         phases, run = plan.phases, plan.run
-        ldot = float(phases.reel_speed[i])
         kind, target = int(phases.end_kind[i]), float(phases.end_value[i])
         out.t_start[i] = t0
         y0 = y0.copy()
-        settle_mode(t0, y0, plan.model, model.spec, model(t0, y0)[1])  # a taut tether that pushes goes slack
-        verdict, sign = start_check(plan.system, kind, target, ldot, y0[Y_THETA], y0[Y_THETA_DOT], y0[Y_LENGTH],
-                                    model(t0, y0)[0][Y_THETA_DOT], plan.min_length, run.rest_theta_dot,
-                                    run.rest_theta_ddot)
+        f_work, aux_work = np.empty(plan.n_state), np.empty(plan.n_aux)
+        # the mode settled at the start (a taut tether that pushes goes slack), the start's verdict (policy)
+        verdict, sign, _ = begin_phase(t0, y0, plan.model, model.spec, kind, target, run, f_work, aux_work)
         if verdict != OUTCOME_NOT_RUN:
             self._close(plan, i, t0, y0, y0, verdict, out, None, [], 0, 0, model)
             if samples is not None:
                 samples.append((np.array([t0]), y0.reshape(-1, 1).copy(), i))
             return y0, t0, verdict == OUTCOME_COMPLETED
-        watch = watch_for.py_func(plan.system, kind, target, ldot, sign, run.rest_theta_dot, run.rest_theta_ddot,
-                                  plan.min_length)
-        # the rules in slot order, with their outcome and whether each is watched; then the two piece edges
-        codes = (OUTCOME_COMPLETED, OUTCOME_REVERSED, OUTCOME_AT_REST, OUTCOME_TETHER_LENGTH)
-        active = (True, watch.reversal, watch.rest, watch.floor)
-        split = splits(int(phases.law[i]), run.split_kinks, plan.model)
-        seg = current_segment(t0, y0, plan.model, model.spec) if split else -1
+        watch, split, seg = phase_rules(t0, y0, plan.model, model.spec, kind, target, sign, run)
+        active = (True, watch.reversal, watch.rest, watch.floor)  # the rules in slot order, whether each is watched
         watch_tension = plan.system == SYSTEM_TETHER
         t_limit = t0 + float(phases.max_duration[i])
         flags = {"non_finite": False}
@@ -266,24 +260,27 @@ class ScipyEngine(Engine):
         budget = _Budget(run.max_steps)
         last_step = 1e-3
         clamp = -1  # the edge just crossed (or touched), or the modes just switched: start at 0 on the next piece
+        window_end = -1.0  # end of an unsplit stretch across a node the dynamics pin alpha on (policy.unsplit_end)
         modes = bool(has_modes(plan.model))
+        n_seg = plan.model.nodes.shape[0] - 1
         verdict = None
         while verdict is None:  # one solver per smooth piece
             if t >= model.next_knot:
-                # a knot of the wind: its next formula from here on (a step of the wind makes alpha and the
-                # tension jump; a taut tether may go slack), on a new solver
-                model.next_row()
+                # a knot of the wind: its next formula from here on, on a new solver (policy.cross_knot); alpha and
+                # the tension may jump, a taut tether may go slack
                 y = y.copy()
-                settle_mode(t, y, plan.model, model.spec, model(t, y)[1])
-                seg = current_segment(t, y, plan.model, model.spec) if split else -1
+                spec, _ = cross_knot(t, y, plan.model, model.spec, f_work, aux_work)
+                model.set_spec(spec)
                 bounces = 0
+                if window_end < 0 and split:
+                    seg = current_segment(t, y, plan.model, model.spec)
                 clamp = -1
                 continue
-            pin = seg if (split and bounces < 2) else -1
+            unsplit = window_end >= 0
+            pin = seg if (split and not unsplit) else -1
             # the state sits on a polar node that the dynamics push it back onto from both sides: step across
-            # it without splitting for a few steps, then resume
-            t_stop = min(t_limit, t + 4.0 * last_step) if (split and bounces >= 2) else t_limit
-            t_stop = min(t_stop, model.next_knot)
+            # it without splitting until the window's end, then resume
+            t_stop = min(window_end if unsplit else t_limit, t_limit, model.next_knot)
 
             def fun(tt, yy, pin=pin):
                 dydt = model(tt, yy, pin)[0]
@@ -305,7 +302,7 @@ class ScipyEngine(Engine):
                 if k in MODES:
                     g = _mode(k - MODES[0], yy, plan.model, model(tt, yy, pin)[1])
                     return max(g, 0.0) if (clamp == MODES[0] and tt == t_piece) else g
-                g = model.edges(tt, yy, pin)[k - 4]
+                g = model.edges(tt, yy, pin)[k - R_EDGE]
                 return max(g, 0.0) if (k == clamp and tt == t_piece) else g
 
             def residuals(tt, yy, dydt, aux, pin=pin):
@@ -314,9 +311,9 @@ class ScipyEngine(Engine):
                      _rest(watch, yy, dydt[Y_THETA_DOT]) if watch.rest else 1.0,
                      _floor(watch, yy) if watch.floor else 1.0]
                 g = list(edges_of(aux[A_ALPHA], model.nodes, pin)) if pin >= 0 else [1.0, 1.0]
-                if clamp in (4, 5) and tt == t_piece:
-                    g[clamp - 4] = max(g[clamp - 4], 0.0)
-                m = [_mode(j, yy, plan.model, aux) for j in range(len(MODES))] if modes else [1.0, 1.0]
+                if clamp in (R_EDGE, R_EDGE + 1) and tt == t_piece:
+                    g[clamp - R_EDGE] = max(g[clamp - R_EDGE], 0.0)
+                m = [_mode(j, yy, plan.model, aux) for j in range(len(MODES))] if modes else [1.0] * len(MODES)
                 if clamp == MODES[0] and tt == t_piece:
                     m = [max(v, 0.0) for v in m]
                 return r + g + m
@@ -353,24 +350,21 @@ class ScipyEngine(Engine):
                 r1 = residuals(t1, y1, f1, aux1)
                 rate1 = model.alpha_rate(t1, y1, f1, h) if pin >= 0 else 0.0
                 hits = []
-                for k in (0, 1, 2, 3) + (MODES if modes else ()):
-                    watched = active[k] if k < 4 else True
-                    if watched and (end_crossed(r0[k], r1[k]) if k == 0 else detector_crossed(r0[k], r1[k])):
+                for k in range(N_RES):  # what each residual did over the step (policy.classify)
+                    event = classify(k, r0[k], r1[k], rate0, rate1, h, active[1], active[2], active[3], pin >= 0,
+                                     modes)
+                    if event == EV_NONE:
+                        continue
+                    if event == EV_ON_NODE:
+                        r1[k] = 0.0  # the step ends on the node: the next step starts on it
+                    elif event == EV_LOCATE:
                         hits.append((_crossing(lambda s, k=k: residual(k, s, sol(s)), t_old, t1, brentq), k))
-                for e in (0, 1) if pin >= 0 else ():
-                    k = 4 + e
-                    if detector_crossed(r0[k], r1[k]) and r1[k] >= -EDGE_TOL:
-                        r1[k] = 0.0  # the step ends on the node: the next step starts on it (as the compiled engine)
-                    elif detector_crossed(r0[k], r1[k]):
-                        hits.append((_crossing(lambda s, k=k: residual(k, s, sol(s)), t_old, t1, brentq), k))
-                    elif r0[k] > 0.0 and r1[k] > 0.0:
-                        d0, d1 = (rate0, rate1) if e == 0 else (-rate0, -rate1)
-                        if hidden_dip(r0[k], d0, r1[k], d1, h) >= 0.0:
-                            m = minimize_scalar(lambda s, k=k: residual(k, s, sol(s)), bounds=(t_old, t1),
-                                                method="bounded", options={"xatol": 1e-9 * max(abs(t_old), 1.0)})
-                            if m.fun < -EDGE_TOL:
-                                hits.append((brentq(lambda s, k=k: residual(k, s, sol(s)), t_old, float(m.x),
-                                                    xtol=4 * EPS, rtol=4 * EPS), k))
+                    elif event == EV_DIP:
+                        m = minimize_scalar(lambda s, k=k: residual(k, s, sol(s)), bounds=(t_old, t1),
+                                            method="bounded", options={"xatol": 1e-9 * max(abs(t_old), 1.0)})
+                        if m.fun < -EDGE_TOL:
+                            hits.append((brentq(lambda s, k=k: residual(k, s, sol(s)), t_old, float(m.x),
+                                                xtol=4 * EPS, rtol=4 * EPS), k))
                 t_cut, hit = min(hits) if hits else (t1, -1)
                 y_cut = sol(t_cut) if hit >= 0 else y1
                 if watch_tension:  # sign changes of T, for the time the tether pushes
@@ -382,53 +376,46 @@ class ScipyEngine(Engine):
                             crossings.append(tz)
                     tension0 = tension1
                 dense.add(t_cut, sol)
-                if hit >= 0 and hit < 4:
-                    verdict = codes[hit]
+                if 0 <= hit < R_EDGE:
+                    verdict = rule_outcome(hit)
                     t, y = t_cut, y_cut
                     break
-                if hit in MODES:
+                if hit >= R_EDGE:
+                    # a rule that fired with the edge or the mode event fires first: once past it the next piece
+                    # would start beyond the rule's crossing and never see it
                     tie = _tie(watch, r0[0], _end(watch, y_cut), r0[1], _reversal(watch, y_cut), r0[3],
                                _floor(watch, y_cut))
                     t, y = t_cut, y_cut.copy()
                     if tie != OUTCOME_NOT_RUN:
                         verdict = tie
                         break
+                if hit >= R_MODE:
                     # a mode event (the tether going slack or snapping taut): reset the state and restart there
-                    switch_mode(hit - MODES[0], t, y, plan.model, model.spec)
-                    settle_after(hit - MODES[0], t, y, plan.model, model.spec, model(t, y)[1])  # a snap into a push
-                    seg = current_segment(t, y, plan.model, model.spec) if split else -1
+                    seg, _ = apply_mode(hit - R_MODE, t, y, plan.model, model.spec, split, f_work, aux_work)
                     bounces = 0
                     clamp = MODES[0]
                     break
-                if hit >= 4:
-                    # a rule that fired with the edge fires first: once past the edge the next piece would start
-                    # beyond its crossing and never see it
-                    tie = _tie(watch, r0[0], _end(watch, y_cut), r0[1], _reversal(watch, y_cut), r0[3],
-                               _floor(watch, y_cut))
-                    t, y = t_cut, y_cut
-                    if tie != OUTCOME_NOT_RUN:
-                        verdict = tie
-                        break
-                    edge = hit - 4
+                if hit >= R_EDGE:
+                    edge = hit - R_EDGE
                     # zero-length pieces in a row: the dynamics push alpha back onto the node from both sides
-                    bounces = bounces + 1 if t - t_piece <= 1e-12 * max(1.0, abs(t)) else 0
+                    bounces = bounces + 1 if is_bounce(t - t_piece, t) else 0
                     if bounces >= 2:
                         clamp = -1
-                    elif enters(edge, model.alpha_rate(t, y, fun(t, y), h)):
-                        seg = next_segment(seg, edge, plan.model.nodes.shape[0] - 1)
-                        clamp = 4 + (edge ^ 1)
-                    else:  # alpha touched the node and moves back: stay on this piece
-                        clamp = hit
+                        window_end = unsplit_end(t, t_limit, last_step)
+                    else:  # alpha moves on into the next segment, or touched the node and moves back
+                        seg, clamp = after_edge(edge, seg, n_seg, model.alpha_rate(t, y, fun(t, y), h))
                     break
                 t, y = t1, y1
                 r0, rate0 = r1, rate1
+                if unsplit and t >= window_end and t < t_limit:  # the unsplit stretch is over: resume splitting
+                    window_end = -1.0
+                    bounces = 0
+                    clamp = -1
+                    seg = current_segment(t, y, plan.model, model.spec) if split else -1
+                    break
                 if t >= t_stop:
                     if t >= t_limit:
                         verdict = OUTCOME_TIME_LIMIT
-                    elif t < model.next_knot:  # the unsplit stretch across a node is over: resume splitting
-                        bounces = 0
-                        clamp = -1
-                        seg = current_segment(t, y, plan.model, model.spec) if split else -1
                     break  # (on a knot of the wind, the loop's head moves on to its next row)
             n_rhs += solver.nfev
         y1 = y.copy()

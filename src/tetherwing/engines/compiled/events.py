@@ -9,10 +9,11 @@ import numpy as np
 from ...physics import angle_of_attack_at, mode_residual, rhs_at
 from ...physics.jit import kernel
 from ...physics.layout import A_ALPHA, A_TENSION, Y_THETA_DOT
-from ..rules import (EDGE_TOL, detector_crossed, edges_of, end_crossed, end_residual_at, floor_residual, hidden_dip,
-                     reversal_residual, rest_residual_at, segment_edges)
+from ..rules import (EDGE_TOL, edges_of, end_residual_at, floor_residual, hidden_dip, reversal_residual,
+                     rest_residual_at, segment_edges)
 from .dop853 import dense_eval, dense_setup
-from .work import N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REST, R_REV, R_TENSION
+from ..policy import (EV_DIP, EV_NONE, EV_ON_NODE, N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REST, R_REV,
+                      R_TENSION, classify)
 
 EPS = 2.220446049250313e-16
 
@@ -60,30 +61,6 @@ def residuals(t, y, f, aux, model, phase, piece, watch, split, out, aux_at_t):
         out[R_EDGE + 1] = 1.0
     for k in range(R_MODE, N_RES):
         out[k] = mode_residual(k - R_MODE, y, model, aux)
-
-
-@kernel
-def watched(k, watch, split, modes):
-    """Whether residual slot ``k`` is watched in this phase (and piece); ``modes``: the model has mode events."""
-    if k == R_REV:
-        return watch.reversal
-    if k == R_REST:
-        return watch.rest
-    if k == R_FLOOR:
-        return watch.floor
-    if k >= R_MODE:
-        return modes
-    if k >= R_EDGE:
-        return split
-    return True
-
-
-@kernel
-def triggered(k, r0, r1):
-    """Residual k fired between r0 (step start) and r1 (step end)."""
-    if k == R_END:
-        return end_crossed(r0, r1)
-    return detector_crossed(r0, r1)
 
 
 @kernel
@@ -266,37 +243,28 @@ def first_event(t, t1, h, y, model, phase, piece, watch, split, modes, rate0, ra
     hit = np.int64(-1)
     n = 0
     for k in range(N_RES):
-        if not watched(k, watch, split, modes):
+        kind = classify(k, work.r0[k], work.r1[k], rate0, rate1, h, watch.reversal, watch.rest, watch.floor, split,
+                        modes)
+        if kind == EV_NONE:
             continue
-        fired = triggered(k, work.r0[k], work.r1[k])
-        edge = k >= R_EDGE and k < R_MODE
-        if edge and fired and work.r1[k] >= -EDGE_TOL:
+        if kind == EV_ON_NODE:
             # the step ends on the node (within EDGE_TOL past it): not a crossing yet; the next step
             # starts on it, and fires if alpha goes on past the node
             work.r1[k] = 0.0
-            fired = False
-        if not fired and edge and work.r0[k] > 0.0 and work.r1[k] > 0.0:
-            # the lower edge's residual grows with alpha, the upper one's falls
-            d0, d1 = (rate0, rate1) if k == R_EDGE else (-rate0, -rate1)
-            if hidden_dip(work.r0[k], d0, work.r1[k], d1, h) >= 0.0:
-                if not have_dense:
-                    dense_setup(t, h, y, model, phase, piece, work)
-                    n += 3
-                    have_dense = True
-                tk, nk = _hidden_crossing(k, t, t1, h, y, d0, d1, model, phase, piece, watch, work)
-                n += nk
-                if tk >= 0.0 and (tk < t_cut or hit < 0):
-                    t_cut = tk
-                    hit = k
             continue
-        if fired:
-            if not have_dense:
-                dense_setup(t, h, y, model, phase, piece, work)
-                n += 3
-                have_dense = True
+        if not have_dense:
+            dense_setup(t, h, y, model, phase, piece, work)
+            n += 3
+            have_dense = True
+        if kind == EV_DIP:
+            # alpha passed the node and came back inside the step: the lower edge's residual grows with alpha,
+            # the upper one's falls
+            d0, d1 = (rate0, rate1) if k == R_EDGE else (-rate0, -rate1)
+            tk, nk = _hidden_crossing(k, t, t1, h, y, d0, d1, model, phase, piece, watch, work)
+        else:
             tk, nk = locate(k, t, h, y, t, t1, work.r0[k], work.r1[k], model, phase, piece, watch, work)
-            n += nk
-            if tk < t_cut or hit < 0:
-                t_cut = tk
-                hit = k
+        n += nk
+        if tk >= 0.0 and (tk < t_cut or hit < 0):
+            t_cut = tk
+            hit = k
     return hit, t_cut, have_dense, n

@@ -7,7 +7,7 @@ from ...physics.jit import kernel
 from ...physics.layout import A_POWER, A_TENSION
 from .dop853 import dense_eval
 from .events import brent_min
-from .work import R_TENSION
+from ..policy import R_TENSION
 
 
 @kernel

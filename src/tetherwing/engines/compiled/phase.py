@@ -10,25 +10,23 @@ import math
 
 import numpy as np
 
-from ...physics import PhaseSpec, controlled_states, has_modes, rhs_at, settle_after, settle_mode, switch_mode
+from ...physics import PhaseSpec, controlled_states, has_modes, rhs_at
 from ...physics.jit import allocating, kernel
 from ...physics.wind import next_knot, wind_row_at
-from ...physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_AT_REST, OUTCOME_COMPLETED,
-                               OUTCOME_NON_FINITE, OUTCOME_NOT_RUN, OUTCOME_REVERSED, OUTCOME_SOLVER_FAILED,
-                               OUTCOME_STEP_BUDGET,
-                               OUTCOME_TETHER_LENGTH, OUTCOME_TIME_LIMIT, P_MIN_LENGTH, SYSTEM_TETHER,
-                               Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+from ...physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
+                               OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET, OUTCOME_TIME_LIMIT, SYSTEM_TETHER, Y_ENERGY)
 from ..dop853_tableau import ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
 from ..output import (F_ALPHA_MAX, F_ENERGY, F_ENERGY_THESIS, F_NEGATIVE_S, F_T_END, F_T_START, F_TENSION_MAX,
                       F_TENSION_MIN, I_OUTCOME, I_RHS, I_STEPS, PHASE_FLOATS, PHASE_INTS)
-from ..rules import current_segment, enters, next_segment, rule_before_edge, splits, start_check, watch_for
+from ..policy import (N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REV, R_TENSION, after_edge, apply_mode, begin_phase,
+                      cross_knot, is_bounce, phase_rules, rule_outcome, unsplit_end)
+from ..rules import current_segment, rule_before_edge
 from .dop853 import dense_eval, dense_setup, finite, initial_step, step
 from .events import EPS, alpha_rate, alpha_rate_from, first_event, locate, residuals
 from .measures import tension_range, thesis_samples
 from .record import new_buffer, push, trimmed
-from .work import N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REV, R_TENSION, allocate
+from .work import allocate
 
-CODES = (OUTCOME_COMPLETED, OUTCOME_REVERSED, OUTCOME_AT_REST, OUTCOME_TETHER_LENGTH)  # by residual slot
 
 
 @kernel
@@ -80,7 +78,7 @@ def _edge_tie(t_cut, model, phase, piece, watch, split, cut_exact, work):
     r0, rc = work.r0, work.rc
     code = rule_before_edge(watch, r0[R_END], rc[R_END], r0[R_REV], rc[R_REV], r0[R_FLOOR], rc[R_FLOOR])
     for k in range(R_EDGE):
-        if CODES[k] == code:
+        if rule_outcome(k) == code:
             return k
     return -1
 
@@ -102,22 +100,14 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
               out_a, buf, count):
     """Integrate phase i from (t, y); y is updated in place. Returns (t_end, ok, buf, count)."""
     f = work.f
-    ldot = phase.reel_speed
     lookup = np.int64(-1)
     energy0 = y[Y_ENERGY]
     t_start = t
     out_f[i, F_T_START] = t
-    n_rhs = 1
-    rhs_at(t, y, model, phase, lookup, f, work.aux)
-    if settle_mode(t, y, model, phase, work.aux):  # e.g. a taut tether whose tension is negative goes slack
-        rhs_at(t, y, model, phase, lookup, f, work.aux)
-        n_rhs += 1
+    verdict, sign, n_rhs = begin_phase(t, y, model, phase, end_kind, end_value, opts, f, work.aux)
     _peaks(i, work.aux, out_a)
     tension0 = work.aux[A_TENSION]
     alpha0 = work.aux[A_ALPHA]
-    verdict, sign = start_check(model.kind, end_kind, end_value, ldot, y[Y_THETA], y[Y_THETA_DOT], y[Y_LENGTH],
-                                f[Y_THETA_DOT], model.params[P_MIN_LENGTH], opts.rest_theta_dot,
-                                opts.rest_theta_ddot)
     if record:
         buf, count = push(buf, count, t, y, i)
     if verdict != OUTCOME_NOT_RUN:
@@ -129,10 +119,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         _close(i, t, y, energy0, verdict, 0, n_rhs, out_f, out_i, out_y)
         return t, verdict == OUTCOME_COMPLETED, buf, count
 
-    watch = watch_for(model.kind, end_kind, end_value, ldot, sign, opts.rest_theta_dot, opts.rest_theta_ddot,
-                      model.params[P_MIN_LENGTH])
-    split = splits(phase.law, opts.split_kinks, model)
-    pc = current_segment(t, y, model, phase) if split else lookup
+    watch, split, pc = phase_rules(t, y, model, phase, end_kind, end_value, sign, opts)
     rhs_at(t, y, model, phase, pc, f, work.aux)
     tension = work.aux[A_TENSION]
     n_rhs += 1
@@ -169,11 +156,10 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         if t >= t_knot:
             # a knot of the wind: the next formula from here on, and everything that depends on it again (a
             # step of the wind makes alpha, the tension and theta'' jump; a taut tether may go slack)
-            phase = PhaseSpec(phase.law, phase.law_params, phase.reel_speed, phase.wind + 1)
+            phase, settled = cross_knot(t, y, model, phase, f, work.aux)
             t_knot = next_knot(phase.wind, model.wind_knots)
-            rhs_at(t, y, model, phase, lookup, f, work.aux)
             n_rhs += 1
-            if settle_mode(t, y, model, phase, work.aux):
+            if settled:
                 n_ctrl = controlled_states(y, model, opts.n_controlled, opts.n_controlled_taut)
                 if record:
                     buf, count = push(buf, count, t, y, i)
@@ -285,23 +271,17 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         tension = tension_cut
         h_last = h_used
         if ends:
-            verdict = CODES[hit]
+            verdict = rule_outcome(hit)
             t = t_cut
             break
         if hit >= R_MODE:
             # a mode event of the model (the tether going slack or snapping taut): reset the state there and
             # go on; alpha may jump (a snap changes the wing's velocity), so its piece is looked up again
-            switch_mode(hit - R_MODE, t_cut, y, model, phase)
+            pc, nm = apply_mode(hit - R_MODE, t_cut, y, model, phase, split, f, work.aux)
+            n_rhs += nm
             t = t_cut
             t_piece = t
             bounces = 0
-            pc = current_segment(t, y, model, phase) if split else lookup
-            rhs_at(t, y, model, phase, pc, f, work.aux)
-            n_rhs += 1
-            if settle_after(hit - R_MODE, t, y, model, phase, work.aux):  # a snap into a push: slack again at once
-                pc = current_segment(t, y, model, phase) if split else lookup
-                rhs_at(t, y, model, phase, pc, f, work.aux)
-                n_rhs += 1
             n_ctrl = controlled_states(y, model, opts.n_controlled, opts.n_controlled_taut)
             tension = work.aux[A_TENSION]
             residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
@@ -315,7 +295,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         if hit >= R_EDGE:
             edge = hit - R_EDGE
             piece_length = t_cut - t_piece  # since the last edge event
-            bounces = bounces + 1 if piece_length <= 1e-12 * max(1.0, abs(t_cut)) else 0
+            bounces = bounces + 1 if is_bounce(piece_length, t_cut) else 0
             t = t_cut
             t_piece = t
             _copy(work.fcut, f)  # the right-hand side is continuous across the node: both pieces agree here
@@ -323,7 +303,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
                 # the dynamics push alpha back onto the node from both sides: step across it unsplit for a while
                 pc = lookup
                 split = False
-                window_end = min(t_limit, t + 4.0 * h_last)
+                window_end = unsplit_end(t, t_limit, h_last)
                 entry = -1
                 rate_here = 0.0
             else:
@@ -332,13 +312,10 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
                     rate_here = alpha_rate_from(work.auxcut[A_ALPHA], t, y, f, h_used, model, phase, work)
                 else:
                     rate_here = alpha_rate(t, y, f, h_used, model, phase, work)
-                if enters(edge, rate_here):
-                    pc = next_segment(pc, edge, n_seg)
-                    entry = R_EDGE + (edge ^ 1)
-                else:
-                    # alpha touched the node and is already moving back: stay on this piece (the touch went
-                    # less than EDGE_TOL past the node), so that no zero-length piece is taken
-                    entry = hit
+                # alpha moves on into the next segment, or touched the node and is already moving back: it stays
+                # on this piece (the touch went less than EDGE_TOL past the node), so that no zero-length piece
+                # is taken
+                pc, entry = after_edge(edge, pc, n_seg, rate_here)
             residuals(t, y, f, work.auxcut, model, phase, pc, watch, split, work.r0, cut_exact)
             h = h_next
             if entry >= 0:

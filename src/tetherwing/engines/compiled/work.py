@@ -5,15 +5,8 @@ from collections import namedtuple
 import numpy as np
 
 from ...physics.jit import allocating
-from ...physics.layout import N_MODE_EVENTS
 from ..dop853_tableau import N_STAGES_EXTENDED
-
-# residual slots watched during a step: end condition, reversal, rest, tether floor, the two edges of the
-# polar piece, the model's mode events (physics.modes); the tension (watched for its sign changes) apart
-R_END, R_REV, R_REST, R_FLOOR, R_EDGE = 0, 1, 2, 3, 4
-R_MODE = 6
-N_RES = R_MODE + N_MODE_EVENTS
-R_TENSION = N_RES
+from ..policy import N_RES
 
 Work = namedtuple("Work", (
     "K",      # (16, n) stage derivatives of the current step
