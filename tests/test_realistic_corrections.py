@@ -23,7 +23,7 @@ import pytest
 import tetherwing as tw
 from tetherwing.control import FixedBridle, Phase, Schedule, Segment, ThetaReaches
 from tetherwing.engines import build_plan
-from tetherwing.models import BridleActuator, Polar, TetherLine, Winch
+from tetherwing.models import AddedMass, BridleActuator, Polar, TetherLine, Winch
 from tetherwing.physics import rhs_tuples
 from tetherwing.physics.layout import (A_TAUT_TENSION, A_TENSION, M_SNAP, S_BETA, S_RADIUS, S_RADIUS_RATE, S_SLACK,
                                        S_SNAP_LOSS, Y_LENGTH, Y_THETA, Y_THETA_DOT)
@@ -51,8 +51,9 @@ def zero_polar():
 
 def still_fluid_system(density=1000.0, **kw):
     """The thesis's wing in still water without any aerodynamic force: only the added mass acts."""
-    wing = tw.Wing(mass_kg=1.0, span_m=1.0, chord_m=1 / 6, polar=zero_polar(), added_mass=kw.pop("added", False))
-    return tw.TetheredWing(wing, tw.Wind(0.0, density_kg_m3=density), 0.01, **kw)
+    wing = tw.Wing(mass_kg=1.0, span_m=1.0, chord_m=1 / 6, polar=zero_polar())
+    added = AddedMass(kw.pop("added", False))
+    return tw.TetheredWing(wing, tw.Wind(0.0, density_kg_m3=density), 0.01, added_mass=added, **kw)
 
 
 # -- 1. the least tension along the line ------------------------------------------------------------------

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 
+from .components import EFFECTS
 from .engines import SolverOptions, build_plan, get_engine
 from .engines.signals import aux_at_samples
 from .errors import InputError, shown
@@ -233,14 +234,13 @@ def _upper_bound(system, plan, out, n_run, wind_speed):
 
 
 def effects_of(system):
-    """Which effects beyond the thesis this system has on (for reports)."""
-    tether, winch = getattr(system, "tether", None), getattr(system, "winch", None)
-    return {"slack": bool(tether is not None and tether.slack),
-            "tether_drag": bool(tether is not None and tether.diameter_m > 0 and tether.drag_coefficient > 0),
-            "tether_mass": bool(tether is not None and tether.line_density_kg_m > 0),
-            "winch": bool(winch is not None and not winch.neutral),
-            "actuator": not system.actuator.neutral, "added_mass": bool(system.wing.added_mass),
-            "varying_wind": not system.wind.steady}
+    """Which effects beyond the thesis this system has on (for reports): each registered effect's entries
+    (``components.EFFECTS``; a neutral one for an effect the system does not have), and a varying wind."""
+    out = {}
+    for e in EFFECTS:
+        out.update(e.report(system.effects.get(e.name) or e.container()))
+    out["varying_wind"] = not system.wind.steady
+    return out
 
 
 def _state_change(plan, out, i, slot):

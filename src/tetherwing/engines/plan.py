@@ -13,12 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..components import effect
 from ..physics import Model, PhaseSpec, model_record
-from ..physics.layout import (AUX_NAMES, N_LAW_PARAMS, N_OPTIONAL, OPTIONAL_STATES, P_MIN_LENGTH, S_BETA,
-                              S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK,
-                              S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, STATE_NAMES, SYSTEM_BOOM, QUADRATURES,
+from ..physics.layout import (AUX_NAMES, N_LAW_PARAMS, N_OPTIONAL, OPTIONAL_STATES, P_MIN_LENGTH, S_RADIUS,
+                              STATE_NAMES, SYSTEM_BOOM, QUADRATURES,
                               SYSTEM_TETHER, Y_LENGTH, Y_THETA, Y_THETA_DOT)
-from ..physics.winch import commanded_speed
+from ..physics.wind import wind_row_at
 from .options import SolverOptions
 
 THESIS_SAMPLES = {SYSTEM_BOOM: 9000, SYSTEM_TETHER: 7000}  # titer in A.1.1 and A.4.1
@@ -117,30 +117,15 @@ class Plan:
 
     def wind_row(self, t):
         """Row of the model's wind table in force at time ``t`` [s]; -1 for a steady wind (``physics.wind``)."""
-        if self.model.wind_table.shape[0] == 0:
-            return -1
-        return int(np.searchsorted(self.model.wind_knots, t, side="right"))
+        return _wind_row(self.model, t)
 
 
 def optional_states(system):
-    """The optional states (``layout.S_*``) the system needs, in the canonical order: none for the thesis."""
+    """The optional states (``layout.S_*``) the system's effects need (``components.EFFECTS``), in the canonical
+    order: none for the thesis."""
     wanted = set()
-    actuator = getattr(system, "actuator", None)
-    if actuator is not None and not actuator.neutral:
-        wanted.add(S_BETA)
-    winch = getattr(system, "winch", None)
-    if winch is not None:
-        if winch.dynamic:
-            wanted.add(S_REEL_SPEED)
-        if winch.dynamic or not winch.lossless:
-            wanted |= {S_ELECTRICAL, S_WINCH_LOSS}
-        if winch.limited:
-            wanted.add(S_LIMIT_TIME)
-    tether = getattr(system, "tether", None)
-    if tether is not None and tether.slack:
-        wanted |= {S_RADIUS, S_RADIUS_RATE, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS}
-        if tether.line_density_kg_m > 0.0:
-            wanted.add(S_LINE_LOSS)
+    for name, obj in system.effects.items():
+        wanted |= effect(name).states(obj)
     # states the step control sees first, then the bookkeeping (layout.QUADRATURES)
     return sorted(wanted, key=lambda s_id: (s_id in QUADRATURES, s_id))
 
@@ -174,17 +159,11 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     y0[Y_THETA] = initial.theta_rad
     y0[Y_THETA_DOT] = initial.theta_dot_rad_s
     y0[Y_LENGTH] = initial.length_m
-    first = PhaseSpec(int(table.law[0]), table.law_params[0], float(table.reel_speed[0]),
-                      -1 if wind_table.shape[0] == 0 else int(np.searchsorted(knots, 0.0, side="right")))
-    # optional states start where the thesis's model would be: the reel speed and bridle angle as commanded
-    if slots[S_REEL_SPEED] >= 0:
-        y0[slots[S_REEL_SPEED]] = commanded_speed.py_func(first.reel_speed, model.params)
-    if slots[S_BETA] >= 0:
-        y0[slots[S_BETA]] = _command(y0, model, first)
-    if slots[S_RADIUS] >= 0:
-        y0[slots[S_RADIUS]] = initial.length_m
-        y0[slots[S_RADIUS_RATE]] = y0[slots[S_REEL_SPEED]] if slots[S_REEL_SPEED] >= 0 else \
-            commanded_speed.py_func(first.reel_speed, model.params)
+    first = PhaseSpec(int(table.law[0]), table.law_params[0], float(table.reel_speed[0]), _wind_row(model, 0.0))
+    # optional states start where the thesis's model would be: each effect sets its own (the reel speed and the
+    # bridle angle as commanded, the wing at the tether's end)
+    for name, obj in system.effects.items():
+        effect(name).initial(obj, y0, model, first)
     n_thesis = options.thesis_samples if options.thesis_samples is not None else THESIS_SAMPLES[system.kind]
     n_controlled = len(STATE_NAMES) + sum(s_id not in QUADRATURES for s_id in extra)
     n_taut = n_controlled - (2 if S_RADIUS in extra else 0)  # r, r' are the last controlled states (sorted)
@@ -196,6 +175,9 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     return Plan(model=model, phases=table, y0=y0, run=run, method=str(options.method), state_names=names)
 
 
-def _command(y, model, phase):
-    from ..physics.dynamics import bridle_command_at
-    return float(bridle_command_at(0.0, y, model, phase))
+def _wind_row(model, t):
+    """Row of the model's wind table in force at time ``t`` [s] (``physics.wind.wind_row_at``); -1 for a steady
+    wind."""
+    if model.wind_table.shape[0] == 0:
+        return -1
+    return int(wind_row_at.py_func(t, model.wind_knots))

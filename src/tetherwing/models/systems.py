@@ -2,27 +2,18 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Optional
+from dataclasses import dataclass, field
+from typing import Mapping, Optional
 
 import numpy as np
 
+from ..components import CONTROLS, EFFECTS, effects_for  # noqa: F401 (CONTROLS: the models' name for it)
 from ..physics import boom_inertia, loyd_power
-from ..physics.added_mass import added_mass
-from ..physics.layout import (CONTROL_GENERATOR, CONTROL_SPEED, CONTROL_TENSION, N_PARAMS, P_ADDED_MASS, P_AREA,
-                              P_ASPECT_RATIO, P_BOOM_LENGTH, P_BRIDLE_RATE_LIMIT, P_BRIDLE_TIME_CONSTANT, P_DENSITY,
-                              P_DRUM_MASS, P_EFFECTS, P_FRICTION_COULOMB, P_FRICTION_VISCOUS, P_GENERATOR_CONSTANT,
-                              P_GENERATOR_EFFICIENCY, P_INERTIA, P_LIFT_FACTOR, P_MIN_LENGTH, P_MOTOR_EFFICIENCY,
-                              P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_DIAMETER, P_TETHER_DRAG, P_TETHER_DRAG_MODEL,
-                              P_TETHER_LINE_DENSITY, P_WIND_SPEED, P_WINCH_ACCEL_LIMIT, P_WINCH_FORCE_LIMIT,
-                              P_WINCH_GENERATOR_GAIN, P_WINCH_POWER_LIMIT, P_WINCH_SPEED_LIMIT,
-                              P_WINCH_TENSION_SETPOINT, P_WINCH_TIME_CONSTANT, P_WING_MASS, SYSTEM_BOOM, SYSTEM_TETHER)
-from ..errors import InputError
-from .effects import DRAG_MODELS, BridleActuator, TetherLine, Winch, added_mass_conflict
+from ..physics.layout import (N_PARAMS, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH, P_DENSITY, P_EFFECTS,
+                              P_GENERATOR_CONSTANT, P_INERTIA, P_LIFT_FACTOR, P_MIN_LENGTH, P_SPAN_EFFICIENCY,
+                              P_WIND_SPEED, P_WING_MASS, SYSTEM_BOOM, SYSTEM_TETHER)
 from .polar import Polar
 from .wind import SteadyWind, WindHistory
-
-CONTROLS = {"speed": CONTROL_SPEED, "generator": CONTROL_GENERATOR, "tension": CONTROL_TENSION}
 
 
 @dataclass(frozen=True)
@@ -80,9 +71,6 @@ class Wing:
         Scale c_l by a/a0 of Eq. 2.9 (off in Appendix A, and by default).
     lift_slope_efficiency : float
         e1 [-] of Eq. 2.9.
-    added_mass : bool
-        Add the potential-flow added mass of the wing normal to its chord, rho pi c^2 b / 4
-        (physics.added_mass): small in air, large in water.
     """
 
     mass_kg: float
@@ -92,7 +80,6 @@ class Wing:
     span_efficiency: float = 0.9
     lift_slope_correction: bool = False
     lift_slope_efficiency: float = 0.9
-    added_mass: bool = False
 
     @property
     def area_m2(self):
@@ -118,14 +105,38 @@ class Wing:
 
 
 class _System:
-    kind: int
-    wing: Wing
-    wind: Wind
-    actuator: BridleActuator
+    """What both systems share: the wing, the wind, and their effects beyond the thesis (``components.EFFECTS``).
 
-    def _common(self):
-        """The parameter vector, every effect beyond the thesis at its neutral value but the actuator's
-        and the added mass (the systems fill their own)."""
+    A system's effects are its components' containers by name (``effects``), also read as attributes
+    (``system.winch``, ``system.tether``, ``system.actuator``, ``system.added_mass``); an effect not given is
+    its neutral container, the thesis's.
+    """
+
+    kind: int
+    label: str
+    wing: "Wing"
+    wind: Wind
+
+    def _init_effects(self, effects, named):
+        declared = {e.name: e for e in effects_for(self.label)}
+        given = {**(dict(effects) if effects else {}), **named}
+        unknown = sorted(set(given) - set(declared))
+        if unknown:
+            raise TypeError(f"{type(self).__name__}: no effect named {unknown[0]!r}; it takes "
+                            f"{', '.join(declared)}")
+        object.__setattr__(self, "effects", {name: given.get(name) or e.container() for name, e in declared.items()})
+        for e in declared.values():
+            e.check_system(self.effects[e.name], self)
+
+    def __getattr__(self, name):
+        effects = self.__dict__.get("effects")
+        if effects is not None and name in effects:
+            return effects[name]
+        raise AttributeError(f"{type(self).__name__} has no attribute {name!r}")
+
+    def parameter_vector(self):
+        """Float64 parameter vector for the compiled physics (slots ``physics.layout.P_*``): the wing and the wind,
+        the system's own, and every effect's (a neutral one where the system has none)."""
         p = np.zeros(N_PARAMS)
         p[P_WIND_SPEED] = self.wind.speed_m_s
         p[P_DENSITY] = self.wind.density_kg_m3
@@ -134,27 +145,16 @@ class _System:
         p[P_SPAN_EFFICIENCY] = self.wing.span_efficiency
         p[P_LIFT_FACTOR] = self.wing.lift_factor
         p[P_WING_MASS] = self.wing.mass_kg
-        p[P_TETHER_DRAG] = 1.0
-        for k in (P_WINCH_FORCE_LIMIT, P_WINCH_SPEED_LIMIT, P_WINCH_POWER_LIMIT, P_WINCH_ACCEL_LIMIT):
-            p[k] = np.inf
-        p[P_GENERATOR_EFFICIENCY] = p[P_MOTOR_EFFICIENCY] = 1.0
-        p[P_BRIDLE_TIME_CONSTANT] = self.actuator.time_constant_s
-        p[P_BRIDLE_RATE_LIMIT] = self.actuator.max_rate_rad_s
-        if self.wing.added_mass:
-            p[P_ADDED_MASS] = added_mass(self.wind.density_kg_m3, self.wing.chord_m, self.wing.span_m)
+        self._pack(p)
+        for e in EFFECTS:
+            e.pack(self.effects.get(e.name) or e.container(), p, self)
         p[P_EFFECTS] = 0.0 if self.neutral else 1.0
         return p
-
-    def __post_init__(self):
-        problem = added_mass_conflict(self.wing.added_mass, self.actuator.time_constant_s,
-                                      bool(getattr(self.wind.history, "hold", False)))
-        if problem:
-            raise InputError(problem)
 
     @property
     def neutral(self):
         """Every effect beyond the thesis is off: the thesis's equations, bit for bit."""
-        return self.actuator.neutral and not self.wing.added_mass
+        return all(e.neutral(self.effects[e.name]) for e in effects_for(self.label))
 
     def loyd_limit_W(self, wind_speed_m_s=None):
         """Loyd's crosswind limit (2/27) rho S V^3 C_L (C_L/C_D)^2 at the best polar point [W], at V_inf or at
@@ -164,7 +164,7 @@ class _System:
         return loyd_power(self.wind.density_kg_m3, self.wing.area_m2, v, c_l, c_d)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False, eq=False)
 class RigidBoom(_System):
     """Wing on a rigid boom of length l_b pivoting at a generator (chapter 2).
 
@@ -178,34 +178,40 @@ class RigidBoom(_System):
         m_b [kg]; I_boom = m_b l_b^2 / 3.
     generator_constant_N_m_s : float
         k_gen [N m s]; generator torque -k_gen theta'.
+    effects : mapping, optional
+        The effects beyond the thesis by name (``components.EFFECTS`` that apply to the boom: ``actuator``,
+        ``added_mass``), also given as keywords; the others are neutral.
     """
 
-    wing: Wing
+    wing: "Wing"
     wind: Wind
     boom_length_m: float
     boom_mass_kg: float
     generator_constant_N_m_s: float
-    actuator: BridleActuator = BridleActuator()
+    effects: Mapping = field(default=None)
     kind = SYSTEM_BOOM
     label = "rigid-boom"
+
+    def __init__(self, wing, wind, boom_length_m, boom_mass_kg, generator_constant_N_m_s, effects=None, **named):
+        for name, value in (("wing", wing), ("wind", wind), ("boom_length_m", boom_length_m),
+                            ("boom_mass_kg", boom_mass_kg), ("generator_constant_N_m_s", generator_constant_N_m_s)):
+            object.__setattr__(self, name, value)
+        self._init_effects(effects, named)
 
     @property
     def inertia_kg_m2(self):
         """I_boom + I_kite [kg m²]."""
         return boom_inertia(self.boom_mass_kg, self.boom_length_m, self.wing.mass_kg)
 
-    def parameter_vector(self):
-        """Float64 parameter vector for the compiled physics."""
-        p = self._common()
+    def _pack(self, p):
         p[P_BOOM_LENGTH] = self.boom_length_m
         p[P_INERTIA] = self.inertia_kg_m2
         p[P_GENERATOR_CONSTANT] = self.generator_constant_N_m_s
-        return p
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False, eq=False)
 class TetheredWing(_System):
-    """Point-mass wing on a massless straight tether reeled by a drum (chapters 3-4).
+    """Point-mass wing on a straight tether reeled by a drum (chapters 3-4).
 
     Parameters
     ----------
@@ -213,26 +219,27 @@ class TetheredWing(_System):
     wind : Wind
     min_length_m : float
         The run fails when the tether gets this short [m] (the model is singular at l = 0).
-    tether : TetherLine
-        Diameter, drag, density and slack of the tether (default: the thesis's massless rod).
-    winch : Winch
-        Drum and machine (default: the reel speed is the phase's command, every joule counted).
-    actuator : BridleActuator
-        How the bridle angle follows its law (default: at once).
+    effects : mapping, optional
+        The effects beyond the thesis by name (``components.EFFECTS``), also given as keywords: ``tether``
+        (``TetherLine``: diameter, drag, density, slack), ``winch`` (``Winch``: drum and machine), ``actuator``
+        (``BridleActuator``), ``added_mass`` (``AddedMass``); the others are neutral (the thesis's massless rod
+        that may push, a reel speed that is the phase's command, every joule counted, beta at once).
     """
 
-    wing: Wing
+    wing: "Wing"
     wind: Wind
     min_length_m: float = 0.01
-    tether: TetherLine = TetherLine()
-    winch: Winch = Winch()
-    actuator: BridleActuator = BridleActuator()
+    effects: Mapping = field(default=None)
     kind = SYSTEM_TETHER
     label = "tethered-wing"
 
-    @property
-    def neutral(self):
-        return super().neutral and self.tether.neutral and self.winch.neutral
+    def __init__(self, wing, wind, min_length_m=0.01, effects=None, **named):
+        for name, value in (("wing", wing), ("wind", wind), ("min_length_m", min_length_m)):
+            object.__setattr__(self, name, value)
+        self._init_effects(effects, named)
+
+    def _pack(self, p):
+        p[P_MIN_LENGTH] = self.min_length_m
 
     def tether_drag_share(self, length_m):
         """The tether's lumped share of the wing's drag coefficient at this length, C_D,t d l / (4 S) [-]."""
@@ -245,28 +252,3 @@ class TetheredWing(_System):
         most a wing of this polar on this tether can make, whatever its control."""
         alpha, c_l, c_d = self.wing.loyd_point(self.tether_drag_share(length_m))
         return alpha, c_l, c_d, float(loyd_power(self.wind.density_kg_m3, self.wing.area_m2, wind_speed_m_s, c_l, c_d))
-
-    def parameter_vector(self):
-        """Float64 parameter vector for the compiled physics."""
-        p = self._common()
-        p[P_MIN_LENGTH] = self.min_length_m
-        t, w = self.tether, self.winch
-        p[P_SLACK] = 1.0 if t.slack else 0.0
-        p[P_TETHER_DIAMETER] = t.diameter_m
-        p[P_TETHER_DRAG] = t.drag_coefficient
-        p[P_TETHER_LINE_DENSITY] = t.line_density_kg_m
-        p[P_TETHER_DRAG_MODEL] = DRAG_MODELS[t.drag_model]
-        p[P_DRUM_MASS] = w.drum_mass_kg
-        p[P_WINCH_FORCE_LIMIT] = w.force_limit_N
-        p[P_WINCH_SPEED_LIMIT] = w.max_speed_m_s
-        p[P_WINCH_POWER_LIMIT] = w.max_power_W
-        p[P_WINCH_TIME_CONSTANT] = w.speed_time_constant_s
-        p[P_WINCH_ACCEL_LIMIT] = w.max_acceleration_m_s2
-        p[P_GENERATOR_EFFICIENCY] = w.generator_efficiency
-        p[P_MOTOR_EFFICIENCY] = w.motor_efficiency
-        p[P_FRICTION_VISCOUS] = w.viscous_friction_N_s_m
-        p[P_FRICTION_COULOMB] = w.coulomb_friction_N
-        p[P_REEL_OUT_CONTROL] = CONTROLS[w.reel_out_control]
-        p[P_WINCH_GENERATOR_GAIN] = w.generator_gain_N_s_m
-        p[P_WINCH_TENSION_SETPOINT] = w.tension_setpoint_N
-        return p

@@ -12,8 +12,9 @@ from ..control import (AlphaTrackingBridle, BridleGrid, FixedBridle, StrokePhase
                        half_cycle, reeling_sets)
 from ..engines import SolverOptions
 from ..io import BUILTIN_POLARS, builtin_polar, read_polar_csv
-from ..models import (BridleActuator, ExtremeDirectionChange, ExtremeOperatingGust, InitialState, RigidBoom,
-                      TetherLine, TetheredWing, Winch, Wind, WindSeries, Wing)
+from ..components import effects_for
+from ..models import (ExtremeDirectionChange, ExtremeOperatingGust, InitialState, RigidBoom, TetheredWing, Wind,
+                      WindSeries, Wing)
 from ..wind import EDC_DURATION_S, EOG_DURATION_S, read_wind_file, turbulence_series
 from .schema import resolved
 
@@ -41,24 +42,9 @@ def _polar(d, base_dir):
     return read_polar_csv(path, p["lift_column"], p["drag_column"])
 
 
-def _limit(value, convert=float):
-    """A limit key: null is no limit (inf)."""
-    return math.inf if value is None else convert(value)
-
-
-def _tether(t):
-    return TetherLine(t["diameter_m"], t["drag_coefficient"], t["density_kg_m3"], t["slack"], t["drag_model"])
-
-
-def _winch(w):
-    return Winch(drum_radius_m=w["drum_radius_m"], inertia_kg_m2=w["inertia_kg_m2"],
-                 max_torque_N_m=_limit(w["max_torque_N_m"]), max_speed_m_s=_limit(w["max_speed_m_s"]),
-                 max_power_W=_limit(w["max_power_W"]), speed_time_constant_s=w["speed_time_constant_s"],
-                 max_acceleration_m_s2=_limit(w["max_acceleration_m_s2"]),
-                 generator_efficiency=w["generator_efficiency"], motor_efficiency=w["motor_efficiency"],
-                 viscous_friction_N_s_m=w["viscous_friction_N_s_m"], coulomb_friction_N=w["coulomb_friction_N"],
-                 reel_out_control=w["reel_out_control"], generator_constant_N_m_s=w["generator_constant_N_m_s"] or 0.0,
-                 tension_setpoint_N=w["tension_setpoint_N"] or 0.0)
+def _effects(d):
+    """The system's effects beyond the thesis, each built by its declaration (``components.EFFECTS``)."""
+    return {e.name: e.build(d, d[e.section]) for e in effects_for(d["system"])}
 
 
 def _table_wind(w, hold):
@@ -138,9 +124,7 @@ def build(scenario, wind_repeats=1) -> Built:
     w = d["wing"]
     wing = Wing(mass_kg=w["mass_kg"], span_m=w["span_m"], chord_m=w["chord_m"], polar=polar,
                 span_efficiency=w["span_efficiency"], lift_slope_correction=d["polar"]["lift_slope_correction"],
-                lift_slope_efficiency=d["polar"]["lift_slope_efficiency"], added_mass=w["added_mass"])
-    act = d["actuator"]
-    actuator = BridleActuator(act["time_constant_s"], _limit(act["max_rate_deg_s"], rad))
+                lift_slope_efficiency=d["polar"]["lift_slope_efficiency"])
     wind = _wind(d["wind"], scenario.base_dir, wind_repeats)
     s = d["solver"]
     solver = SolverOptions(method=s["method"], rtol=s["rtol"], atol=s["atol"], rest_theta_dot_rad_s=s["rest_theta_dot_rad_s"],
@@ -151,7 +135,7 @@ def build(scenario, wind_repeats=1) -> Built:
     sch = d["schedule"]
     if d["system"] == "rigid-boom":
         b = d["boom"]
-        system = RigidBoom(wing, wind, b["length_m"], b["mass_kg"], b["generator_constant_N_m_s"], actuator)
+        system = RigidBoom(wing, wind, b["length_m"], b["mass_kg"], b["generator_constant_N_m_s"], _effects(d))
         br = d["bridle"]
         if br["law"] == "fixed":
             deploy, back = FixedBridle(rad(br["beta_deg"])), FixedBridle(rad(br["return_beta_deg"]))
@@ -167,7 +151,7 @@ def build(scenario, wind_repeats=1) -> Built:
         initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], b["length_m"])
     else:
         t = d["tether"]
-        system = TetheredWing(wing, wind, t["min_length_m"], _tether(t), _winch(d["winch"]), actuator)
+        system = TetheredWing(wing, wind, t["min_length_m"], _effects(d))
         initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], t["initial_length_m"])
         if sch["kind"] == "half-cycle":
             schedule = half_cycle(_phase_law(sch, 1), sch["reel_speed1_m_s"], sch["theta_dot_target_rad_s"],

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..errors import InputError
-from ..models.effects import added_mass_conflict
+from ..components import effects_for
 from .schema import resolved
 
 ANGLE_GAP_DEG = 1e-6       # end angles closer than this are one angle (and below 1e-308 deg, radians() gives 0)
@@ -25,24 +25,6 @@ def _phase_count(d):
     if sched["kind"] == "boom-cycle":
         return 1 + 3 * sched["cycles"], "1 + 3 schedule.cycles"
     return 2, "2"
-
-
-def _check_winch(w):
-    dynamic = w["speed_time_constant_s"] > 0.0 or w["reel_out_control"] != "speed"
-    if dynamic and w["speed_time_constant_s"] == 0.0:
-        raise InputError(f"winch.speed_time_constant_s must be > 0 for reel_out_control: {w['reel_out_control']} "
-                         "(the other phases' speed control follows the drum's dynamics too)")
-    if dynamic and not w["inertia_kg_m2"] > 0.0:
-        raise InputError("winch.inertia_kg_m2 must be > 0 where the reel speed follows the drum's dynamics "
-                         "(winch.speed_time_constant_s > 0)")
-    if not dynamic:
-        for key in ("max_torque_N_m", "max_power_W", "max_acceleration_m_s2"):
-            if w[key] is not None:
-                raise InputError(f"winch.{key} needs winch.speed_time_constant_s > 0: a reel speed prescribed at once "
-                                 "cannot be held within a torque, power or acceleration limit")
-    for control, key in (("generator", "generator_constant_N_m_s"), ("tension", "tension_setpoint_N")):
-        if w["reel_out_control"] == control and w[key] is None:
-            raise InputError(f"winch.{key}: required for reel_out_control: {control}")
 
 
 _WIND_KEYS = {"times_s": ("steps", "ramps"), "speeds_m_s": ("steps", "ramps"), "directions_deg": ("steps", "ramps"),
@@ -125,10 +107,8 @@ def _check_bridle(d):
 def check_consistency(d):
     """Raise InputError for combinations no run can satisfy, or that would take unreasonable memory or time."""
     _check_wind(d["wind"])
-    problem = added_mass_conflict(d["wing"]["added_mass"], d["actuator"]["time_constant_s"],
-                                  d["wind"]["model"] == "steps")
-    if problem:
-        raise InputError(problem)
+    for effect in effects_for(d["system"]):
+        effect.check(d)
     _check_bridle(d)
     if d["system"] == "tethered-wing":
         _check_reel_speeds(d)
@@ -153,12 +133,6 @@ def check_consistency(d):
                              f"theta = 0 with the deploy bridle angle, so the start must be negative (in [-180, "
                              f"-{ANGLE_GAP_DEG:g}])")
         return
-    act = d["actuator"]
-    if act["max_rate_deg_s"] is not None and act["time_constant_s"] == 0.0:
-        raise InputError("actuator.max_rate_deg_s needs actuator.time_constant_s > 0 (a rate limit on a bridle "
-                         "angle that follows its law at once has no meaning)")
-    if d["system"] == "tethered-wing":
-        _check_winch(d["winch"])
     tether = d["tether"]
     if not tether["min_length_m"] < tether["initial_length_m"]:
         raise InputError(f"tether.min_length_m = {tether['min_length_m']:g} must be smaller than "

@@ -7,72 +7,15 @@ the generated parameter reference (docs/parameters.md) all read it.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Any, Callable, Optional, Tuple
 
+from ..components import EFFECTS
 from ..engines import DEFAULT_ENGINE, ENGINES
 from ..errors import SEED_MAX, InputError
 from ..wind import (REFERENCE_INTENSITY, edc_amplitude, eog_amplitude, extreme_speeds, kaimal_length_scales,
                     ntm_sigma, turbulence_scale_parameter, von_karman_length_scale)
 
-REQUIRED = object()
-MAX_LIST = 100_000  # entries of a list-valued key (a wind table)
+from ..fields import ANGLE, MAX_LIST, REQUIRED, Field, _f, _fs, _i  # noqa: F401 (MAX_LIST, Field: the schema's names)
 
-
-@dataclass(frozen=True)
-class Field:
-    """One scenario key.
-
-    ``low``/``high`` bound numbers; ``open_low``/``open_high`` make the bound strict.
-    ``nullable`` keys accept null, meaning "derived": ``derived`` says from what, and
-    ``derive`` (a function of the whole scenario data) computes it (see ``resolved``).
-    """
-
-    key: str
-    type: str                 # float | int | bool | str | choice | floats (a list of numbers, each in the range)
-    unit: str
-    doc: str
-    default: Any = REQUIRED
-    low: Optional[float] = None
-    high: Optional[float] = None
-    open_low: bool = False
-    open_high: bool = False
-    choices: Tuple[str, ...] = ()
-    nullable: bool = False
-    derived: str = ""
-    derive: Optional[Callable[[dict], Any]] = None
-
-    def range_text(self):
-        if self.type == "choice":
-            return "one of " + ", ".join(self.choices)
-        if self.type == "bool":
-            return "true or false"
-        if self.type == "str":
-            return "text"
-        lo = "-inf" if self.low is None else f"{self.low:g}"
-        hi = "inf" if self.high is None else f"{self.high:g}"
-        left = "(" if (self.open_low or self.low is None) else "["
-        right = ")" if (self.open_high or self.high is None) else "]"
-        kind = "an integer" if self.type == "int" else "a finite number"
-        if self.type == "floats":
-            return f"a list of 1 to {MAX_LIST} finite numbers, each in {left}{lo}, {hi}{right}"
-        return f"{kind} in {left}{lo}, {hi}{right}"
-
-
-def _f(key, unit, doc, default=REQUIRED, low=None, high=None, open_low=False, open_high=False, nullable=False,
-       derived="", derive=None):
-    return Field(key, "float", unit, doc, default, low, high, open_low, open_high, (), nullable, derived, derive)
-
-
-def _fs(key, unit, doc, low=None, high=None, derived="", derive=None):
-    return Field(key, "floats", unit, doc, None, low, high, nullable=True, derived=derived, derive=derive)
-
-
-def _i(key, doc, default=REQUIRED, low=None, high=None, nullable=False, derived=""):
-    return Field(key, "int", "-", doc, default, low, high, nullable=nullable, derived=derived)
-
-
-ANGLE = dict(low=-360.0, high=360.0)
 REEL = dict(low=-1000.0, high=1000.0)
 
 REELING_FACTOR = dict(low=-100.0, high=100.0)  # the thesis retracts at -200 m/s in a 10 m/s wind: f = -20
@@ -194,9 +137,6 @@ WING = (
     _f("chord_m", "m", "Chord c.", REQUIRED, 1e-3, 1e4),
     _f("span_efficiency", "-", "Span efficiency e of the induced drag c_l^2/(pi e AR) (Eq. 2.8).", 0.9,
        0.01, 1.0),
-    Field("added_mass", "bool", "-", "Add the potential-flow added mass of the wing normal to its chord, "
-          "rho pi c^2 b / 4 (Newman 1977), and its whole force -d/dt[m_a n (n.u)]: a few percent of the thesis's "
-          "wing's mass in air, many times it in water; needs the bridle actuator. Off in the thesis.", False),
 )
 
 POLAR = (
@@ -312,56 +252,6 @@ TETHER = (
     _f("initial_length_m", "m", "Initial tether length l_0.", REQUIRED, 1e-3, 1e6),
     _f("min_length_m", "m", "The run fails (tether_length) if the tether gets this short; the model is singular "
        "at l = 0, and below 1e-6 m the integrator cannot resolve the approach.", 0.01, 1e-6, 1e6),
-    Field("slack", "bool", "-", "The tether cannot push: where its tension would fall below 0 it goes slack and the "
-          "wing flies free; it snaps taut (inelastically) where the wing reaches the tether length again. The "
-          "thesis lets the tether push (false).", False),
-    _f("diameter_m", "m", "Tether diameter d: its cross-flow drag (drag_model) and its mass rho_t pi d^2 / 4 per "
-       "metre. 0 in the thesis (no drag, no mass).", 0.0, 0.0, 0.1),
-    Field("drag_model", "choice", "-", "The tether's drag: distributed (the cross-flow drag of the straight line, "
-          "1/2 rho d C_D,t |v_perp| v_perp per metre across it, integrated along it exactly: a moment about the "
-          "ground station, no radial force) or lumped (the field's quarter rule: C_D,t d l / (4 S) added to the "
-          "wing's drag coefficient along its apparent wind, exact only in still air at constant length; kept for "
-          "comparison). docs/realistic.md.", "distributed", choices=("distributed", "lumped")),
-    _f("drag_coefficient", "-", "Cross-flow drag coefficient C_D,t of the tether (about 1 for a cylinder; 0.958 in "
-       "KiteModels.jl).", 1.0, 0.0, 3.0),
-    _f("density_kg_m3", "kg m⁻³", "Tether material density rho_t (Dyneema SK75: 970; 724 as a braided line in "
-       "KiteModels.jl).", 970.0, 0.0, 3000.0),
-)
-
-WINCH = (
-    _f("drum_radius_m", "m", "Drum radius r_d (0.1615 m: the TU Delft 20 kW ground station, Fechner et al. 2015).",
-       0.1615, 0.01, 5.0),
-    _f("inertia_kg_m2", "kg m²", "Inertia J of drum, gearbox and machine at the drum; the reel motion's mass is "
-       "J / r_d^2.", 0.0, 0.0, 1e4),
-    _f("max_torque_N_m", "N m", "Machine torque limit at the drum; the force limit at the tether is this / r_d.", None,
-       1e-3, 1e7, nullable=True, derived="no limit"),
-    _f("max_speed_m_s", "m s⁻¹", "Reel speed limit: commands beyond are held at it.", None, 1e-3, 1e3,
-       nullable=True, derived="no limit"),
-    _f("max_power_W", "W", "Machine power limit.", None, 1.0, 1e9, nullable=True, derived="no limit"),
-    _f("speed_time_constant_s", "s", "Speed control: l'' = (command - l') / this. 0: the reel speed is the phase's "
-       "command at once (the thesis); > 0 makes the reel speed a state that follows the drum's dynamics.", 0.0,
-       0.0, 100.0),
-    _f("max_acceleration_m_s2", "m s⁻²", "Speed control: |l''| limit (the ramp between two commands).", None, 1e-3,
-       1e4, nullable=True, derived="no limit"),
-    _f("generator_efficiency", "-", "Electrical over mechanical power while generating.", 1.0, 0.01, 1.0),
-    _f("motor_efficiency", "-", "Mechanical over electrical power while motoring.", 1.0, 0.01, 1.0),
-    _f("viscous_friction_N_s_m", "N s m⁻¹", "Drum friction per reel speed, at the tether.", 0.0, 0.0, 1e6),
-    _f("coulomb_friction_N", "N", "Drum dry friction at the tether (a smooth sign through 0.15 m/s).", 0.0, 0.0, 1e6),
-    Field("reel_out_control", "choice", "-", "Control of the reel-out phases: speed (the reel speed follows the "
-          "phase's command), generator (torque control tau = k_w omega, the tethered analogue of the boom's "
-          "k_gen; the reel speed follows from the dynamics), tension (torque control at a tension set-point). The "
-          "other phases are speed controlled.", "speed", choices=("speed", "generator", "tension")),
-    _f("generator_constant_N_m_s", "N m s", "k_w of the generator law tau = k_w omega (reel_out_control: generator).",
-       None, 0.0, 1e7, nullable=True, derived="required for the generator control"),
-    _f("tension_setpoint_N", "N", "Tension the machine holds on reel-out (reel_out_control: tension).", None, 0.0,
-       1e7, nullable=True, derived="required for the tension control"),
-)
-
-ACTUATOR = (
-    _f("time_constant_s", "s", "The bridle angle follows its law's command with this first-order lag; 0: at once "
-       "(the thesis).", 0.0, 0.0, 100.0),
-    _f("max_rate_deg_s", "deg s⁻¹", "The actuator's largest rate |d beta / dt| (needs a time constant > 0).", None,
-       1e-3, 1e6, nullable=True, derived="no limit"),
 )
 
 TETHER_START = (
@@ -418,17 +308,38 @@ HALF_SCHEDULE = (
     _f("theta_dot_final_rad_s", "rad s⁻¹", "The reel-out phase ends when theta' reaches this.", 0.0, -100.0, 100.0),
 )
 
-COMMON_SECTIONS = {"wind": WIND, "wing": WING, "polar": POLAR, "actuator": ACTUATOR, "solver": SOLVER}
-SYSTEM_SECTIONS = {
+BASE_COMMON = {"wind": WIND, "wing": WING, "polar": POLAR, "solver": SOLVER}
+BASE_SYSTEM = {
     "rigid-boom": {"boom": BOOM, "start": BOOM_START, "bridle": BRIDLE},
-    "tethered-wing": {"tether": TETHER, "winch": WINCH, "start": TETHER_START},
+    "tethered-wing": {"tether": TETHER, "start": TETHER_START},
 }
+
+
+def _with_effects(sections, systems):
+    """``sections`` with the keys of every registered effect of ``systems`` appended to their section (a section of
+    their own where it has none), in the registry's order (``components.EFFECTS``)."""
+    out = {name: tuple(fields) for name, fields in sections.items()}
+    for effect in EFFECTS:
+        if all(effect.applies(s) for s in systems):
+            out[effect.section] = out.get(effect.section, ()) + tuple(effect.fields)
+    return out
+
+
+COMMON_SECTIONS = _with_effects(BASE_COMMON, tuple(BASE_SYSTEM))
+SYSTEM_SECTIONS = {system: {name: fields for name, fields in _with_effects(secs, (system,)).items()
+                            if name not in COMMON_SECTIONS or name in secs}
+                   for system, secs in BASE_SYSTEM.items()}
 SCHEDULES = {
     "rigid-boom": {"boom-cycle": BOOM_SCHEDULE},
     "tethered-wing": {"set": SET_SCHEDULE, "half-cycle": HALF_SCHEDULE},
 }
-SECTION_ORDER = ("wind", "wing", "polar", "boom", "tether", "winch", "actuator", "start", "bridle", "schedule",
-                 "solver")
+_ORDER = ("wind", "wing", "polar", "boom", "tether", "winch", "actuator", "start", "bridle", "schedule", "solver")
+# sections of effects that declare a new one stand before start, in the registry's order
+SECTION_ORDER = _ORDER[:_ORDER.index("start")] + tuple(
+    dict.fromkeys(e.section for e in EFFECTS if e.section not in _ORDER)) + _ORDER[_ORDER.index("start"):]
+
+
+COMMON_SECTIONS = {name: COMMON_SECTIONS[name] for name in SECTION_ORDER if name in COMMON_SECTIONS}
 
 
 def sections_for(system, schedule_kind):

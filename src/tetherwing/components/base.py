@@ -1,0 +1,64 @@
+"""What a component of the model declares, once: an effect beyond the thesis's idealisations.
+
+An ``Effect`` says, in one place, everything the rest of tetherwing needs to know about it: the
+scenario keys it adds (``section``, ``fields``: units, ranges, defaults, which are its neutral
+values), the systems it applies to, the container it is built into (``build``, from the resolved
+scenario data), whether a built one is neutral, how it fills its slots of the parameter vector
+(``pack``), the optional states it needs (``states``), what it reports in ``Result.effects``
+(``report``) and the cross-key rules it imposes (``check``). The schema, the builder, the systems'
+parameter vector, ``neutral``, the plan's optional states, ``simulation.effects_of`` and the
+scenario checks loop over ``components.EFFECTS``; none of them names an effect.
+
+Its equations live in ``physics`` (a term the system's right-hand side adds where it is on), its
+slots in ``physics.layout``. docs/architecture.md, "Add a physical effect".
+"""
+
+from __future__ import annotations
+
+
+class Effect:
+    """The declaration of an effect (see the module docstring); subclasses set the class attributes and methods."""
+
+    name = ""             # the system's attribute holding its container, and its name in the registry
+    section = ""          # the scenario section its keys live in
+    fields = ()           # its keys there (fields.Field), in order
+    systems = ("rigid-boom", "tethered-wing")  # the systems (labels) it applies to
+    container = None      # the class of its built object; ``container()`` is the neutral one
+
+    def build(self, d, section):
+        """Its container from the resolved scenario data ``d`` (``section``: ``d[self.section]``)."""
+        raise NotImplementedError
+
+    def neutral(self, obj):
+        """Whether ``obj`` leaves the thesis's model as it is, bit for bit."""
+        return obj.neutral
+
+    def pack(self, obj, p, system):
+        """Fill its slots of the parameter vector ``p`` (``physics.layout.P_*``) from ``obj`` (a neutral one for a
+        system it does not apply to, so that every slot holds its neutral value)."""
+        raise NotImplementedError
+
+    def states(self, obj):
+        """The optional states (``layout.S_*``) ``obj`` needs."""
+        return set()
+
+    def initial(self, obj, y0, model, phase):
+        """Set its optional states in the initial state ``y0`` (slots ``model.slots``), for the first ``phase``
+        record: where the thesis's model would start."""
+        return None
+
+    def report(self, obj):
+        """{name: on} entries of ``Result.effects``."""
+        return {self.name: not self.neutral(obj)}
+
+    def check(self, d):
+        """Raise ``InputError`` for a combination of keys no run can satisfy (resolved data ``d``)."""
+        return None
+
+    def check_system(self, obj, system):
+        """Raise ``InputError`` where ``obj`` cannot be part of ``system`` (the same rules as ``check``, for a system
+        built in Python rather than from a scenario)."""
+        return None
+
+    def applies(self, system_label):
+        return system_label in self.systems
