@@ -102,7 +102,8 @@ def run_scenario(scenario, *, engine=None, metric="accurate", record=True, sampl
     True
     """
     from .scenario import as_scenario
-    from .scenario.build import MAX_TILED_SAMPLES, build, turbulence_period
+    from .scenario.build import build, turbulence_period
+    from .scenario.wind_models import MAX_TILED_SAMPLES
 
     scenario = as_scenario(scenario)
 
@@ -296,6 +297,8 @@ def _failure(i, ph, code, out, plan):
         "tether_length": f"{where}: the tether shortened to {plan.min_length:g} m (length <= 0 in the limit) "
                          f"before {goal}",
         "non_finite": f"{where}: the state became non-finite before {goal}",
+        "unknown_law": f"{where}: its bridle law (code {plan.phases.law[i]}) has no compiled function "
+                       "(physics.laws.bridle_command)",
         "solver_failed": f"{where}: the integrator failed before {goal}: {out.message}",
         "unreachable": f"{where}: {goal} cannot be reached from l = {y[Y_LENGTH]:.6g} m at "
                        f"l' = {ph.reel_speed_m_s:g} m/s",

@@ -63,7 +63,7 @@ class ActuatorEffect(Effect):
         if model.slots[S_BETA] >= 0:  # the bridle at its law's command
             y0[model.slots[S_BETA]] = float(bridle_command_at(0.0, y0, model, phase))
 
-    def check(self, d):
+    def check(self, d, wind):
         a = d["actuator"]
         if a["max_rate_deg_s"] is not None and a["time_constant_s"] == 0.0:
             raise InputError("actuator.max_rate_deg_s needs actuator.time_constant_s > 0 (a rate limit on a bridle "

@@ -68,9 +68,9 @@ class AddedMassEffect(Effect):
         if obj.on:
             p[P_ADDED_MASS] = added_mass(system.wind.density_kg_m3, system.wing.chord_m, system.wing.span_m)
 
-    def check(self, d):
+    def check(self, d, wind):
         problem = added_mass_conflict(d["wing"]["added_mass"], d["actuator"]["time_constant_s"],
-                                      d["wind"]["model"] == "steps")
+                                      wind.steps)
         if problem:
             raise InputError(problem)
 

@@ -51,8 +51,9 @@ class Effect:
         """{name: on} entries of ``Result.effects``."""
         return {self.name: not self.neutral(obj)}
 
-    def check(self, d):
-        """Raise ``InputError`` for a combination of keys no run can satisfy (resolved data ``d``)."""
+    def check(self, d, wind):
+        """Raise ``InputError`` for a combination of keys no run can satisfy (resolved data ``d``; ``wind``: the
+        declaration of its wind model, ``scenario.wind_models``, for what the keys alone do not say)."""
         return None
 
     def check_system(self, obj, system):

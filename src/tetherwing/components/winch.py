@@ -199,5 +199,5 @@ class WinchEffect(Effect):
         if model.slots[S_REEL_SPEED] >= 0:  # the drum at the first phase's command
             y0[model.slots[S_REEL_SPEED]] = commanded_speed.py_func(phase.reel_speed, model.params)
 
-    def check(self, d):
+    def check(self, d, wind):
         check_winch(d["winch"])

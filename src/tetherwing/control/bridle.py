@@ -1,8 +1,13 @@
-"""Bridle-angle laws: fixed, and the quasi-static torque-maximising law of section 2.4.
+"""Bridle-angle laws: fixed, alpha-tracking, and the quasi-static torque-maximising law of section 2.4.
 
-A law is a small frozen object that names its ``code`` (the branch of the compiled dispatch
-``physics.laws.bridle_command``) and gives its parameters for the compiled function
-(``law_parameters``); ``BRIDLE_LAWS`` is the registry by scenario name.
+A law is declared once, here: a small frozen object that names its ``code`` (the branch of the
+compiled dispatch ``physics.laws.bridle_command``), gives its parameters for the compiled function
+(``law_parameters``), says whether a phase under it is integrated piece by piece between polar
+nodes (``splits``), and declares its scenario keys: per-stroke parameters (``params``: a tethered
+wing's ``{stem}{k}_{unit}`` of phase k, the boom's ``{stem}_{unit}`` and ``return_{stem}_{unit}``)
+and keys of its own in the boom's ``bridle`` section (``section_fields``), with how it is built
+from them (``from_values``). ``BRIDLE_LAWS`` is the registry by scenario name: the schema, the
+checks and the builder loop over it (docs/architecture.md, "Add a bridle law").
 """
 
 from __future__ import annotations
@@ -14,8 +19,33 @@ from typing import Optional
 
 import numpy as np
 
+from ..fields import _f, _i
 from ..physics import torque_table
 from ..physics.layout import LAW_ALPHA, LAW_FIXED, LAW_TABLE
+
+ANGLE_RANGE = (-360.0, 360.0)
+
+
+@dataclass(frozen=True)
+class LawParam:
+    """One per-stroke parameter of a bridle law, as the scenario gives it.
+
+    ``stem`` and ``unit`` name its keys (``beta1_deg``; ``return_beta_deg``), ``what`` says what it is, ``low``
+    and ``high`` bound it, ``to_si`` converts it (degrees to radians), and the mirrored strokes (phases 3, 4 of a
+    set; the boom's return stroke) take ``mirror`` times the stroke they mirror where not given.
+    """
+
+    stem: str
+    unit: str
+    what: str
+    low: float = ANGLE_RANGE[0]
+    high: float = ANGLE_RANGE[1]
+    to_si: object = math.radians
+    mirror: float = -1.0
+
+    def key(self, phase=None, prefix=""):
+        """Its key: of phase ``phase`` of a tethered wing's schedule, or of the boom's stroke (``prefix``)."""
+        return f"{prefix}{self.stem}{'' if phase is None else phase}_{self.unit}"
 
 
 class BridleLaw:
@@ -30,9 +60,23 @@ class BridleLaw:
     code: int
     name: str
     fixed_beta_rad: Optional[float] = None
+    params: tuple = ()          # LawParam of each per-stroke value, in the order ``from_values`` takes them
+    section_fields: tuple = ()  # keys of its own in the boom's bridle section
+    systems = ("rigid-boom", "tethered-wing")
 
     def law_parameters(self, system, tables):
         raise NotImplementedError
+
+    def splits(self, system):
+        """Whether a phase under this law on ``system`` is integrated piece by piece, from polar node to node (the
+        angle of attack moves smoothly through the polar's kinks); False for a law whose alpha jumps or stays put."""
+        return False
+
+    @classmethod
+    def from_values(cls, values, section=None, stroke=1):
+        """The law from its per-stroke values as the scenario gives them (``params`` order, scenario units),
+        the boom's bridle ``section`` where it has keys there, and the stroke (+1 deploy, -1 return)."""
+        return cls(*(p.to_si(v) for p, v in zip(cls.params, values)))
 
     def describe(self):
         return self.name
@@ -51,10 +95,14 @@ class FixedBridle(BridleLaw):
     beta_rad: float
     code = LAW_FIXED
     name = "fixed"
+    params = (LawParam("beta", "deg", "bridle angle"),)
 
     @property
     def fixed_beta_rad(self):
         return self.beta_rad
+
+    def splits(self, system):
+        return True
 
     def law_parameters(self, system, tables):
         return (float(self.beta_rad),)
@@ -80,6 +128,11 @@ class AlphaTrackingBridle(BridleLaw):
     alpha_rad: float
     code = LAW_ALPHA
     name = "alpha-tracking"
+    params = (LawParam("alpha", "deg", "target angle of attack"),)
+
+    def splits(self, system):
+        # without an actuator alpha is its target, constant, and crosses no node; behind one it lags and moves
+        return not system.actuator.neutral
 
     def law_parameters(self, system, tables):
         return (float(self.alpha_rad),)
@@ -166,6 +219,28 @@ class TorqueMaxBridle(BridleLaw):
     design_arm_m: Optional[float] = None
     code = LAW_TABLE
     name = "torque-max"
+    systems = ("rigid-boom",)
+    # beta* changes at every table node inside every cell, so there are no smooth pieces to split into
+    section_fields = (
+        _f("table_theta_min_deg", "deg", "Torque-max table: smallest theta.", -90.0, -180.0, 180.0),
+        _f("table_theta_max_deg", "deg", "Torque-max table: largest theta.", 90.0, -180.0, 180.0),
+        _i("table_theta_points", "Torque-max table: theta nodes.", 181, 2, 100000),
+        _f("table_theta_dot_min_rad_s", "rad s⁻¹", "Torque-max table: smallest theta'.", -0.1, -1e3, 1e3),
+        _f("table_theta_dot_max_rad_s", "rad s⁻¹", "Torque-max table: largest theta'.", 0.1, -1e3, 1e3),
+        _i("table_theta_dot_points", "Torque-max table: theta' nodes.", 201, 2, 100000),
+        _f("table_arm_m", "m", "Torque-max table: arm length the quasi-static optimum is computed for.", None, 1e-3,
+           1e5, nullable=True, derived="boom.length_m (the thesis's Figs. 2.9-2.11 fit a 5 m arm)",
+           derive=lambda d: d["boom"]["length_m"]),
+    )
+
+    @classmethod
+    def from_values(cls, values, section=None, stroke=1):
+        """Maximising the torque on the deploy stroke, minimising it on the return (section 2.4)."""
+        b = section
+        grid = BridleGrid(math.radians(b["table_theta_min_deg"]), math.radians(b["table_theta_max_deg"]),
+                          b["table_theta_points"], b["table_theta_dot_min_rad_s"], b["table_theta_dot_max_rad_s"],
+                          b["table_theta_dot_points"])
+        return cls(stroke, grid, b["table_arm_m"])
 
     def describe(self):
         return "torque-maximising" if self.sense > 0 else "torque-minimising"
@@ -195,3 +270,10 @@ class TorqueMaxBridle(BridleLaw):
 
 
 BRIDLE_LAWS = {law.name: law for law in (FixedBridle, TorqueMaxBridle, AlphaTrackingBridle)}  # scenario name -> law
+FALLBACK_LAW = FixedBridle  # its keys are always accepted (a preset's angles may stay), and a phase 5 whose law's
+                            # values are not given holds its fixed angle
+
+
+def laws_for(system_label):
+    """The registered laws a system (``rigid-boom``, ``tethered-wing``) can fly, in the registry's order."""
+    return {name: law for name, law in BRIDLE_LAWS.items() if system_label in law.systems}

@@ -18,7 +18,7 @@ from ..physics import Model, PhaseSpec, model_record
 from ..physics.layout import (AUX_NAMES, N_LAW_PARAMS, N_OPTIONAL, OPTIONAL_STATES, P_MIN_LENGTH, S_RADIUS,
                               STATE_NAMES, SYSTEM_BOOM, QUADRATURES,
                               SYSTEM_TETHER, Y_LENGTH, Y_THETA, Y_THETA_DOT)
-from ..physics.wind import wind_row_at
+from ..physics.wind import wind_row
 from .options import SolverOptions
 
 THESIS_SAMPLES = {SYSTEM_BOOM: 9000, SYSTEM_TETHER: 7000}  # titer in A.1.1 and A.4.1
@@ -26,6 +26,7 @@ THESIS_SAMPLES = {SYSTEM_BOOM: 9000, SYSTEM_TETHER: 7000}  # titer in A.1.1 and 
 PhaseTable = namedtuple("PhaseTable", (
     "law",           # int64[n]: bridle law codes
     "law_params",    # float64[n, N_LAW_PARAMS]: each law's parameters
+    "split",         # bool[n]: the law lets the phase be integrated piece by piece (BridleLaw.splits)
     "reel_speed",    # float64[n]: prescribed l' [m s-1]
     "end_kind",      # int64[n]: END_* codes
     "end_value",     # float64[n]: end targets [rad, rad s-1 or m]
@@ -113,7 +114,7 @@ class Plan:
     def phase(self, i, t=0.0) -> PhaseSpec:
         """The record the right-hand side reads for phase ``i`` at time ``t`` [s] (the wind's row in force)."""
         ph = self.phases
-        return PhaseSpec(int(ph.law[i]), ph.law_params[i], float(ph.reel_speed[i]), self.wind_row(t))
+        return PhaseSpec(int(ph.law[i]), ph.law_params[i], float(ph.reel_speed[i]), self.wind_row(t), bool(ph.split[i]))
 
     def wind_row(self, t):
         """Row of the model's wind table in force at time ``t`` [s]; -1 for a steady wind (``physics.wind``)."""
@@ -150,6 +151,7 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     table = PhaseTable(
         law=np.array([ph.bridle.code for ph in phases], dtype=np.int64),
         law_params=law_params,
+        split=np.array([ph.bridle.splits(system) for ph in phases], dtype=np.bool_),
         reel_speed=np.array([ph.reel_speed_m_s for ph in phases], dtype=float),
         end_kind=np.array([ph.end.kind for ph in phases], dtype=np.int64),
         end_value=np.array([ph.end.value for ph in phases], dtype=float),
@@ -159,7 +161,8 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     y0[Y_THETA] = initial.theta_rad
     y0[Y_THETA_DOT] = initial.theta_dot_rad_s
     y0[Y_LENGTH] = initial.length_m
-    first = PhaseSpec(int(table.law[0]), table.law_params[0], float(table.reel_speed[0]), _wind_row(model, 0.0))
+    first = PhaseSpec(int(table.law[0]), table.law_params[0], float(table.reel_speed[0]), _wind_row(model, 0.0),
+                      bool(table.split[0]))
     # optional states start where the thesis's model would be: each effect sets its own (the reel speed and the
     # bridle angle as commanded, the wing at the tether's end)
     for name, obj in system.effects.items():
@@ -178,6 +181,4 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
 def _wind_row(model, t):
     """Row of the model's wind table in force at time ``t`` [s] (``physics.wind.wind_row_at``); -1 for a steady
     wind."""
-    if model.wind_table.shape[0] == 0:
-        return -1
-    return int(wind_row_at.py_func(t, model.wind_knots))
+    return int(wind_row.py_func(t, model.wind_table, model.wind_knots))

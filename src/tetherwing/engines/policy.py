@@ -24,8 +24,9 @@ Each engine keeps only what is its own: its steps, its dense output, locating a 
 
 from ..physics import PhaseSpec, rhs_at, settle_after, settle_mode, switch_mode
 from ..physics.jit import allocating, kernel
+from ..physics.laws import known_law
 from ..physics.layout import (N_MODE_EVENTS, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_REVERSED,
-                              OUTCOME_TETHER_LENGTH, P_MIN_LENGTH, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+                              OUTCOME_TETHER_LENGTH, OUTCOME_UNKNOWN_LAW, P_MIN_LENGTH, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .rules import (EDGE_TOL, current_segment, detector_crossed, end_crossed, enters, hidden_dip, next_segment,
                     splits, start_check, watch_for)
 
@@ -130,6 +131,8 @@ def begin_phase(t, y, model, phase, end_kind, end_value, opts, dydt, aux):
     else the outcome reached at once (``rules.start_check``)."""
     rhs_at(t, y, model, phase, -1, dydt, aux)
     n_rhs = 1
+    if not known_law(phase.law):
+        return OUTCOME_UNKNOWN_LAW, 1.0, n_rhs
     if settle_mode(t, y, model, phase, aux):  # e.g. a taut tether whose tension is negative goes slack
         rhs_at(t, y, model, phase, -1, dydt, aux)
         n_rhs += 1
@@ -144,7 +147,7 @@ def phase_rules(t, y, model, phase, end_kind, end_value, sign, opts):
     """(the rules that apply, whether the phase is integrated piece by piece, the first piece's segment or -1)."""
     watch = watch_for(model.kind, end_kind, end_value, phase.reel_speed, sign, opts.rest_theta_dot,
                       opts.rest_theta_ddot, model.params[P_MIN_LENGTH])
-    split = splits(phase.law, opts.split_kinks, model)
+    split = splits(phase, opts.split_kinks)
     return watch, split, current_segment(t, y, model, phase) if split else -1
 
 
@@ -169,6 +172,6 @@ def cross_knot(t, y, model, phase, dydt, aux):
     """At a knot of the wind at t: the phase record with the wind's next row (from here on), and whether the mode
     changed (a step of the wind makes alpha and the tension jump: a taut tether may go slack; y changed in place).
     dy/dt and the outputs at (t, y) in ``dydt``, ``aux``."""
-    phase = PhaseSpec(phase.law, phase.law_params, phase.reel_speed, phase.wind + 1)
+    phase = PhaseSpec(phase.law, phase.law_params, phase.reel_speed, phase.wind + 1, phase.split)
     rhs_at(t, y, model, phase, -1, dydt, aux)
     return phase, settle_mode(t, y, model, phase, aux)

@@ -16,9 +16,9 @@ import numpy as np
 from ..physics import angle_of_attack_at, fold_angle
 from ..physics.polar import segment_of
 from ..physics.jit import allocating, kernel
-from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, LAW_ALPHA, LAW_FIXED, OUTCOME_AT_REST,
+from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, OUTCOME_AT_REST,
                               OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN, OUTCOME_REVERSED,
-                              OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, S_BETA, SYSTEM_TETHER, Y_LENGTH, Y_THETA,
+                              OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, SYSTEM_TETHER, Y_LENGTH, Y_THETA,
                               Y_THETA_DOT)
 
 Watch = namedtuple("Watch", (
@@ -192,16 +192,14 @@ def trapezoid(t, y):
 # with that segment's formula (extended past its nodes, physics.polar.interp_segment), stop
 # where alpha leaves the segment (located like an end condition on the dense output, which is
 # exact for the smooth extension) and continue on the next segment.
-# Phases under the torque-maximising law are not split: that law parks alpha on a polar node
-# (a linear piece peaks at an end) and the table's interpolation error makes alpha graze the
-# node inside every table cell, so there are no smooth pieces to split into.
+# Whether a law's phases are split is the law's own declaration (``control.bridle``, ``splits``),
+# carried by the phase record: the torque-maximising law's are not (it parks alpha on a polar
+# node, and the table's interpolation error makes alpha graze the node inside every cell).
 
 @kernel
-def splits(law, split_kinks, model):
-    """Whether a phase with this bridle law is integrated piece by piece: a fixed beta, or the alpha-tracking
-    law through an actuator (alpha moves with the actuator's lag; without one alpha is its target, constant,
-    and crosses no node)."""
-    return split_kinks and (law == LAW_FIXED or (law == LAW_ALPHA and model.slots[S_BETA] >= 0))
+def splits(phase, split_kinks):
+    """Whether the phase is integrated piece by piece: kinks split, and the phase's law allows it."""
+    return split_kinks and phase.split
 
 
 @kernel

@@ -4,7 +4,7 @@ import numpy as np
 
 from ..physics import PhaseSpec, rhs_at
 from ..physics.jit import allocating
-from ..physics.wind import wind_row_at
+from ..physics.wind import wind_row
 
 
 @allocating
@@ -15,7 +15,7 @@ def aux_at_samples(model, phases, t, y, phase_index, n_aux):
     dydt = np.empty(y.shape[1])
     for k in range(n):
         i = phase_index[k]
-        row = wind_row_at(t[k], model.wind_knots) if model.wind_table.shape[0] > 0 else -1
-        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row)
+        row = wind_row(t[k], model.wind_table, model.wind_knots)
+        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row, phases.split[i])
         rhs_at(t[k], y[k], model, phase, np.int64(-1), dydt, out[k])
     return out

@@ -43,4 +43,6 @@ PhaseSpec = namedtuple("PhaseSpec", (
     "law_params",  # float64[N_LAW_PARAMS]: the law's parameters (physics.laws)
     "reel_speed",  # prescribed reel speed l' [m s-1] (0 for the rigid boom)
     "wind",        # row of model.wind_table in force (int; -1: the steady V_inf of the parameters)
+    "split",       # bool: its law lets alpha move smoothly through the polar's kinks, so the phase may be integrated
+                   # piece by piece (the law's ``splits``; the engines' ``rules.splits``)
 ))

@@ -2,9 +2,11 @@
 
 Each law is a small object in ``tetherwing.control.bridle`` that names its parameters and its
 code; its compiled function is here, and ``bridle_command`` dispatches on the code. A new law
-is one function below, one branch in ``bridle_command``, its object in ``control`` and its
-schema entry (docs/architecture.md, "Add a bridle law").
+is one function below, one branch in ``bridle_command`` and ``known_law``, and its declaration in
+``control.bridle`` (docs/architecture.md, "Add a bridle law").
 """
+
+import math
 
 from .aerodynamics import apparent_wind, inflow_angle
 from .bridle import table_beta
@@ -47,12 +49,21 @@ def alpha_tracking_law(t, y, model, phase):
 
 @inlined
 def bridle_command(t, y, model, phase):
-    """Bridle angle [rad] the phase's law commands at (t, y)."""
+    """Bridle angle [rad] the phase's law commands at (t, y); NaN for a code no branch knows (never another law's
+    angle: the phase fails ``unknown_law`` at its start, ``known_law``)."""
     if phase.law == LAW_FIXED:
         return fixed_law(t, y, model, phase)
     if phase.law == LAW_ALPHA:
         return alpha_tracking_law(t, y, model, phase)
-    return torque_table_law(t, y, model, phase)
+    if phase.law == LAW_TABLE:
+        return torque_table_law(t, y, model, phase)
+    return math.nan
+
+
+@inlined
+def known_law(code):
+    """Whether ``bridle_command`` has a branch for this law code."""
+    return code == LAW_FIXED or code == LAW_ALPHA or code == LAW_TABLE
 
 
 # checked against bridle_command by a test

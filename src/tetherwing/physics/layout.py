@@ -154,6 +154,7 @@ OUTCOME_NON_FINITE = 5
 OUTCOME_SOLVER_FAILED = 6
 OUTCOME_UNREACHABLE = 7
 OUTCOME_STEP_BUDGET = 8
+OUTCOME_UNKNOWN_LAW = 9  # a phase's bridle law code has no compiled function (physics.laws.known_law)
 OUTCOMES = {
     OUTCOME_NOT_RUN: ("not_run", None, None),
     OUTCOME_COMPLETED: ("completed", None, None),
@@ -165,4 +166,5 @@ OUTCOMES = {
     OUTCOME_SOLVER_FAILED: ("solver_failed", "solver_failed", None),
     OUTCOME_UNREACHABLE: ("unreachable", "unreachable", None),
     OUTCOME_STEP_BUDGET: ("step_budget", "step_budget", None),
+    OUTCOME_UNKNOWN_LAW: ("unknown_law", "unknown_law", None),
 }

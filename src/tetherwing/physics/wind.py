@@ -92,6 +92,15 @@ def wind_row_at(t, knots):
 
 
 @inlined
+def wind_row(t, table, knots):
+    """Row of the wind table ``table`` in force at time t [s], -1 for a steady wind (an empty table): the one
+    answer to "which row", read by the engines, the plan and the outputs."""
+    if table.shape[0] == 0:
+        return -1
+    return wind_row_at(t, knots)
+
+
+@inlined
 def next_knot(row, knots):
     """Time [s] where row ``row`` of the wind table ends (inf after the last knot, or for a steady wind)."""
     if row < 0 or row >= knots.shape[0]:

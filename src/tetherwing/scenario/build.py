@@ -6,17 +6,15 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 
-from ..control import (AlphaTrackingBridle, BridleGrid, FixedBridle, StrokePhase, TorqueMaxBridle, boom_cycles,
-                       half_cycle, reeling_sets)
+from ..control import BRIDLE_LAWS, StrokePhase, boom_cycles, half_cycle, reeling_sets
+from ..control.bridle import FALLBACK_LAW
 from ..engines import SolverOptions
 from ..io import BUILTIN_POLARS, builtin_polar, read_polar_csv
 from ..components import effects_for
-from ..models import (ExtremeDirectionChange, ExtremeOperatingGust, InitialState, RigidBoom, TetheredWing, Wind,
-                      WindSeries, Wing)
-from ..wind import EDC_DURATION_S, EOG_DURATION_S, read_wind_file, turbulence_series
+from ..models import InitialState, RigidBoom, TetheredWing, Wind, Wing
 from .schema import resolved
+from .wind_models import WIND_MODELS
 
 rad = math.radians
 
@@ -47,34 +45,6 @@ def _effects(d):
     return {e.name: e.build(d, d[e.section]) for e in effects_for(d["system"])}
 
 
-def _table_wind(w, hold):
-    times, speeds, directions = (np.asarray(w[k], dtype=float) for k in ("times_s", "speeds_m_s", "directions_deg"))
-    return WindSeries(times, speeds, np.radians(directions), hold=hold, label=w["model"])
-
-
-MAX_TILED_SAMPLES = 2_000_000  # a repeated turbulence series holds at most this many samples (about 80 MB of table)
-
-
-def _turbulent_wind(w, repeats=1):
-    """The turbulent wind, its periodic series repeated ``repeats`` times end to end (seamless: the last sample
-    of a period is the first of the next), so that it covers a run longer than ``wind.duration_s``."""
-    series = turbulence_series(w["speed_m_s"], w["turbulence_intensity"], w["length_scale_m"],
-                               spectrum=w["spectrum"], duration_s=w["duration_s"], dt_s=w["dt_s"], seed=w["seed"],
-                               lateral=w["lateral"])
-    t, u, v = series.t_s, series.u_m_s, series.v_m_s
-    label = "turbulence"
-    if repeats > 1:
-        period = float(t[-1] - t[0])
-        n = t.size - 1  # samples per period, without the closing one
-        t = np.concatenate([t[:-1] + k * period for k in range(repeats)] + [t[-1:] + (repeats - 1) * period])
-        u = np.concatenate([u[:-1]] * repeats + [u[-1:]])
-        v = np.concatenate([v[:-1]] * repeats + [v[-1:]])
-        label = (f"turbulence, its periodic {period:g} s series repeated {repeats} times to cover the run "
-                 f"({n} samples a period)")
-    along = w["speed_m_s"] + u
-    return WindSeries(t, np.hypot(along, v), np.arctan2(v, along), label=label)
-
-
 def turbulence_period(scenario):
     """(period [s], samples a period) of the scenario's turbulent series; None where the wind is not turbulent."""
     w = resolved(scenario.data)["wind"]
@@ -83,38 +53,25 @@ def turbulence_period(scenario):
     return float(w["duration_s"]), int(round(w["duration_s"] / w["dt_s"]))
 
 
-def _file_wind(w, base_dir):
-    path = Path(w["file"])
-    if not path.is_absolute() and base_dir is not None:
-        path = base_dir / path
-    t, speed, direction = read_wind_file(path)
-    return WindSeries(t, speed, direction, label="file")
-
-
 def _phase_law(sch, k):
-    """Phase k's bridle law: its fixed beta, or the alpha-tracking law at its target (phase 5: where given)."""
-    alpha = sch.get(f"alpha{k}_deg")
-    if sch["bridle_law"] == "alpha-tracking" and alpha is not None:
-        return AlphaTrackingBridle(rad(alpha))
-    return FixedBridle(rad(sch[f"beta{k}_deg"]))
+    """Phase k's bridle law from its values (``control.BRIDLE_LAWS``); a phase 5 whose law's values are not given
+    holds the fixed law's angle."""
+    law = BRIDLE_LAWS[sch["bridle_law"]]
+    values = [sch[p.key(k)] for p in law.params]
+    if any(v is None for v in values):
+        law, values = FALLBACK_LAW, [sch[p.key(k)] for p in FALLBACK_LAW.params]
+    return law.from_values(values)
 
 
-WIND_HISTORIES = {  # wind.model -> history (None: steady); the scenario's keys are checked in checks.py
-    "steady": lambda w, base: None,
-    "steps": lambda w, base: _table_wind(w, hold=True),
-    "ramps": lambda w, base: _table_wind(w, hold=False),
-    "eog": lambda w, base: ExtremeOperatingGust(w["speed_m_s"], w["event_start_s"], EOG_DURATION_S, w["gust_m_s"]),
-    "edc": lambda w, base: ExtremeDirectionChange(w["speed_m_s"], w["event_start_s"], EDC_DURATION_S,
-                                                  rad(w["direction_change_deg"])),
-    "turbulence": lambda w, base, repeats=1: _turbulent_wind(w, repeats),
-    "file": _file_wind,
-}
+def _boom_laws(br):
+    """The boom's deploy and return laws (``control.BRIDLE_LAWS``)."""
+    law = BRIDLE_LAWS[br["law"]]
+    return tuple(law.from_values([br[p.key(prefix=prefix)] for p in law.params], br, stroke)
+                 for prefix, stroke in (("", 1), ("return_", -1)))
 
 
 def _wind(w, base_dir, repeats=1):
-    make = WIND_HISTORIES[w["model"]]
-    history = make(w, base_dir, repeats) if repeats > 1 else make(w, base_dir)
-    return Wind(w["speed_m_s"], w["density_kg_m3"], history)
+    return Wind(w["speed_m_s"], w["density_kg_m3"], WIND_MODELS[w["model"]].history(w, base_dir, repeats))
 
 
 def build(scenario, wind_repeats=1) -> Built:
@@ -136,17 +93,7 @@ def build(scenario, wind_repeats=1) -> Built:
     if d["system"] == "rigid-boom":
         b = d["boom"]
         system = RigidBoom(wing, wind, b["length_m"], b["mass_kg"], b["generator_constant_N_m_s"], _effects(d))
-        br = d["bridle"]
-        if br["law"] == "fixed":
-            deploy, back = FixedBridle(rad(br["beta_deg"])), FixedBridle(rad(br["return_beta_deg"]))
-        elif br["law"] == "alpha-tracking":
-            deploy, back = AlphaTrackingBridle(rad(br["alpha_deg"])), AlphaTrackingBridle(rad(br["return_alpha_deg"]))
-        else:
-            grid = BridleGrid(rad(br["table_theta_min_deg"]), rad(br["table_theta_max_deg"]), br["table_theta_points"],
-                              br["table_theta_dot_min_rad_s"], br["table_theta_dot_max_rad_s"],
-                              br["table_theta_dot_points"])
-            arm = br["table_arm_m"]
-            deploy, back = TorqueMaxBridle(+1, grid, arm), TorqueMaxBridle(-1, grid, arm)
+        deploy, back = _boom_laws(d["bridle"])
         schedule = boom_cycles(rad(sch["theta_end_deg"]), deploy, back, sch["cycles"], tmax)
         initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], b["length_m"])
     else:

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from ..errors import InputError
 from ..components import effects_for
+from ..control.bridle import FALLBACK_LAW, laws_for
 from .schema import resolved
+from .wind_models import WIND_MODELS, check_wind
 
 ANGLE_GAP_DEG = 1e-6       # end angles closer than this are one angle (and below 1e-308 deg, radians() gives 0)
 MAX_PHASES = 100_000       # phases of one run: more is refused before any work (memory and time)
@@ -27,38 +29,6 @@ def _phase_count(d):
     return 2, "2"
 
 
-_WIND_KEYS = {"times_s": ("steps", "ramps"), "speeds_m_s": ("steps", "ramps"), "directions_deg": ("steps", "ramps"),
-              "gust_m_s": ("eog",), "direction_change_deg": ("edc",), "turbulence_intensity": ("turbulence",),
-              "length_scale_m": ("turbulence",)}
-
-
-def _check_wind(w):
-    model = w["model"]
-    for key, models in _WIND_KEYS.items():
-        if w[key] is not None and model not in models:
-            raise InputError(f"wind.{key} is read by wind.model {' and '.join(models)} only (wind.model is {model}); "
-                             "remove it or change the model")
-    if model == "file" and not w["file"]:
-        raise InputError("wind.file: required for wind.model: file (a CSV path with columns t_s, speed_m_s and "
-                         "optionally direction_deg)")
-    if model != "file" and w["file"]:
-        raise InputError(f"wind.file is read by wind.model file only (wind.model is {model})")
-    if model not in ("steps", "ramps"):
-        return
-    for key in ("times_s", "speeds_m_s"):
-        if w[key] is None:
-            raise InputError(f"wind.{key}: required for wind.model: {model} (a list of numbers, one per time)")
-    n = len(w["times_s"])
-    for key in ("speeds_m_s", "directions_deg"):
-        if w[key] is not None and len(w[key]) != n:
-            raise InputError(f"wind.{key} has {len(w[key])} entries; expected {n}, one per entry of wind.times_s")
-    times = w["times_s"]
-    for k in range(1, n):
-        if not times[k] > times[k - 1]:
-            raise InputError(f"wind.times_s[{k}] = {times[k]:g} is not after wind.times_s[{k - 1}] = "
-                             f"{times[k - 1]:g}; the times must increase")
-
-
 def _check_reel_speeds(d):
     """Each phase's reel speed is given once (as a speed or a reeling factor) and lands in range."""
     sched = d.get("schedule", {})
@@ -73,42 +43,42 @@ def _check_reel_speeds(d):
     resolved(d)  # a phase with neither raises here, naming both keys
 
 
-def _law_keys(section, law, fixed, tracking):
-    """The first key of the law in use is set. A target angle of attack under the fixed law is an error (the law
-    was likely forgotten); bridle angles under alpha-tracking are not read (a preset's angles may stay)."""
-    used = fixed if law == "fixed" else tracking
-    if law == "fixed":
-        for key in tracking:
-            if section[key] is not None:
-                raise InputError(f"{key} is read by the alpha-tracking law only; set the law (bridle_law or "
-                                 "bridle.law: alpha-tracking) or remove the key")
-    if section[used[0]] is None:
-        raise InputError(f"{used[0]}: required for the {law} law (a finite number in [-360, 360] [deg])")
+def _law_keys(section, values, law_name, laws, keys, required):
+    """The values of the law in use are given for its ``required`` strokes (phases 1 and 2; the boom's deploy
+    stroke), the others mirror them; a value of another law is an error (the law was likely forgotten), except
+    the fallback law's angles, which a preset may keep. ``keys(law)`` lists a law's keys in the section."""
+    law = laws[law_name]
+    for other in laws.values():
+        if other is not law and other is not FALLBACK_LAW:
+            for key in keys(other):
+                if values[key] is not None:
+                    raise InputError(f"{section}.{key} is read by the {other.name} law only; set the law "
+                                     f"({section}.{'law' if section == 'bridle' else 'bridle_law'}: {other.name}) "
+                                     "or remove the key")
+    for p in law.params:
+        for key in required(p):
+            if values[key] is None:
+                raise InputError(f"{section}.{key}: required for the {law.name} law (a finite number in "
+                                 f"[{p.low:g}, {p.high:g}] [{p.unit}])")
 
 
 def _check_bridle(d):
-    sched = d["schedule"]
     if d["system"] == "rigid-boom":
-        b = d["bridle"]
-        if b["law"] != "torque-max":
-            keys = {k: b[k] for k in ("beta_deg", "return_beta_deg", "alpha_deg", "return_alpha_deg")}
-            _law_keys({"bridle." + k: v for k, v in keys.items()}, b["law"],
-                      ("bridle.beta_deg", "bridle.return_beta_deg"), ("bridle.alpha_deg", "bridle.return_alpha_deg"))
+        _law_keys("bridle", d["bridle"], d["bridle"]["law"], laws_for("rigid-boom"),
+                  lambda law: [k for p in law.params for k in (p.key(), p.key(prefix="return_"))],
+                  lambda p: [p.key()])
         return
-    n = 2 if sched["kind"] == "half-cycle" else 4
-    section = {f"schedule.{k}": v for k, v in sched.items()}
-    for k in (1, 2):  # the reel-in and reel-out strokes; 3 and 4 mirror them
-        _law_keys(section, sched["bridle_law"], tuple(f"schedule.beta{j}_deg" for j in range(k, n + 1, 2)),
-                  tuple(f"schedule.alpha{j}_deg" for j in range(k, n + 1, 2)))
-    if n == 4 and sched["bridle_law"] == "fixed" and sched["alpha5_deg"] is not None:
-        raise InputError("schedule.alpha5_deg is not read with the fixed law; set it to null (or change the law)")
+    sched = d["schedule"]
+    phases = (1, 2) if sched["kind"] == "half-cycle" else (1, 2, 3, 4, 5)
+    _law_keys("schedule", sched, sched["bridle_law"], laws_for("tethered-wing"),
+              lambda law: [p.key(k) for p in law.params for k in phases], lambda p: [p.key(1), p.key(2)])
 
 
 def check_consistency(d):
     """Raise InputError for combinations no run can satisfy, or that would take unreasonable memory or time."""
-    _check_wind(d["wind"])
+    check_wind(d["wind"])
     for effect in effects_for(d["system"]):
-        effect.check(d)
+        effect.check(d, WIND_MODELS[d["wind"]["model"]])
     _check_bridle(d)
     if d["system"] == "tethered-wing":
         _check_reel_speeds(d)

@@ -9,11 +9,13 @@ from __future__ import annotations
 import math
 
 from ..components import EFFECTS
+from ..control.bridle import FALLBACK_LAW, laws_for
 from ..engines import DEFAULT_ENGINE, ENGINES
 from ..errors import SEED_MAX, InputError
 from ..wind import (REFERENCE_INTENSITY, edc_amplitude, eog_amplitude, extreme_speeds, kaimal_length_scales,
                     ntm_sigma, turbulence_scale_parameter, von_karman_length_scale)
 
+from .wind_models import WIND_MODELS
 from ..fields import ANGLE, MAX_LIST, REQUIRED, Field, _f, _fs, _i  # noqa: F401 (MAX_LIST, Field: the schema's names)
 
 REEL = dict(low=-1000.0, high=1000.0)
@@ -49,7 +51,6 @@ TOP = (
     Field("notes", "str", "-", "Anything a user should know before trusting the numbers.", ""),
 )
 
-WIND_MODELS = ("steady", "steps", "ramps", "eog", "edc", "turbulence", "file")
 
 
 def _wind_only(model, value):
@@ -91,7 +92,7 @@ WIND = (
           "thesis); steps or ramps through times_s, speeds_m_s, directions_deg (held, or linear between); eog, edc "
           "(the IEC 61400-1 extreme operating gust and extreme direction change at speed_m_s); turbulence (a seeded "
           "IEC series at speed_m_s); file (a CSV time series t_s, speed_m_s, direction_deg, linear between rows). "
-          "docs/wind.md.", "steady", choices=WIND_MODELS),
+          "docs/wind.md.", "steady", choices=tuple(WIND_MODELS)),
     _fs("times_s", "s", "Times of the table (steps, ramps), increasing.", 0.0, 1e7,
         derived="required for steps and ramps"),
     _fs("speeds_m_s", "m s⁻¹", "Wind speed at each time (steps: from that time on).", 0.0, 200.0,
@@ -198,53 +199,72 @@ BOOM_SCHEDULE = (
     _i("cycles", "Complete cycles after the lead-in from the start angle to 0.", 4, 1, 100000),
 )
 
-BRIDLE = (
-    Field("law", "choice", "-", "fixed: beta on the deploy stroke, its mirror on the return; torque-max: the "
-          "quasi-static law of section 2.4; alpha-tracking: beta set from the measured inflow angle so that the "
-          "angle of attack is alpha_deg on the deploy stroke, return_alpha_deg on the return.", REQUIRED,
-          choices=("fixed", "torque-max", "alpha-tracking")),
-    _f("alpha_deg", "deg", "Deploy-stroke target angle of attack (alpha-tracking).", None, **ANGLE, nullable=True,
-       derived="required for alpha-tracking"),
-    _f("return_alpha_deg", "deg", "Return-stroke target angle of attack (alpha-tracking).", None, **ANGLE,
-       nullable=True, derived="-alpha_deg",
-       derive=lambda d: None if d["bridle"]["alpha_deg"] is None else -d["bridle"]["alpha_deg"]),
-    _f("beta_deg", "deg", "Deploy-stroke bridle angle (fixed law).", None, **ANGLE, nullable=True,
-       derived="required for the fixed law"),
-    _f("return_beta_deg", "deg", "Return-stroke bridle angle (fixed law).", None, **ANGLE, nullable=True,
-       derived="-beta_deg",
-       derive=lambda d: None if d["bridle"]["beta_deg"] is None else -d["bridle"]["beta_deg"]),
-    _f("table_theta_min_deg", "deg", "Torque-max table: smallest theta.", -90.0, -180.0, 180.0),
-    _f("table_theta_max_deg", "deg", "Torque-max table: largest theta.", 90.0, -180.0, 180.0),
-    _i("table_theta_points", "Torque-max table: theta nodes.", 181, 2, 100000),
-    _f("table_theta_dot_min_rad_s", "rad s⁻¹", "Torque-max table: smallest theta'.", -0.1, -1e3, 1e3),
-    _f("table_theta_dot_max_rad_s", "rad s⁻¹", "Torque-max table: largest theta'.", 0.1, -1e3, 1e3),
-    _i("table_theta_dot_points", "Torque-max table: theta' nodes.", 201, 2, 100000),
-    _f("table_arm_m", "m", "Torque-max table: arm length the quasi-static optimum is computed for.", None, 1e-3, 1e5,
-       nullable=True, derived="boom.length_m (the thesis's Figs. 2.9-2.11 fit a 5 m arm)",
-       derive=lambda d: d["boom"]["length_m"]),
-)
-
-def _mirror(key):
-    return lambda d: None if d["schedule"][key] is None else -d["schedule"][key]
+def _boom_law_fields():
+    """The boom's bridle section: the law, each law's deploy and return values (the return mirrors the deploy
+    stroke where not given) and each law's own keys (``control.BRIDLE_LAWS``)."""
+    laws = laws_for("rigid-boom")
+    out = [Field("law", "choice", "-", "The bridle law: " + "; ".join(f"{n}: {LAW_TEXT[n]}" for n in laws) + ".",
+                 REQUIRED, choices=tuple(laws))]
+    for name, law in laws.items():
+        for p in law.params:
+            deploy, back = p.key(), p.key(prefix="return_")
+            out.append(Field(deploy, "float", p.unit, f"Deploy-stroke {p.what} ({name}).", None, p.low, p.high,
+                             nullable=True, derived=f"required for the {name} law"))
+            out.append(Field(back, "float", p.unit, f"Return-stroke {p.what} ({name}).", None, p.low, p.high,
+                             nullable=True, derived=f"{p.mirror:g} x {deploy}".replace("-1 x ", "-"),
+                             derive=_scaled("bridle", deploy, p.mirror)))
+        out.extend(law.section_fields)
+    return tuple(out)
 
 
-BRIDLE_LAW = Field("bridle_law", "choice", "-", "fixed: each phase holds its beta; alpha-tracking: the wing "
-                   "measures its inflow angle gamma and sets beta = alpha_target + gamma, so that the angle of attack "
-                   "is the phase's target (through the actuator, with its lag and rate limit).", "fixed",
-                   choices=("fixed", "alpha-tracking"))
+def _scaled(section, key, factor):
+    return lambda d: None if d[section][key] is None else factor * d[section][key]
 
 
-def _alphas(n):
-    """Target angles of attack of phases 1..n (alpha-tracking); 3 and 4 mirror 1 and 2 like the bridle angles."""
+# what each law does, for the choice's description
+LAW_TEXT = {
+    "fixed": "beta held per stroke (or phase)",
+    "torque-max": "the quasi-static torque-maximising law of section 2.4 (its table keys)",
+    "alpha-tracking": "beta set from the measured inflow angle so that the angle of attack is the stroke's (or "
+                      "phase's) target, through the actuator with its lag and rate limit",
+}
+
+
+def _schedule_law_field():
+    laws = laws_for("tethered-wing")
+    return Field("bridle_law", "choice", "-", "The bridle law of every phase: " + "; ".join(
+        f"{n}: {LAW_TEXT[n]}" for n in laws) + ".", FALLBACK_LAW.name, choices=tuple(laws))
+
+
+def _phase_law_fields(k, mirror=None, retraction=False):
+    """Phase k's keys of every tethered-wing law (``control.BRIDLE_LAWS``): required for phases 1, 2 (under
+    their law), ``mirror`` times phase ``mirror``'s where not given; phase 5 (``retraction``) holds the fixed
+    law's angle (default 0) where its law's values are not given."""
     out = []
-    for k in range(1, n + 1):
-        if k <= 2:
-            out.append(_f(f"alpha{k}_deg", "deg", f"Phase {k} target angle of attack (alpha-tracking).", None, **ANGLE,
-                          nullable=True, derived="required for alpha-tracking"))
-        else:
-            out.append(_f(f"alpha{k}_deg", "deg", f"Phase {k} target angle of attack.", None, **ANGLE, nullable=True,
-                          derived=f"-alpha{k - 2}_deg", derive=_mirror(f"alpha{k - 2}_deg")))
+    for name, law in laws_for("tethered-wing").items():
+        for p in law.params:
+            key = p.key(k)
+            if retraction and law is FALLBACK_LAW:
+                out.append(Field(key, "float", p.unit, f"Phase {k} (retraction) {p.what} (the {name} law, and "
+                                 "every law whose phase-5 values are not given).", 0.0, p.low, p.high))
+            elif retraction:
+                fallback = FALLBACK_LAW.params[0].key(k)
+                out.append(Field(key, "float", p.unit, f"Phase {k} (retraction) {p.what} ({name}): the retraction "
+                                 "follows the law too.", None, p.low, p.high, nullable=True,
+                                 derived=f"{fallback} held fixed"))
+            elif mirror is None:
+                out.append(Field(key, "float", p.unit, f"Phase {k} {p.what} ({name}).", None, p.low, p.high,
+                                 nullable=True, derived=f"required for the {name} law"))
+            else:
+                of = p.key(mirror)
+                out.append(Field(key, "float", p.unit, f"Phase {k} {p.what} ({name}).", None, p.low, p.high,
+                                 nullable=True, derived=f"{p.mirror:g} x {of}".replace("-1 x ", "-"),
+                                 derive=_scaled("schedule", of, p.mirror)))
     return out
+
+
+BRIDLE_LAW = _schedule_law_field()
+BRIDLE = _boom_law_fields()
 
 
 # --- tethered wing ----------------------------------------------------------------------
@@ -270,17 +290,9 @@ SET_SCHEDULE = (
     _f("theta_end2_deg", "deg", "End of phase 4.", None, **ANGLE, nullable=True, derived="-theta_end_deg",
        derive=lambda d: -d["schedule"]["theta_end_deg"]),
     BRIDLE_LAW,
-    _f("beta1_deg", "deg", "Phase 1 bridle angle (fixed law; not read under alpha-tracking).", None, **ANGLE,
-       nullable=True, derived="required for the fixed law"),
-    _f("beta2_deg", "deg", "Phase 2 bridle angle.", None, **ANGLE, nullable=True, derived="required for the fixed law"),
-    _f("beta3_deg", "deg", "Phase 3 bridle angle.", None, **ANGLE, nullable=True, derived="-beta1_deg",
-       derive=_mirror("beta1_deg")),
-    _f("beta4_deg", "deg", "Phase 4 bridle angle.", None, **ANGLE, nullable=True, derived="-beta2_deg",
-       derive=_mirror("beta2_deg")),
-    *_alphas(4),
-    _f("beta5_deg", "deg", "Phase 5 (retraction) bridle angle (fixed; see alpha5_deg).", 0.0, **ANGLE),
-    _f("alpha5_deg", "deg", "Phase 5 (retraction) target angle of attack: with bridle_law alpha-tracking, the "
-       "retraction tracks it too.", None, **ANGLE, nullable=True, derived="beta5_deg held fixed"),
+    *(f for k in (1, 2) for f in _phase_law_fields(k)),
+    *(f for k in (3, 4) for f in _phase_law_fields(k, mirror=k - 2)),
+    *_phase_law_fields(5, retraction=True),
     *_reel_pair(1, "Phase 1 reel speed l' (negative: reel in; 0: constant length)."),
     *_reel_pair(2, "Phase 2 reel speed."),
     *_reel_pair(3, "Phase 3 reel speed.", mirror=1),
@@ -293,17 +305,11 @@ SET_SCHEDULE = (
 HALF_SCHEDULE = (
     Field("kind", "choice", "-", "Schedule template.", REQUIRED, choices=("half-cycle",)),
     BRIDLE_LAW,
-    _f("beta1_deg", "deg", "Reel-in phase bridle angle.", None, **ANGLE, nullable=True,
-       derived="required for the fixed law"),
-    _f("alpha1_deg", "deg", "Reel-in phase target angle of attack.", None, **ANGLE, nullable=True,
-       derived="required for alpha-tracking"),
+    *_phase_law_fields(1),
     *_reel_pair(1, "Reel-in phase reel speed (negative)."),
     _f("theta_dot_target_rad_s", "rad s⁻¹", "The reel-in phase ends when theta' reaches this.", REQUIRED,
        -100.0, 100.0),
-    _f("beta2_deg", "deg", "Reel-out phase bridle angle.", None, **ANGLE, nullable=True,
-       derived="required for the fixed law"),
-    _f("alpha2_deg", "deg", "Reel-out phase target angle of attack.", None, **ANGLE, nullable=True,
-       derived="required for alpha-tracking"),
+    *_phase_law_fields(2),
     *_reel_pair(2, "Reel-out phase reel speed (positive)."),
     _f("theta_dot_final_rad_s", "rad s⁻¹", "The reel-out phase ends when theta' reaches this.", 0.0, -100.0, 100.0),
 )

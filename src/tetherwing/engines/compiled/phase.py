@@ -12,7 +12,7 @@ import numpy as np
 
 from ...physics import PhaseSpec, controlled_states, has_modes, rhs_at
 from ...physics.jit import allocating, kernel
-from ...physics.wind import next_knot, wind_row_at
+from ...physics.wind import next_knot, wind_row
 from ...physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
                                OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET, OUTCOME_TIME_LIMIT, SYSTEM_TETHER, Y_ENERGY)
 from ..dop853_tableau import ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
@@ -373,10 +373,9 @@ def run_plan(model, phases, y0, opts, n_aux, record):
     count = np.int64(0)  # not the literal 0: that would compile run_phase twice
     y = y0.copy()
     t = 0.0
-    steady = model.wind_table.shape[0] == 0
     for i in range(n):
-        row = np.int64(-1) if steady else np.int64(wind_row_at(t, model.wind_knots))
-        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row)
+        row = np.int64(wind_row(t, model.wind_table, model.wind_knots))
+        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row, phases.split[i])
         t, ok, buf, count = run_phase(i, t, y, model, phase, phases.end_kind[i], phases.end_value[i],
                                       phases.max_duration[i], opts, record, work, out_f, out_i, out_y, out_a, buf,
                                       count)
