@@ -28,7 +28,7 @@ class Failure:
     """Why and where a run stopped short.
 
     ``reason`` is one of time_limit, stalled, tether_length, non_finite, solver_failed,
-    unreachable, step_budget (``physics.layout.OUTCOMES``); for ``stalled``, ``stall`` says
+    unreachable, step_budget, unknown_law (``physics.layout.OUTCOMES``); for ``stalled``, ``stall`` says
     whether theta' reversed against the stroke or the wing came to rest.
     """
 
