@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 
+from .components import EFFECTS
 from .engines import SolverOptions, build_plan, get_engine
 from .engines.signals import aux_at_samples
 from .errors import InputError, shown
@@ -101,7 +102,8 @@ def run_scenario(scenario, *, engine=None, metric="accurate", record=True, sampl
     True
     """
     from .scenario import as_scenario
-    from .scenario.build import MAX_TILED_SAMPLES, build, turbulence_period
+    from .scenario.build import build, turbulence_period
+    from .scenario.wind_models import MAX_TILED_SAMPLES
 
     scenario = as_scenario(scenario)
 
@@ -233,14 +235,13 @@ def _upper_bound(system, plan, out, n_run, wind_speed):
 
 
 def effects_of(system):
-    """Which effects beyond the thesis this system has on (for reports)."""
-    tether, winch = getattr(system, "tether", None), getattr(system, "winch", None)
-    return {"slack": bool(tether is not None and tether.slack),
-            "tether_drag": bool(tether is not None and tether.diameter_m > 0 and tether.drag_coefficient > 0),
-            "tether_mass": bool(tether is not None and tether.line_density_kg_m > 0),
-            "winch": bool(winch is not None and not winch.neutral),
-            "actuator": not system.actuator.neutral, "added_mass": bool(system.wing.added_mass),
-            "varying_wind": not system.wind.steady}
+    """Which effects beyond the thesis this system has on (for reports): each registered effect's entries
+    (``components.EFFECTS``; a neutral one for an effect the system does not have), and a varying wind."""
+    out = {}
+    for e in EFFECTS:
+        out.update(e.report(system.effects.get(e.name) or e.container()))
+    out["varying_wind"] = not system.wind.steady
+    return out
 
 
 def _state_change(plan, out, i, slot):
@@ -296,6 +297,8 @@ def _failure(i, ph, code, out, plan):
         "tether_length": f"{where}: the tether shortened to {plan.min_length:g} m (length <= 0 in the limit) "
                          f"before {goal}",
         "non_finite": f"{where}: the state became non-finite before {goal}",
+        "unknown_law": f"{where}: its bridle law (code {plan.phases.law[i]}) has no compiled function "
+                       "(physics.laws.bridle_command)",
         "solver_failed": f"{where}: the integrator failed before {goal}: {out.message}",
         "unreachable": f"{where}: {goal} cannot be reached from l = {y[Y_LENGTH]:.6g} m at "
                        f"l' = {ph.reel_speed_m_s:g} m/s",

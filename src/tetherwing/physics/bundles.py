@@ -27,7 +27,8 @@ Model = namedtuple("Model", (
 
 # The same record for a run with an effect beyond the thesis on (layout.P_EFFECTS > 0). numba types a
 # named tuple by its class, so the engine is compiled once per class and a thesis run (a Model) never
-# compiles the general right-hand side (physics.realistic): that halves the cold start of `run rrs`.
+# compiles the general right-hand sides (tethered_wing.general_rhs, rigid_boom.general_rhs): that halves the cold
+# start of `run rrs`.
 GeneralModel = namedtuple("GeneralModel", Model._fields)
 
 
@@ -42,4 +43,6 @@ PhaseSpec = namedtuple("PhaseSpec", (
     "law_params",  # float64[N_LAW_PARAMS]: the law's parameters (physics.laws)
     "reel_speed",  # prescribed reel speed l' [m s-1] (0 for the rigid boom)
     "wind",        # row of model.wind_table in force (int; -1: the steady V_inf of the parameters)
+    "split",       # bool: its law lets alpha move smoothly through the polar's kinks, so the phase may be integrated
+                   # piece by piece (the law's ``splits``; the engines' ``rules.splits``)
 ))
