@@ -22,7 +22,8 @@ def test_the_fast_subset_is_documented_and_its_marker_registered():
     pyproject = (ROOT / "pyproject.toml").read_text()
     assert re.search(r'markers = \[[^\]]*"slow: ', pyproject)  # registered (tomllib is Python 3.11+ only)
     ci = (ROOT / ".ci" / "run").read_text()
-    assert "python -m pytest -q\n" in ci  # CI runs everything, the slow tests included
+    quick = next(line for line in readme.splitlines() if line.startswith('pip install ".[test]"'))
+    assert quick + "\n" in ci and " -m " not in quick.split("pytest", 1)[1]  # CI runs the Quick start's command: everything, slow included
 
 
 def test_the_long_tests_are_marked_slow():
