@@ -10,7 +10,7 @@ import numpy as np
 
 from ..analysis import analyze
 from ..results import json_ready
-from .common import EXIT_OK, load_with_overrides
+from .common import EXIT_OK, add_reeling_factors, load_with_overrides
 from .exit_codes import epilog
 
 
@@ -23,6 +23,7 @@ def add_parser(sub):
                                    "still returns to it.")
     p.add_argument("scenario", metavar="PRESET|FILE")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    add_reeling_factors(p)
     p.add_argument("--engine", default="compiled", choices=sorted(ENGINES))
     p.add_argument("--no-basin", action="store_true", help="skip the basin sampling")
     p.add_argument("--json", action="store_true")
@@ -30,7 +31,7 @@ def add_parser(sub):
 
 
 def main(args):
-    scenario = load_with_overrides(args.scenario, args.set)
+    scenario = load_with_overrides(args.scenario, args.set, reeling_factors=args.reeling_factors)
     a = analyze(scenario, engine=args.engine, with_basin=not args.no_basin)
     if args.json:
         print(json.dumps(json_ready(a.to_dict()), indent=2, default=float))  # NaN and inf as null: standard JSON

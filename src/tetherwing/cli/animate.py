@@ -9,7 +9,7 @@ from ..engines import ENGINES
 from ..errors import InputError, require_int_in, shown
 from ..io import atomic_write_bytes, check_output_file
 from ..simulation import run_scenario
-from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
+from .common import EXIT_INCOMPLETE, EXIT_OK, add_reeling_factors, load_with_overrides
 from .exit_codes import epilog
 
 SPEED_RANGE = (1e-3, 1e6)   # simulated seconds per second of animation
@@ -55,6 +55,7 @@ def add_parser(sub):
                    help=f"resolution {list(DPI_RANGE)} (default 80: 800 x 352 pixels)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario key, e.g. --set schedule.beta1_deg=60 (repeatable)")
+    add_reeling_factors(p)
     p.add_argument("--engine", default=None, choices=sorted(ENGINES), help="integration engine (overrides "
                                                                           "solver.engine)")
     p.set_defaults(func=main)
@@ -86,7 +87,7 @@ def main(args):
     sets = None if args.sets is None else _int("--sets", args.sets, 1, SETS_MAX)
     if kind == "mp4":
         ffmpeg_exe("--out", args.out)
-    scenario = load_with_overrides(args.scenario, args.set, args.engine)
+    scenario = load_with_overrides(args.scenario, args.set, args.engine, reeling_factors=args.reeling_factors)
     traces = run_scenario(scenario, record=True)
     t_end = end_of(traces, sets)
     t0 = traces.phases[0].t_start_s if traces.phases else 0.0

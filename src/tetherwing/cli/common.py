@@ -25,13 +25,25 @@ def parse_assignments(items, flag="--set"):
     return out
 
 
-def load_with_overrides(spec, assignments, engine=None):
-    """Scenario from a preset or file, with ``--set`` values and ``--engine`` applied."""
+def load_with_overrides(spec, assignments, engine=None, reeling_factors=False):
+    """Scenario from a preset or file, ``--reeling-factors`` applied at its own wind speed, then ``--set`` values
+    and ``--engine`` (so that ``--set wind.speed_m_s=8`` scales a schedule given as reeling factors)."""
     scenario = load(spec)
     updates = parse_assignments(assignments)
     if engine is not None:
         updates["solver.engine"] = engine
+    if reeling_factors:
+        scenario = scenario.with_reeling_factors()
     return scenario.with_updates(updates) if updates else scenario
+
+
+def add_reeling_factors(parser):
+    """The ``--reeling-factors`` flag of the commands that run a scenario."""
+    parser.add_argument("--reeling-factors", action="store_true",
+                        help="give every reel speed of the schedule as its reeling factor f = l'/V_inf at the "
+                             "scenario's own wind speed, before --set: the schedule then scales with the wind "
+                             "(--set wind.speed_m_s=8), the return stroke's derived speeds following "
+                             "(Scenario.with_reeling_factors)")
 
 
 def fail(message):

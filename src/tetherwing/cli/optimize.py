@@ -9,7 +9,7 @@ from ..errors import InputError
 from ..optimize import METHODS, QUANTITIES, optimize, scenario_path
 from ..optimize.quantities import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..sweep.spec import vary_flag
-from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
+from .common import EXIT_INCOMPLETE, EXIT_OK, add_reeling_factors, load_with_overrides
 from .exit_codes import epilog
 
 
@@ -33,6 +33,7 @@ def add_parser(sub):
     p.add_argument("--out", metavar="FILE", help="scenario file of the optimum (.yaml); history next to it")
     p.add_argument("--resume", action="store_true", help="replay the evaluations saved next to --out")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    add_reeling_factors(p)
     p.add_argument("--engine", default=None, choices=sorted(ENGINES))
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=main)
@@ -56,7 +57,7 @@ def _bounds(items):
 
 
 def main(args):
-    scenario = load_with_overrides(args.scenario, args.set)
+    scenario = load_with_overrides(args.scenario, args.set, reeling_factors=args.reeling_factors)
     if args.resume and not args.out:
         raise InputError("--resume needs --out FILE")
     with warnings.catch_warnings():

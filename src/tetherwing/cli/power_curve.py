@@ -17,7 +17,7 @@ from ..optimize.quantities import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..power_curve import (annual_energy, curve_summary, parse_rayleigh, parse_weibull, power_curve_document,
                            read_histogram, write_power_curve_yaml)
 from ..sweep.store import _pandas, write_table
-from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
+from .common import EXIT_INCOMPLETE, EXIT_OK, add_reeling_factors, load_with_overrides
 from .optimize import _bounds
 from .exit_codes import epilog
 
@@ -49,6 +49,7 @@ def add_parser(sub):
                                                  ".scenarios/ and the checkpoint .points.jsonl")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint next to --out")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    add_reeling_factors(p)
     p.add_argument("--engine", default=None, choices=sorted(ENGINES))
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=main)
@@ -102,7 +103,7 @@ def side_files(out, speeds):
 
 
 def main(args):
-    scenario = load_with_overrides(args.scenario, args.set)
+    scenario = load_with_overrides(args.scenario, args.set, reeling_factors=args.reeling_factors)
     speeds = wind_speeds(args.wind)
     if args.rated_power is not None and not (math.isfinite(args.rated_power) and args.rated_power > 0):
         raise InputError(f"--rated-power: expected a finite number > 0 [W], got {args.rated_power:g}")

@@ -8,7 +8,7 @@ from ..analysis.robustness import POWER_COLUMNS, robustness
 from ..results import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..engines import ENGINES
 from ..io import atomic_save_figure
-from .common import EXIT_OK, load_with_overrides
+from .common import EXIT_OK, add_reeling_factors, load_with_overrides
 from .exit_codes import epilog
 
 
@@ -29,13 +29,14 @@ def add_parser(sub):
     p.add_argument("--out", metavar="FILE", help="rows .csv or .parquet (resumable), histogram .png next to it")
     p.add_argument("--resume", action="store_true")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    add_reeling_factors(p)
     p.add_argument("--engine", default=None, choices=sorted(ENGINES))
     p.add_argument("--quiet", action="store_true")
     p.set_defaults(func=main)
 
 
 def main(args):
-    scenario = load_with_overrides(args.scenario, args.set)
+    scenario = load_with_overrides(args.scenario, args.set, reeling_factors=args.reeling_factors)
     figure = [(Path(args.out).with_suffix(".png"), "histogram")] if args.out else []
     res = robustness(scenario, turbulence_intensity=args.turbulence_intensity, seeds=args.seeds,
                      first_seed=args.first_seed, lateral=args.lateral, workers=args.workers, out=args.out,

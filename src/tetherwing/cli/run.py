@@ -11,7 +11,7 @@ from ..io import check_output_dir, check_side_dir, check_timeseries_output, writ
 from ..results import METRICS
 from ..sampling import MAX_DT_S, MIN_DT_S, check_dt
 from ..simulation import run_scenario
-from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides, output_name, report_stream
+from .common import EXIT_INCOMPLETE, EXIT_OK, add_reeling_factors, load_with_overrides, output_name, report_stream
 from .text_report import summary
 from .exit_codes import epilog
 
@@ -22,6 +22,7 @@ def add_parser(sub):
     p.add_argument("scenario", metavar="PRESET|FILE", help="preset name (see 'tetherwing presets') or YAML file")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario key, e.g. --set schedule.beta1_deg=60 (repeatable)")
+    add_reeling_factors(p)
     p.add_argument("--metric", choices=METRICS, default="accurate",
                    help="metric of the headline average power: accurate (exact energy integral, default) or "
                         "thesis (trapezoidal rule on Appendix A's output times)")
@@ -48,7 +49,7 @@ class _Named(argparse.Action):
 
 
 def main(args):
-    scenario = load_with_overrides(args.scenario, args.set, args.engine)
+    scenario = load_with_overrides(args.scenario, args.set, args.engine, reeling_factors=args.reeling_factors)
     out = args.timeseries
     if out is not None:
         check_timeseries_output(args.timeseries_flag, out)

@@ -12,7 +12,7 @@ from ..errors import InputError
 from ..io import atomic_save_figure, check_output_file
 from ..sweep import EXECUTORS, make_spec, parse_vary, read_table, run_sweep
 from ..sweep.store import csv_text
-from .common import EXIT_OK, load_with_overrides
+from .common import EXIT_OK, add_reeling_factors, load_with_overrides
 from .exit_codes import epilog
 
 
@@ -31,6 +31,7 @@ def add_parsers(sub):
     p.add_argument("--out", metavar="FILE", help="results file, .parquet or .csv (default: CSV on stdout)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted sweep into --out")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="fixed overrides of the base")
+    add_reeling_factors(p)
     p.add_argument("--engine", default=None, choices=sorted(ENGINES), help="integration engine (overrides solver.engine)")
     p.add_argument("--executor", choices=EXECUTORS, default="local", help="local processes or a Dask cluster")
     p.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address for --executor dask")
@@ -52,7 +53,7 @@ def add_parsers(sub):
 
 
 def sweep_main(args):
-    scenario = load_with_overrides(args.scenario, args.set)
+    scenario = load_with_overrides(args.scenario, args.set, reeling_factors=args.reeling_factors)
     need_n = args.random is None and args.lhs is None
     axes = [parse_vary(v, need_count=need_n) for v in args.vary]
     spec = make_spec(scenario, axes, random=args.random, lhs=args.lhs, seed=args.seed, engine=args.engine)

@@ -30,11 +30,11 @@ schedule:
   theta_end_deg: 55.0        # theta_end, Table 4.1
   beta1_deg: 69.0            # Table 4.1
   beta2_deg: 96.0            # Table 4.1
-  beta3_deg: -69.0           # Table 4.1
-  beta4_deg: -96.0           # Table 4.1
+  beta3_deg: null            # Table 4.1: -69 deg = -beta1 (derived: it follows beta1)
+  beta4_deg: null            # Table 4.1: -96 deg = -beta2 (derived: it follows beta2)
   beta5_deg: 0.0             # Table 4.1
   reel_speed1_m_s: 0.0       # constant-length phase
   reel_speed2_m_s: 5.0       # Table 4.1
-  reel_speed3_m_s: 0.0
-  reel_speed4_m_s: 5.0
+  reel_speed3_m_s: null      # 0 = reel_speed1 (derived)
+  reel_speed4_m_s: null      # 5 m/s = reel_speed2 (derived)
   reel_speed5_m_s: -200.0    # section 4.2.1

@@ -88,8 +88,8 @@ schedule:
   bridle_law: "fixed"         # fixed: each phase holds its beta; alpha-tracking: the wing measures its inflow angle gamma and sets beta = alpha_target + gamma, so that the angle of attack is the phase's target (through the actuator, with its lag and rate limit).
   beta1_deg: 65.0             # [deg] Phase 1 bridle angle (fixed law; not read under alpha-tracking). null = required for the fixed law.
   beta2_deg: 96.0             # [deg] Phase 2 bridle angle. null = required for the fixed law.
-  beta3_deg: -65.0            # [deg] Phase 3 bridle angle. null = -beta1_deg.
-  beta4_deg: -96.0            # [deg] Phase 4 bridle angle. null = -beta2_deg.
+  beta3_deg: null             # [deg] Phase 3 bridle angle. null = -beta1_deg.
+  beta4_deg: null             # [deg] Phase 4 bridle angle. null = -beta2_deg.
   alpha1_deg: null            # [deg] Phase 1 target angle of attack (alpha-tracking). null = required for alpha-tracking.
   alpha2_deg: null            # [deg] Phase 2 target angle of attack (alpha-tracking). null = required for alpha-tracking.
   alpha3_deg: null            # [deg] Phase 3 target angle of attack. null = -alpha1_deg.
@@ -100,9 +100,9 @@ schedule:
   reeling_factor1: null       # Phase 1's reel speed as a fraction of the wind speed, f = l' / V_inf (QSM's reeling factor): the schedule scales with the wind. Give this or reel_speed1_m_s. null = the reel speed is given.
   reel_speed2_m_s: 5.0        # [m s⁻¹] Phase 2 reel speed. null = reeling_factor2 x wind.speed_m_s.
   reeling_factor2: null       # Phase 2's reel speed as a fraction of the wind speed, f = l' / V_inf (QSM's reeling factor): the schedule scales with the wind. Give this or reel_speed2_m_s. null = the reel speed is given.
-  reel_speed3_m_s: -12.0      # [m s⁻¹] Phase 3 reel speed. null = reeling_factor3 x wind.speed_m_s, else reel_speed1_m_s.
+  reel_speed3_m_s: null       # [m s⁻¹] Phase 3 reel speed. null = reeling_factor3 x wind.speed_m_s, else reel_speed1_m_s.
   reeling_factor3: null       # Phase 3's reel speed as a fraction of the wind speed, f = l' / V_inf (QSM's reeling factor): the schedule scales with the wind. Give this or reel_speed3_m_s. null = the reel speed is given.
-  reel_speed4_m_s: 5.0        # [m s⁻¹] Phase 4 reel speed. null = reeling_factor4 x wind.speed_m_s, else reel_speed2_m_s.
+  reel_speed4_m_s: null       # [m s⁻¹] Phase 4 reel speed. null = reeling_factor4 x wind.speed_m_s, else reel_speed2_m_s.
   reeling_factor4: null       # Phase 4's reel speed as a fraction of the wind speed, f = l' / V_inf (QSM's reeling factor): the schedule scales with the wind. Give this or reel_speed4_m_s. null = the reel speed is given.
   reel_speed5_m_s: -200.0     # [m s⁻¹] Phase 5 (retraction) reel speed. null = reeling_factor5 x wind.speed_m_s.
   reeling_factor5: null       # Phase 5's reel speed as a fraction of the wind speed, f = l' / V_inf (QSM's reeling factor): the schedule scales with the wind. Give this or reel_speed5_m_s. null = the reel speed is given.

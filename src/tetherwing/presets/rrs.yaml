@@ -30,11 +30,11 @@ schedule:
   theta_end_deg: 55.0        # theta_end, Table 4.3
   beta1_deg: 65.0            # Table 4.4
   beta2_deg: 96.0            # Table 4.4
-  beta3_deg: -65.0           # Table 4.4
-  beta4_deg: -96.0           # Table 4.4
+  beta3_deg: null            # Table 4.4: -65 deg = -beta1 (derived: it follows beta1)
+  beta4_deg: null            # Table 4.4: -96 deg = -beta2 (derived: it follows beta2)
   beta5_deg: 0.0             # A.4.1 line 36
   reel_speed1_m_s: -12.0     # Table 4.4
   reel_speed2_m_s: 5.0       # Table 4.4
-  reel_speed3_m_s: -12.0     # A.4.1 line 40
-  reel_speed4_m_s: 5.0       # A.4.1 line 41
+  reel_speed3_m_s: null      # A.4.1 line 40: -12 m/s = reel_speed1 (derived)
+  reel_speed4_m_s: null      # A.4.1 line 41: 5 m/s = reel_speed2 (derived)
   reel_speed5_m_s: -200.0    # L_r, Table 4.3

@@ -224,6 +224,48 @@ class Scenario:
                 raw[sec][leaf] = value
         return Scenario(raw, base_dir=self.base_dir, origin=self.origin)
 
+    def with_reeling_factors(self) -> "Scenario":
+        """This scenario with every reel speed its schedule gives as a reeling factor f = l' / V_inf.
+
+        Each ``schedule.reel_speedN_m_s`` that is set becomes ``schedule.reeling_factorN`` =
+        ``reel_speedN_m_s / wind.speed_m_s`` (QSM's convention), so that the schedule scales with the
+        wind: the same run at the scenario's own wind speed, and under the model's similarity (no
+        gravity in the plane) time k times faster and power k³ times larger at k times the wind. A
+        reel speed left to be derived (phases 3 and 4 follow 1 and 2) stays derived, so it follows
+        its phase's factor; factors already given are kept.
+
+        Returns
+        -------
+        Scenario
+
+        Raises
+        ------
+        InputError
+            When the schedule has no reel speed (the rigid boom), or a factor falls outside
+            [-100, 100] (the accepted range of ``schedule.reeling_factorN``).
+
+        Examples
+        --------
+        >>> import tetherwing as tw
+        >>> sc = tw.load_preset("rrs").with_reeling_factors()
+        >>> sc.get("reeling_factor1"), sc.get("reel_speed1_m_s")
+        (-1.2, None)
+        """
+        sched = self.data["schedule"]
+        speeds = [k for k in sched if k.startswith("reel_speed") and k.endswith("_m_s")]
+        if not speeds:
+            raise InputError(f"--reeling-factors: a {self.system} scenario with a {self.schedule_kind} schedule has "
+                             "no reel speeds; expected a tethered-wing schedule (set or half-cycle)")
+        v = float(self.data["wind"]["speed_m_s"])
+        updates = {}
+        for key in speeds:
+            if sched[key] is None:
+                continue  # derived: it follows the phase it mirrors (or its own factor, already given)
+            n = key[len("reel_speed"):-len("_m_s")]
+            updates[f"schedule.{key}"] = None
+            updates[f"schedule.reeling_factor{n}"] = sched[key] / v
+        return self.with_updates(updates) if updates else self
+
     def build(self):
         """(system, schedule, initial state, solver options, engine name) for ``simulate``."""
         return self._built
