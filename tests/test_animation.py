@@ -15,7 +15,7 @@ from conftest import require
 from tetherwing.cli.main import main
 from tetherwing.plotting import animation as anim
 
-# small animations keep these tests at a few seconds: 24 frames at 40 dpi (400 x 176 pixels, _pixels)
+# small animations keep these tests at a few seconds: 24 frames at 40 dpi (400 x 224 pixels, _pixels)
 SMALL = ["--max-frames", "24", "--dpi", "40"]
 
 
@@ -85,9 +85,76 @@ def test_trace_cursor_and_phase_name_follow_the_frame(rrs_animator):
 
 def test_frames_move_and_are_not_blank(rrs_animator):
     first, later = rrs_animator.frame(0), rrs_animator.frame(12)
-    assert first.shape == later.shape == (176, 400, 3)  # 10 x 4.5 in at 40 dpi, sides multiples of 16
+    assert first.shape == later.shape == (224, 400, 3)  # 10 x 5.6 in at 40 dpi, sides multiples of 16
     assert first.std() > 20  # a white frame has 0
     assert np.abs(first.astype(int) - later).mean() > 0.1
+
+
+def _display_path(a):
+    span = slice(0, a.last + 1)
+    return a.motion_ax.transData.transform(np.c_[a.x[span], a.y[span]])
+
+
+def test_the_motion_panel_is_large(rrs_animator):
+    """The plane of motion fills its panel (limits from the path's box, widened to the panel's shape): at least
+    15 square inches whatever the dpi (the fixed 1.8 R x 2.4 R box of before drew 9.5)."""
+    a = rrs_animator
+    a.canvas.draw()
+    pos = a.motion_ax.get_position()
+    area = pos.width * a.fig.get_figwidth() * pos.height * a.fig.get_figheight()
+    assert area >= 15.0
+    (x0, x1), (y0, y1) = a.motion_ax.get_xlim(), a.motion_ax.get_ylim()
+    pts = np.r_[np.c_[a.x[:a.last + 1], a.y[:a.last + 1]], [[0.0, 0.0]]]  # the path and the ground station
+    assert x0 <= pts[:, 0].min() and pts[:, 0].max() <= x1 and y0 <= pts[:, 1].min() and pts[:, 1].max() <= y1
+    assert max(np.ptp(pts[:, 0]) / (x1 - x0), np.ptp(pts[:, 1]) / (y1 - y0)) > 0.6  # it fills one dimension
+
+
+@pytest.mark.parametrize("preset", ["rrs", "boom-fixed"])
+def test_the_legend_is_outside_the_wing_path(preset):
+    a = _animator(preset, frames=12)
+    a.canvas.draw()
+    box = a.motion_ax.get_legend().get_window_extent(a.canvas.get_renderer())
+    pts = _display_path(a)
+    inside = (pts[:, 0] >= box.x0) & (pts[:, 0] <= box.x1) & (pts[:, 1] >= box.y0) & (pts[:, 1] <= box.y1)
+    assert not inside.any()
+    assert box.y1 < pts[:, 1].min() or box.x1 < pts[:, 0].min() or box.x0 > pts[:, 0].max() \
+        or box.y0 > pts[:, 1].max()  # the legend's box and the path's box do not overlap
+
+
+def test_force_arrows_can_be_seen(rrs_animator):
+    """The 95th percentile of each arrow is at least 8 % of the panel's width: lift and drag each on its own scale
+    (drag, 10-20 times smaller, was 3.5 % on the common one), drag drawn above the apparent wind it lies along."""
+    a = rrs_animator
+    a.canvas.draw()
+    width = a.motion_ax.get_window_extent(a.canvas.get_renderer()).width
+    pts = _display_path(a)
+    span = slice(0, a.last + 1)
+    for i in range(3):
+        tip = a.motion_ax.transData.transform(np.c_[a.x[span] + a.vectors[span, i, 0],
+                                                    a.y[span] + a.vectors[span, i, 1]])
+        assert np.percentile(np.hypot(*(tip - pts).T), 95) >= 0.08 * width, i
+    assert a.quiver.get_zorder() > a.wind_quiver.get_zorder()
+
+
+def test_slack_periods_are_shaded_and_the_slack_tether_drawn():
+    a = _animator("rrs-realistic-tuned", frames=40)
+    spans = anim.slack_spans(a.result.timeseries, a.t[a.last])
+    assert spans  # this preset's tether goes slack in its first set
+    for tax in a.fig.axes[1:4]:
+        hatched = [p for p in tax.patches if p.get_hatch()]
+        assert len(hatched) == len(spans)
+    labels = [t.get_text() for t in a.motion_ax.get_legend().get_texts()]
+    assert "slack tether" in labels
+    slack_frames = [k for k in range(a.timing.n) if a.slack[anim.FINE * k]]
+    assert slack_frames
+    a.update(slack_frames[0])
+    assert len(a.slack_line.get_xdata()) == 2 and len(a.line.get_xdata()) == 0
+    assert "tether slack" in a.clock.get_text()
+
+
+def test_no_slack_shading_without_slack(rrs_animator):
+    assert not any(p.get_hatch() for tax in rrs_animator.fig.axes[1:4] for p in tax.patches)
+    assert "slack tether" not in [t.get_text() for t in rrs_animator.motion_ax.get_legend().get_texts()]
 
 
 def test_timing_spreads_frames_and_caps_them():
@@ -119,7 +186,7 @@ def test_gif_reads_back_with_every_frame(tmp_path, capsys):
     n = int(re.search(r"(\d+) frames", said).group(1))
     assert n == 24
     with Image.open(out) as im:
-        assert im.format == "GIF" and im.size == (400, 176)
+        assert im.format == "GIF" and im.size == (400, 224)
         assert im.n_frames == n
         im.seek(0)
         a = np.asarray(im.convert("RGB"), dtype=int)
@@ -257,7 +324,7 @@ def test_page_plays_and_its_slider_moves_the_frame_in_headless_chromium(page, tm
     got = json.loads(re.search(r'<pre id="probe">(.*?)</pre>', dom, re.S).group(1).replace("&quot;", '"'))
     assert got["playing0"] == "1" and got["playing1"] == "0"  # it starts playing; the button pauses it
     assert got["frame"] == "15" and got["moved"]
-    assert (got["width"], got["height"]) == (400, 176)  # the frame decoded at its size
+    assert (got["width"], got["height"]) == (400, 224)  # the frame decoded at its size
     assert re.fullmatch(r"t = \d+\.\d\d s, phase \d \(.+\)", got["label"])
 
 
@@ -276,11 +343,11 @@ def test_screenshots_are_not_blank_and_differ_between_frames(page, tmp_path):
     ref = tmp_path / "bare.png"
     _chromium(tmp_path, "--window-size=520,320", f"--screenshot={ref}", bare.as_uri())
     blank = np.asarray(Image.open(ref).convert("L"), dtype=float)
-    # where the frame is: the pixels that differ from the page without it (the frame's box, 400 x 176)
+    # where the frame is: the pixels that differ from the page without it (the frame's box, 400 x 224)
     rows, cols = np.nonzero(np.abs(shots[0] - blank) > 0)
     box = (slice(rows.min(), rows.max() + 1), slice(cols.min(), cols.max() + 1))
     h, w = box[0].stop - box[0].start, box[1].stop - box[1].start
-    assert 0.8 * 176 <= h <= 180 and 0.8 * 400 <= w <= 404
+    assert 0.8 * 224 <= h <= 228 and 0.8 * 400 <= w <= 404
     assert shots[0][box].std() > 20  # curves, bands, text: a blank frame has 0
     assert blank[box].std() < 5
     assert np.abs(shots[0][box] - shots[15][box]).mean() > 0.5  # the slider changed the frame shown

@@ -135,3 +135,28 @@ def test_zero_intensity_turbulence_is_the_steady_wind():
 def test_power_curve_refuses_bad_bounds_in_one_line(vary, message):
     with pytest.raises(tw.InputError, match=message):
         power_curve(RRS, [9.0, 10.0], bounds=vary)
+
+
+def test_the_figure_draws_reeling_factors_on_their_own_axis():
+    """Angles (tens of degrees) and reeling factors (about -2 to 1) on one axis made the factors a flat line."""
+    import numpy as np
+    import pandas as pd
+
+    from tetherwing.plotting import power_curve_figure
+    from tetherwing.plotting.power_curve import control_groups
+
+    keys = ["schedule.beta1_deg", "schedule.beta2_deg", "schedule.reeling_factor1", "schedule.reeling_factor2"]
+    v = np.array([4.0, 8.0, 12.0])
+    frame = pd.DataFrame({"wind_speed_m_s": v, "power_W": 0.7 * v ** 3, "feasible": True, "loyd_limit_W": 3 * v ** 3,
+                          keys[0]: 64.0, keys[1]: 95.0, keys[2]: [-1.2, -1.1, -1.0], keys[3]: [0.5, 0.45, 0.4]})
+    fig = power_curve_figure(frame, keys)
+    assert len(fig.axes) == 3  # the power, the angles, the factors (a twin of the angles' axis)
+    angles, factors = fig.axes[1], fig.axes[2]
+    assert [ln.get_label() for ln in angles.get_lines()] == keys[:2]
+    assert [ln.get_label() for ln in factors.get_lines()] == keys[2:]
+    assert "reeling factor" in factors.get_ylabel() and "°" in angles.get_ylabel()
+    lo, hi = factors.get_ylim()
+    assert lo > -2.0 and hi < 1.0  # scaled to the factors, not to the angles
+    assert control_groups(["schedule.beta1_deg", "winch.generator_constant_N_m_s"]) == [
+        ("angle at the optimum [°]", ["schedule.beta1_deg"]),
+        ("winch.generator_constant_N_m_s", ["winch.generator_constant_N_m_s"])]

@@ -27,9 +27,10 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 
 from ..errors import InputError
-from .figures import _mean_power, clip_extremes, phase_colours, shade_phases
+from .figures import _mean_power, _spans, clip_extremes, phase_colours, shade_phases
 from .labels import axis_label
 
 FORMATS = {".gif": "gif", ".mp4": "mp4", ".html": "html"}
@@ -40,7 +41,10 @@ MAX_FRAMES = 240         # default cap on the frame count (--max-frames): the HT
                          # 20 ms a frame to draw and encode, so a default animation takes 3-5 s
 FINE = 4                 # samples per frame interval, for the trail
 TRAIL_FRAMES = 20        # the trail covers the last 20 frame intervals (2 s at 10 frames per second)
-VECTOR_SHARE = 0.3       # the 95th percentile of |F| (and of |v_a|) is drawn 0.3 R long, R the largest radius
+VECTOR_SHARE = 0.4       # the 95th percentile of |L| (and of |v_a|) is drawn 0.4 R long, R the largest radius
+ARROW_WIDTH = 0.011      # quiver shaft width, a fraction of the motion panel's width (heads scale with it)
+DRAG_SHARE = 0.25        # drag, some 10-20 times smaller than lift, on its own scale: its 95th percentile 0.25 R
+PAD = 0.2                # the motion panel shows the path's bounding box and this share of R around it
 
 
 def animation_format(flag, path):
@@ -96,8 +100,24 @@ def timing(t0, t1, speed=None, fps=DEFAULT_FPS, max_frames=MAX_FRAMES):
 def _pixels(dpi):
     """Figure size [in] with pixel sides that are multiples of 16 (what H.264 encoders want)."""
     w = 16 * max(1, round(10.0 * dpi / 16))
-    h = 16 * max(1, round(4.5 * dpi / 16))
+    h = 16 * max(1, round(5.6 * dpi / 16))
     return w / dpi, h / dpi
+
+
+def path_box(x, y, radius):
+    """(x0, x1, y0, y1) [m]: the wing's path and the ground station, with PAD x R around them."""
+    pad = PAD * radius
+    return (min(0.0, float(np.min(x))) - pad, max(0.0, float(np.max(x))) + pad,
+            min(0.0, float(np.min(y))) - pad, max(0.0, float(np.max(y))) + pad)
+
+
+def slack_spans(ts, t_end):
+    """(start, end) [s] of the periods the tether is slack, up to ``t_end`` (none where slack is not modelled)."""
+    if "slack" not in ts:
+        return []
+    t = np.asarray(ts["t_s"])
+    keep = t <= t_end + 1e-9
+    return _spans(t[keep], np.asarray(ts["slack"])[keep] > 0.5)
 
 
 def _scale(values, share, radius):
@@ -135,19 +155,22 @@ class Animator:
         with np.errstate(invalid="ignore", divide="ignore"):
             dx, dy = np.where(speed > 0, vax / speed, 0.0), np.where(speed > 0, vay / speed, 0.0)
         lift, drag = np.asarray(self.ts["lift_N"]), np.asarray(self.ts["drag_N"])
-        f_scale = _scale(np.concatenate([lift[span], drag[span]]), VECTOR_SHARE, self.radius)
+        f_scale = _scale(lift[span], VECTOR_SHARE, self.radius)
+        d_scale = _scale(drag[span], DRAG_SHARE, self.radius)
         v_scale = _scale(speed[span], VECTOR_SHARE, self.radius)
         # arrows: lift along k x lambda_D, drag along lambda_D, apparent wind as v_a, in metres on the plot
         self.vectors = np.stack([np.stack([-dy * lift, dx * lift], axis=1) * f_scale,
-                                 np.stack([dx * drag, dy * drag], axis=1) * f_scale,
+                                 np.stack([dx * drag, dy * drag], axis=1) * d_scale,
                                  np.stack([vax, vay], axis=1) * v_scale], axis=1)
         self.force_ref = 0.0 if f_scale == 0 else VECTOR_SHARE * self.radius / f_scale
+        self.drag_ref = 0.0 if d_scale == 0 else DRAG_SHARE * self.radius / d_scale
         self.wind_ref = 0.0 if v_scale == 0 else VECTOR_SHARE * self.radius / v_scale
         self.colours = phase_colours(traces)
         self.names = [p.name for p in traces.phases]
         self.sets = np.asarray(self.ts.get("set", np.zeros(t.size, dtype=int)))
         self.cycles = np.asarray(self.ts.get("cycle", np.zeros(t.size, dtype=int)))
         self.phase = np.asarray(self.ts["phase"], dtype=int)
+        self.slack = np.asarray(self.ts["slack"]) > 0.5 if "slack" in self.ts else np.zeros(t.size, bool)
         self._build(dpi)
 
     # -- the figure --------------------------------------------------------------------------------------
@@ -156,39 +179,60 @@ class Animator:
         fig = Figure(figsize=(w, h), dpi=dpi)
         self.canvas = FigureCanvasAgg(fig)
         self.fig = fig
-        grid = fig.add_gridspec(3, 2, width_ratios=[1.0, 1.35], left=0.05, right=0.985, bottom=0.1, top=0.9,
-                                wspace=0.18, hspace=0.12)
+        # the motion panel takes the larger share; its limits are the path's box, its legend sits below it
+        grid = fig.add_gridspec(3, 2, width_ratios=[1.15, 1.0], left=0.06, right=0.985, bottom=0.24, top=0.9,
+                                wspace=0.16, hspace=0.12)
         ax = fig.add_subplot(grid[:, 0])
         r = self.radius
-        ax.set_xlim(-0.45 * r, 1.35 * r)
-        ax.set_ylim(-1.2 * r, 1.2 * r)
+        span = slice(0, self.last + 1)
+        x0, x1, y0, y1 = path_box(self.x[span], self.y[span], r)
+        pos = ax.get_position()  # widen the box to the panel's own shape, so that equal axes fill the panel
+        shape = (pos.width * fig.get_figwidth()) / (pos.height * fig.get_figheight())
+        if (x1 - x0) / (y1 - y0) < shape:
+            grow = 0.5 * ((y1 - y0) * shape - (x1 - x0))
+            x0, x1 = x0 - grow, x1 + grow
+        else:
+            grow = 0.5 * ((x1 - x0) / shape - (y1 - y0))
+            y0, y1 = y0 - grow, y1 + grow
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
         ax.set_aspect("equal", adjustable="box")
         ax.set_xlabel("x [m] (downwind)", fontsize=7)
         ax.set_ylabel("y [m]", fontsize=7)
         ax.tick_params(labelsize=6)
         ax.grid(True, alpha=0.25)
         ax.plot([0], [0], "s", color="0.2", ms=6, zorder=4)
-        ax.annotate("ground\nstation", (0, 0), xytext=(-0.42 * r, -0.12 * r), fontsize=6, color="0.3")
-        ax.annotate("", xy=(-0.05 * r, 1.08 * r), xytext=(-0.4 * r, 1.08 * r),
-                    arrowprops={"arrowstyle": "->", "color": "tab:blue", "lw": 1.2})
-        ax.text(-0.4 * r, 0.98 * r, "wind", fontsize=6, color="tab:blue")
+        ax.annotate("ground station", (0, 0), xytext=(4, -10), textcoords="offset points", fontsize=6, color="0.3")
+        ax.annotate("wind", xy=(0.2, 0.06), xytext=(0.03, 0.06), xycoords="axes fraction", fontsize=6,
+                    color="tab:blue", va="center", arrowprops={"arrowstyle": "->", "color": "tab:blue", "lw": 1.2})
         tether = self.result.system == "tethered-wing"
         self.trail, = ax.plot([], [], "-", color="0.55", lw=0.8, animated=True)
         self.line, = ax.plot([], [], "-", color="0.15", lw=1.0 if tether else 2.5, animated=True)
+        self.slack_line, = ax.plot([], [], "--", color="tab:orange", lw=1.2, animated=True)  # a slack tether
         self.chord, = ax.plot([], [], "-", color="tab:purple", lw=2.4, solid_capstyle="round", animated=True)
         self.nose, = ax.plot([], [], "o", color="tab:purple", ms=3, animated=True)
-        self.quiver = ax.quiver(np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3), angles="xy", scale_units="xy",
-                                scale=1.0, color=["tab:green", "tab:red", "tab:blue"], width=0.006, zorder=5,
+        # the apparent wind, thinner and beneath: drag lies along it and would otherwise be hidden
+        self.wind_quiver = ax.quiver([0.0], [0.0], [0.0], [0.0], angles="xy", scale_units="xy", scale=1.0,
+                                     color="tab:blue", alpha=0.75, width=0.5 * ARROW_WIDTH, headwidth=4.0,
+                                     headlength=5.0, headaxislength=4.5, zorder=4, animated=True)
+        self.quiver = ax.quiver(np.zeros(2), np.zeros(2), np.zeros(2), np.zeros(2), angles="xy", scale_units="xy",
+                                scale=1.0, color=["tab:green", "tab:red"], width=ARROW_WIDTH,
+                                headwidth=3.0, headlength=3.5, headaxislength=3.0, minlength=0.5, zorder=5,
                                 animated=True)
         self.chord_len = 0.09 * r
         handles = [Line2D([], [], color="0.15", lw=1.0 if tether else 2.5, label="tether" if tether else "boom"),
                    Line2D([], [], color="tab:purple", lw=2.4, label="chord (magnified), nose dot"),
-                   Line2D([], [], color="tab:green", lw=1.5, label=f"lift ({self.force_ref:.3g} N per 0.3 R)"),
-                   Line2D([], [], color="tab:red", lw=1.5, label=f"drag ({self.force_ref:.3g} N per 0.3 R)"),
+                   Line2D([], [], color="tab:green", lw=1.5, label=f"lift ({self.force_ref:.3g} N per {VECTOR_SHARE:g} R)"),
+                   Line2D([], [], color="tab:red", lw=1.5,
+                          label=f"drag ({self.drag_ref:.3g} N per {DRAG_SHARE:g} R, its own scale)"),
                    Line2D([], [], color="tab:blue", lw=1.5,
-                          label=f"apparent wind ({self.wind_ref:.3g} m/s per 0.3 R)"),
+                          label=f"apparent wind ({self.wind_ref:.3g} m/s per {VECTOR_SHARE:g} R)"),
                    Line2D([], [], color="0.55", lw=0.8, label="trail")]
-        ax.legend(handles=handles, fontsize=5.5, loc="lower right", framealpha=0.85)
+        if self.slack.any():
+            handles.insert(1, Line2D([], [], color="tab:orange", ls="--", lw=1.2, label="slack tether"))
+        # below the panel, outside the path (tests/test_animation.py checks the two never overlap)
+        ax.legend(handles=handles, fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2,
+                  frameon=False, handlelength=1.6, columnspacing=1.2)
         self.clock = ax.text(0.02, 0.98, "", transform=ax.transAxes, fontsize=7, va="top", animated=True,
                              bbox={"boxstyle": "round,pad=0.25", "fc": "white", "ec": "0.7", "alpha": 0.9})
         self.motion_ax = ax
@@ -206,6 +250,10 @@ class Animator:
             tax = fig.add_subplot(grid[row, 1])
             tax.plot(t[keep], np.asarray(ts[col])[keep], lw=0.8, color="tab:blue")
             bands.update(shade_phases(tax, self.result, (self.t[0], t_end)))
+            for k, (a, b) in enumerate(slack_spans(ts, t_end)):
+                span = tax.axvspan(a, b, facecolor="none", edgecolor="tab:orange", hatch="////", lw=0.0, zorder=1.5)
+                if k == 0:
+                    bands["slack"] = Patch(facecolor="none", edgecolor="tab:orange", hatch="////", label="slack")
             if col == "power_W":
                 clip_extremes(tax, t[keep], np.asarray(ts[col])[keep], kinds[keep])
                 mean = _mean_power(tax, self.result, (self.t[0], t_end))
@@ -224,12 +272,13 @@ class Animator:
             self.dots.append(tax.plot([], [], "o", color="k", ms=3, animated=True)[0])
             self.trace_y.append(np.asarray(self.ts[col]))
         fig.legend(handles=list(bands.values()), loc="upper right", bbox_to_anchor=(0.985, 0.995),
-                   ncol=min(len(bands), 6), fontsize=6, frameon=False, handlelength=1.2, columnspacing=1.0)
+                   ncol=min(len(bands), 8), fontsize=6, frameon=False, handlelength=1.2, columnspacing=1.0)
         fig.text(0.05, 0.955, self.title, fontsize=9, weight="bold")
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(fig.bbox)
-        self.animated = [self.trail, self.line, self.chord, self.nose, self.quiver, self.clock, *self.cursors,
-                         *self.dots]
+        self.animated = [self.trail, self.line, self.slack_line, self.chord, self.nose, self.wind_quiver, self.quiver,
+                         self.clock,
+                         *self.cursors, *self.dots]
 
     # -- one frame ----------------------------------------------------------------------------------------
     def update(self, k):
@@ -238,16 +287,21 @@ class Animator:
         x, y = self.x[j], self.y[j]
         a = max(0, j - FINE * TRAIL_FRAMES)
         self.trail.set_data(self.x[a:j + 1], self.y[a:j + 1])
-        self.line.set_data([0.0, x], [0.0, y])
+        slack = bool(self.slack[j])
+        self.line.set_data(([], []) if slack else ([0.0, x], [0.0, y]))
+        self.slack_line.set_data(([0.0, x], [0.0, y]) if slack else ([], []))
         c = 0.5 * self.chord_len * np.array([math.cos(self.chord_angle[j]), math.sin(self.chord_angle[j])])
         self.chord.set_data([x - c[0], x + c[0]], [y - c[1], y + c[1]])
         self.nose.set_data([x - c[0]], [y - c[1]])  # the leading edge faces the apparent wind
-        self.quiver.set_offsets(np.tile([x, y], (3, 1)))
-        self.quiver.set_UVC(self.vectors[j, :, 0], self.vectors[j, :, 1])
+        self.quiver.set_offsets(np.tile([x, y], (2, 1)))
+        self.quiver.set_UVC(self.vectors[j, :2, 0], self.vectors[j, :2, 1])
+        self.wind_quiver.set_offsets([[x, y]])
+        self.wind_quiver.set_UVC(self.vectors[j, 2:, 0], self.vectors[j, 2:, 1])
         i = self.phase[j]
         where = ", ".join(w for w in (f"set {self.sets[j]}" if self.sets[j] else "",
                                       f"cycle {self.cycles[j]}" if self.cycles[j] else "") if w)
-        self.clock.set_text(f"t = {self.t[j]:7.2f} s{'   ' + where if where else ''}\n{self.names[i]}")
+        self.clock.set_text(f"t = {self.t[j]:7.2f} s{'   ' + where if where else ''}\n{self.names[i]}"
+                            f"{', tether slack' if slack else ''}")
         self.clock.get_bbox_patch().set_edgecolor(self.colours[self.names[i]])
         for cur, dot, yv in zip(self.cursors, self.dots, self.trace_y):
             cur.set_xdata([self.t[j], self.t[j]])

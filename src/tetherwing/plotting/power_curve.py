@@ -46,14 +46,38 @@ def power_curve_figure(frame, keys=(), rated_power_W=None):
     ax.set_title("Power curve")
     if keys:
         cx = axes[1, 0]
-        for i, k in enumerate(keys):
-            cx.plot(v[ok], frame[k].to_numpy(float)[ok], "o-", color=f"C{i}", label=k)
-        cx.set_ylabel("control at the optimum")
+        groups = control_groups(keys)
+        handles = []
+        for g, (label, members) in enumerate(groups):
+            gx = cx if g == 0 else cx.twinx()  # each kind of control on an axis of its own (angles, factors)
+            if g > 1:
+                gx.spines["right"].set_position(("axes", 1.0 + 0.12 * (g - 1)))
+            for k in members:
+                i = list(keys).index(k)
+                handles += gx.plot(v[ok], frame[k].to_numpy(float)[ok], "o-" if g == 0 else "s--", color=f"C{i}",
+                                   label=k)
+            gx.set_ylabel(label)
         cx.grid(alpha=0.3)
-        cx.legend(fontsize=8)
+        cx.legend(handles=handles, fontsize=8)
     axes[-1, 0].set_xlabel("V_inf [m s⁻¹]")
     fig.tight_layout()
     return fig
+
+
+def control_groups(keys):
+    """[(axis label, keys)]: the optimised controls by kind, each kind on its own axis (angles in degrees, reeling
+    factors, every other key alone with its name)."""
+    groups = {}
+    for k in keys:
+        leaf = k.split(".")[-1]
+        if leaf.endswith("_deg"):
+            label = "angle at the optimum [°]"
+        elif leaf.startswith("reeling_factor"):
+            label = "reeling factor f = l'/V [-]"
+        else:
+            label = k
+        groups.setdefault(label, []).append(k)
+    return list(groups.items())
 
 
 def robustness_figure(powers_W, steady_W, title):
