@@ -48,9 +48,9 @@ def render(text, outputs):
 
 
 def pages(root):
-    """The pages that may hold generated regions: the README and the docs' Markdown pages."""
+    """The pages that may hold generated regions: the README and the docs' Markdown pages (the site's too)."""
     root = Path(root)
-    return [root / "README.md"] + sorted((root / "docs").glob("*.md"))
+    return [root / "README.md"] + sorted((root / "docs").glob("*.md")) + sorted((root / "docs" / "site").glob("*.md"))
 
 
 # -- the blocks -------------------------------------------------------------------------------------------------
@@ -185,3 +185,42 @@ def added_mass_table():
         fmt = lambda v: "does not complete" if v is None else f"{v:.6g} {unit}"
         lines.append(f"| {label} | {m_a:.3g} kg | {fmt(values[0])} | {fmt(values[1])} | {change} |")
     return "\n".join(lines)
+
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+
+def artifact(name):
+    """A JSON artifact of ``tetherwing/data/`` that a slow script wrote (the script is named in the file)."""
+    import json
+
+    return json.loads((DATA / name).read_text(encoding="utf-8"))
+
+
+@block("operating-range")
+def operating_range_section():
+    """The RRS across wind speeds, controls and turbulence, from ``scripts/wind_and_control.py``'s artifact."""
+    from .operating_range import markdown
+
+    return markdown(artifact("operating_range.json"))
+
+
+#: the power-curve example of the site's wind page: the thesis's RRS as reeling factors, β1 and β2 re-optimised
+POWER_CURVE_EXAMPLE = ("power-curve", "rrs", "--reeling-factors", "--wind", "4:16:4", "--vary", "beta1_deg=50:90",
+                       "--vary", "beta2_deg=85:105", "--budget", "30", "--weibull", "2,8", "--quiet")
+
+
+@block("power-curve-example")
+def power_curve_example():
+    """The example command of docs/site/wind.md and what it prints (run through the command line's main)."""
+    import contextlib
+    import io
+
+    from ..cli.main import main
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        code = main(list(POWER_CURVE_EXAMPLE))
+    if code != 0:
+        raise RuntimeError(f"tetherwing {' '.join(POWER_CURVE_EXAMPLE)} exited {code}")
+    return "\n".join(["```text", "$ tetherwing " + " ".join(POWER_CURVE_EXAMPLE), out.getvalue().rstrip(), "```"])
