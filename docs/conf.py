@@ -34,7 +34,7 @@ extensions = [
 root_doc = "index"
 templates_path = ["_templates"]
 exclude_patterns = [
-    "_build", "_generated", "_ext", "_templates", "**.ipynb_checkpoints",
+    "_build", "_generated", "_ext", "_templates", "_static", "**.ipynb_checkpoints",
     "gallery/*.ipynb",               # sphinx-gallery's downloadable notebooks, not pages
     "gallery/*.py",
 ]
@@ -81,5 +81,8 @@ html_theme_options = {
     "header_links_before_dropdown": 6,
     "secondary_sidebar_items": ["page-toc"],
 }
-html_sidebars = {"gallery/index": []}
+# the left sidebar lists the site's pages and, under the current one, its sections (_templates/sidebar-site-nav.html)
+html_sidebars = {"**": ["sidebar-site-nav.html"], "gallery/index": []}
+html_static_path = ["_static"]
+html_css_files = ["tetherwing.css"]   # wide code blocks scroll, the sidebar's lists (_static/tetherwing.css)
 smartquotes_action = "qe"         # quotes and ellipses, but "--" stays "--" (command-line options in the README)

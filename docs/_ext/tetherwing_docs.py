@@ -79,6 +79,31 @@ def readme_sections(text):
     return sections
 
 
+RUN_IN = re.compile(r"\*\*([^*\n]{2,80}?)\*\*")
+
+
+def run_in_headings(text, level=2):
+    """A README section for the site: a paragraph that opens with a bold run-in title (``**Turbulence** (...)``)
+    gets a heading of that title before it, so that the sidebars list it among the page's sections (the README
+    keeps its bold titles; fenced code and lists are left alone)."""
+    out, fence, blank = [], None, True
+    for line in text.splitlines():
+        stripped = line.lstrip()
+        if fence is None and stripped[:3] in ("```", "~~~"):
+            fence = stripped[:3]
+        elif fence is not None and stripped.startswith(fence):
+            fence = None
+        elif fence is None and blank:
+            m = RUN_IN.match(line)
+            if m:
+                out += ["#" * level + " " + m.group(1).rstrip(" .:"), ""]
+                if m.group(1).endswith("."):  # a title that is its own sentence: the heading replaces it
+                    line = line[m.end():].lstrip()
+        out.append(line)
+        blank = not line.strip()
+    return "\n".join(out)
+
+
 def site_links(text):
     """README links to ``docs/X.md`` as links within the site (``/X.md`` is relative to the source folder)."""
     return re.sub(r"\]\(docs/([^)\s]+)\)", r"](/\1)", text)
@@ -93,7 +118,7 @@ def generate_readme_sections():
         if name in seen:
             raise RuntimeError(f"README.md: two sections make the file name {name!r}; the docs include them by name")
         seen.add(name)
-        body = "\n".join(lines).strip("\n")
+        body = run_in_headings("\n".join(lines).strip("\n"))
         if title:
             body = f"# {title}\n\n{body}"
         write_if_changed(folder / f"{name}.md", site_links(body) + "\n")
@@ -306,8 +331,35 @@ class GalleryOrder:
         return f"<{type(self).__name__}>"
 
 
+def sidebar_gaps(html_text):
+    """The section ids of a built page (its h2 and h3) that its left sidebar (``nav.tw-site-nav``) does not link."""
+    nav = re.search(r'<nav class="tw-site-nav.*?</nav>', html_text, re.S)
+    article = html_text.split("<article", 1)[-1].split("</article>", 1)[0]
+    ids = re.findall(r'<section id="([^"]+)">\s*(?:<span[^>]*></span>)?<h[23]>', article)
+    if nav is None:  # a page without the sidebar (the gallery's index, by html_sidebars)
+        return []
+    links = set(re.findall(r'href="#([^"]+)"', nav.group(0)))
+    return [i for i in ids if i not in links]
+
+
+def check_sidebars(app, exception):
+    """Every page's sections are listed in its left sidebar (a warning, an error under -W, where one is not)."""
+    if exception is not None or app.builder.format != "html":
+        return
+    from sphinx.util import logging
+
+    log = logging.getLogger(__name__)
+    for doc in sorted(app.env.found_docs):
+        page = Path(app.outdir) / f"{doc}.html"
+        if page.exists():
+            gaps = sidebar_gaps(page.read_text(encoding="utf-8"))
+            if gaps:
+                log.warning(f"{doc}: the sidebar does not list the sections {', '.join(gaps)}")
+
+
 def setup(app):
     app.connect("builder-inited", generate)
+    app.connect("build-finished", check_sidebars)
     app.connect("source-read", parameters_from_code)
     app.connect("autodoc-process-docstring", plain_bars, priority=400)  # before numpydoc reads the sections
     return {"version": "1", "parallel_read_safe": True, "parallel_write_safe": True}
