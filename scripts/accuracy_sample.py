@@ -1,6 +1,6 @@
 """Accuracy of the engines over random scenarios, against a scipy DOP853 reference at rtol 1e-13.
 
-Usage: python scripts/accuracy_sample.py [--n 200] [--seed 0] [--workers 2]
+Usage: python scripts/accuracy_sample.py [--n 200] [--seed 0] [--workers 2] [--out FILE.json]
 
 Draws random RRS-type scenarios (tethered wing, 1 set of 1 cycle: both bridle angles, both reel
 speeds, the switch and end angles, the tether length; return stroke mirrored) and random rigid-boom
@@ -9,12 +9,18 @@ the scipy engine at the default tolerance (rtol = atol = 1e-10), and compares ev
 cycle's average power with the scipy engine at rtol = atol = 1e-13 (and, as a check independent of
 the piece splitting, with the scipy engine at 1e-13 integrating across the polar's kinks). Prints
 the distribution of |dP/P| per engine and the scenarios above 1e-8, with the --set lines to rerun
-them. The README's accuracy figures come from this script.
+them. The README's accuracy figures come from this script: with --out it stores every case (its keys, the
+reference's and the compiled engine's set powers, the errors), and
+``python scripts/update_pages.py --only accuracy`` writes the README's table from
+``src/tetherwing/data/accuracy_sample.json``; tests/test_accuracy_sample.py runs a sample of the cases again.
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime
+import json
+import os
 import sys
 from concurrent.futures import ProcessPoolExecutor
 
@@ -61,6 +67,8 @@ def evaluate(case):
             continue
         out[engine] = max(abs(a / b - 1.0) for a, b in zip(powers(res), powers(ref)))
     out["reference_across_kinks"] = max(abs(a / b - 1.0) for a, b in zip(powers(across), powers(ref)))
+    out["reference_W"] = powers(ref)
+    out["compiled_W"] = powers(tw.run(sc.with_updates(TOL), engine="compiled", record=False))
     return case, out
 
 
@@ -69,7 +77,9 @@ def main(argv=None):
     parser.add_argument("--n", type=int, default=200, help="scenarios of each kind (default 200)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", help="store every case as JSON (the README's artifact)")
     args = parser.parse_args(argv)
+    load = os.getloadavg()[0]
     rng = np.random.default_rng(args.seed)
     cases = [rrs_case(rng) for _ in range(args.n)] + [boom_case(rng) for _ in range(args.n)]
     with ProcessPoolExecutor(args.workers) as pool:
@@ -85,6 +95,22 @@ def main(argv=None):
     for (name, updates), r in bad:
         sets = " ".join(f"--set {k}={'null' if v is None else repr(v)}" for k, v in updates.items())
         print(f"above 1e-8 ({r['compiled']:.1e} compiled, {r['scipy']:.1e} scipy): tetherwing run {name} {sets}")
+    if args.out:
+        from tetherwing.io import atomic_write_text
+
+        def clean(v):
+            return None if v is not None and not np.isfinite(v) else v
+        doc = {"command": f"python scripts/accuracy_sample.py --n {args.n} --seed {args.seed} --workers {args.workers}",
+               "date": datetime.date.today().isoformat(), "version": tw.__version__, "n": args.n, "seed": args.seed,
+               "tolerance": TOL, "reference": REF, "load_average": [round(load, 2), round(os.getloadavg()[0], 2)],
+               "cases": [{"kind": name, "updates": updates,
+                          "errors": None if r is None else {k: clean(r[k]) for k in ("compiled", "scipy",
+                                                                                      "reference_across_kinks")},
+                          "reference_W": None if r is None else r["reference_W"],
+                          "compiled_W": None if r is None else r["compiled_W"]}
+                         for (name, updates), r in results]}
+        atomic_write_text(args.out, json.dumps(doc, indent=1) + "\n")
+        print(f"wrote {args.out}")
     return 0
 
 

@@ -5,14 +5,23 @@
    sensible constraints: the tether never pushes (T >= 0), |l'| <= 40 m/s, l within 100-400 m.
 
 Run:  python scripts/optimize_thesis_systems.py [--budget N] [--workers N]
-Writes scripts/optimize-results/<case>.yaml (+ .json, .history.csv/.png) and prints one JSON line per case.
+Writes scripts/optimize-results/<case>.yaml (+ .json, .history.csv/.png), prints one JSON line per case, and
+(every case run) writes src/tetherwing/data/thesis_optimisations.json, from which
+``python scripts/update_pages.py --only thesis-optimisations`` writes the README's table;
+tests/test_thesis_optimisations.py runs each stored optimum again.
 """
 
 import argparse
+import datetime
 import json
+import os
+import time
 from pathlib import Path
 
 import tetherwing as tw
+from tetherwing.io import atomic_write_text
+
+ARTIFACT = Path(__file__).resolve().parents[1] / "src" / "tetherwing" / "data" / "thesis_optimisations.json"
 
 MIRROR = {"beta3_deg": None, "beta4_deg": None, "reel_speed3_m_s": None, "reel_speed4_m_s": None}
 SENSIBLE = ["tension_min_N>=0", "reel_speed_max_m_s<=40", "length_min_m>=100", "length_max_m<=400"]
@@ -41,6 +50,7 @@ def main():
     ap.add_argument("--only", default=None)
     args = ap.parse_args()
     out = Path(__file__).with_name("optimize-results")
+    records, t0, load = [], time.perf_counter(), os.getloadavg()[0]
     for name, preset, fixed, bounds, cons in CASES:
         if args.only and name != args.only:
             continue
@@ -49,10 +59,19 @@ def main():
         res = tw.optimize(base, bounds, constraints=cons, method="de", budget=args.budget, seed=0,
                           workers=args.workers, out=out / f"{name}.yaml", polish=True)
         best = tw.run(tw.load_scenario(out / f"{name}.yaml"), record=False)
-        print(json.dumps({"case": name, "thesis": THESIS[name], "at_thesis_W": at_thesis.average_power_W,
-                          "optimum_W": best.average_power_W, "loyd_ratio": best.loyd_ratio(),
-                          "parameters": res.parameters, "constraints": cons, "evaluations": res.evaluations}),
-              flush=True)
+        rec = {"case": name, "preset": preset, "fixed": fixed, "bounds": bounds, "thesis": THESIS[name],
+               "at_thesis_W": at_thesis.average_power_W if at_thesis.completed else None,
+               "feasible": res.feasible, "optimum_W": best.average_power_W, "loyd_ratio": best.loyd_ratio(),
+               "parameters": res.parameters, "constraints": cons, "evaluations": res.evaluations}
+        records.append(rec)
+        print(json.dumps(rec), flush=True)
+    if not args.only:
+        atomic_write_text(ARTIFACT, json.dumps({
+            "command": f"python scripts/optimize_thesis_systems.py --budget {args.budget} --workers {args.workers}",
+            "date": datetime.date.today().isoformat(), "version": tw.__version__, "budget": args.budget,
+            "seed": 0, "workers": args.workers, "elapsed_s": round(time.perf_counter() - t0, 1),
+            "load_average": [round(load, 2), round(os.getloadavg()[0], 2)], "cases": records}, indent=1) + "\n")
+        print(f"wrote {ARTIFACT}")
     return 0
 
 

@@ -55,6 +55,17 @@ def test_every_item_present(report):
 
 
 @pytest.mark.slow
+def test_the_readme_counts_the_items_this_report_has(report):
+    """The README's count and list of items come from scripts/reproduce_facts.py's artifact (it said 36 when the
+    report had 38): they are the report's."""
+    from tetherwing.reproduce.pages import artifact
+
+    _, items, _ = report
+    facts = artifact("reproduce_report.json")
+    assert facts["quick"]["items"] == facts["full"]["items"] == [it.id for it in items] == ITEMS
+
+
+@pytest.mark.slow
 def test_headline_numbers_equal_tetherwing_run(report):
     _, _, headline = report
     rows = {r[0]: r for r in headline}

@@ -224,3 +224,286 @@ def power_curve_example():
     if code != 0:
         raise RuntimeError(f"tetherwing {' '.join(POWER_CURVE_EXAMPLE)} exited {code}")
     return "\n".join(["```text", "$ tetherwing " + " ".join(POWER_CURVE_EXAMPLE), out.getvalue().rstrip(), "```"])
+
+
+def _id_ranges(ids):
+    """The report's item ids as the README names them: tables, figures by chapter, other items."""
+    tables = [i[len("table-"):] for i in ids if i.startswith("table-")]
+    figures = [i[len("fig-"):] for i in ids if i.startswith("fig-")]
+    other = [i for i in ids if not i.startswith(("table-", "fig-"))]
+    return (f"Tables {', '.join(tables)}; Figs. {', '.join(figures)}; and {', '.join(f'`{o}`' for o in other)}")
+
+
+@block("reproduce-report")
+def reproduce_report():
+    """The report's items and times (``scripts/reproduce_facts.py``'s artifact) and its headline table (computed
+    from the presets, as ``tetherwing reproduce`` computes it)."""
+    from .analysis import headline
+    from .render import HEADLINE, _md_table
+
+    facts = artifact("reproduce_report.json")
+    full, quick = facts["full"], facts["quick"]
+    same = full["items"] == quick["items"]
+    lines = [f"The report has {len(full['items'])} items ({'the same' if same else len(quick['items'])} with "
+             f"`--quick`, whose scans are coarser): {_id_ranges(full['items'])}. On {facts['date']} "
+             f"({facts['machine']}; `{facts['command']}`, which writes `tetherwing/data/reproduce_report.json`) the "
+             f"full report took {full['elapsed_s']:.0f} s and `--quick` {quick['elapsed_s']:.0f} s, the engine "
+             f"compiled beforehand, at a load average of {max(full['load_average']):.1f} and "
+             f"{max(quick['load_average']):.1f} (the machine is shared). Its headline table, computed from the presets "
+             "as the report computes it:", "",
+             _md_table(HEADLINE, headline(None)), "", _findings()]
+    return "\n".join(lines)
+
+
+def _findings():
+    """The report's findings in one paragraph, each number computed as the report computes it."""
+    import numpy as np
+
+    from ..control import ThetaReaches
+    from ..scenario import load_preset
+    from .common import fmt_w, phase_scan, run, state
+
+    rrs, tuned = run("rrs"), run("clrs-tuned")
+    n3500 = run("rrs", thesis_samples=3500).average_power("thesis")
+    b9 = phase_scan(load_preset("clrs").build().system, state(-55.0, 0.0, 200.0), [54.0], [-2.0],
+                    ThetaReaches(np.radians(-45.0))).iloc[0]
+    close = 100 * abs(tuned.average_power("thesis") / 530.0 - 1)
+    return (f"Findings the report quantifies: the RRS's published 1.05 kW is an artefact of the trapezoidal rule on "
+            f"a coarse fixed grid (the same metric gives {fmt_w(rrs.average_power('thesis'))} at the code's N = 7000 "
+            f"and {fmt_w(n3500)} at N = 3500; the exact energy gives {fmt_w(rrs.average_power_W)} whatever the grid); "
+            f"the published CLRS stalls, two degrees of β2 away from a completing maximum whose thesis-metric power "
+            f"({fmt_w(tuned.average_power('thesis'))}) is within {close:.1f} % of the published 530 W; Fig. 2.9's "
+            f"torque scale fits a 5 m arm, not the 100 m boom; and the per-phase searches of Appendix B agree with "
+            f"ours where the thesis gives initial conditions (B.9: 54° at −2 m/s uses "
+            f"{b9.average_power_W:.1f} W for {b9.time_s:.2f} s; the thesis: −18 W for about 3 s).")
+
+
+def _ms(seconds):
+    return f"{seconds * 1e3:.3g} ms" if seconds < 1 else f"{seconds:.3g} s"
+
+
+def _int(n):
+    return f"{n:,}".replace(",", " ")
+
+
+BENCH_LABELS = {"rrs": "`rrs` (3 sets)", "rrs-realistic-tuned": "`rrs-realistic-tuned`", "clrs": "`clrs`",
+                "boom-fixed": "`boom-fixed` (4 cycles)"}
+
+
+@block("bench")
+def bench_tables():
+    """The speed table, the ratios, start-up and sweep rates, and issue 13's targets, from
+    ``scripts/bench_pages.py``'s artifact (``tetherwing.bench.run_bench``)."""
+    b = artifact("bench.json")
+    rows = b["timings"]
+    lines = [f"Measured with `{b['command']}` ({b['date']}, {b['machine']}, load average "
+             f"{max(b['load_average']):.1f}, one process; writes "
+             "`tetherwing/data/bench.json`; `tests/test_bench_figures.py` runs every compiled case again at its "
+             f"tolerance and checks its steps and evaluations): each engine at the loosest tolerance within "
+             f"|ΔP/P| ≤ {b['accuracy']:g} of scipy at rtol 1e-12; wall time per simulation as the median, with the "
+             "range over its repeats.", "",
+             "| case | engine | rtol | wall per simulation | range (repeats) | RHS evaluations | steps |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for t in rows:
+        lines.append(f"| {BENCH_LABELS.get(t['case'], t['case'])} | {t['engine']} | {t['rtol']:.0e} | "
+                     f"{_ms(t['wall_s'])} | {_ms(t['wall_min_s'])}-{_ms(t['wall_max_s'])} ({t['repeats']}) | "
+                     f"{_int(t['rhs_evaluations'])} | {_int(t['steps'])} |")
+    r = b["ratios"]
+    cases = [c for c in BENCH_LABELS if c in r]
+    text = ("scipy/compiled at matched accuracy: " + ", ".join(f"{r[c]['matched']:.0f}x ({c})" for c in cases)
+            + "; against scipy DOP853 at rtol 1e-6: " + ", ".join(f"{r[c]['vs_scipy_rtol_1e-6']:.0f}x" for c in cases)
+            + ".")
+    rt = r.get("realistic_over_thesis")
+    if rt:
+        text += (f" `rrs-realistic-tuned` (every effect on) costs {rt['wall']:.2f}x `rrs` ({rt['rhs_evaluations']:.2g} "
+                 "times the evaluations).")
+    s = b["startup"]
+    warm = s["warm"]["process_s"]
+    text += (f" A new process with the cache filled reaches its first `rrs` result in {warm['min']:.2f}-"
+             f"{warm['median']:.2f}-{warm['max']:.2f} s from interpreter start (min-median-max of {warm['runs']})")
+    if "cold" in s:
+        text += f"; with an empty cache in {s['cold']['process_s']['median']:.1f} s"
+    sw = b["sweep"]
+    text += (f". A sweep of `rrs` (3 sets, preset tolerance) runs {sw['steady_per_s']:.0f} simulations per second on "
+             f"{sw['workers']} running workers, {sw['per_s']:.0f} per second for a {sw['points']}-point `sweep` call "
+             "with process start-up. Absolute times vary between runs on a shared virtual machine; ratios in one run "
+             "are what compares.")
+    lines += ["", text, "", "Against the targets of issue 13, all in the run above:", "",
+              "| target | measured | |", "| --- | --- | --- |"]
+    compiled = {t["case"]: t for t in rows if t["engine"] == "compiled"}
+
+    def row(target, measured, goal, better_low=True):
+        ok = measured <= goal if better_low else measured >= goal
+        factor = measured / goal if better_low else goal / measured
+        return f"| {target} | {{}} | {'met' if ok else f'missed {factor:.2g}x'} |"
+
+    checks = []
+    if "rrs" in compiled:
+        w = compiled["rrs"]["wall_s"]
+        checks.append(row("`rrs` ≤ 1 ms per simulation", w, 1e-3).format(_ms(w)))
+    if "rrs" in r:
+        x = r["rrs"]["vs_scipy_rtol_1e-6"]
+        checks.append(row("≥ 700x scipy DOP853 at rtol 1e-6", x, 700.0, False).format(f"{x:.0f}x"))
+    if rt:
+        checks.append(row("`rrs-realistic-tuned` within 3x of `rrs`", rt["wall"], 3.0).format(f"{rt['wall']:.2f}x"))
+    checks.append(row("sweeps ≥ 1500 per second running", sw["steady_per_s"], 1500.0, False).format(
+        f"{sw['steady_per_s']:.0f} per second"))
+    checks.append(row(f"≥ 1000 per second for {sw['points']} points", sw["per_s"], 1000.0, False).format(
+        f"{sw['per_s']:.0f} per second"))
+    if "cold" in s:
+        c = s["cold"]["process_s"]["median"]
+        checks.append(row("cold start ≤ 10 s", c, 10.0).format(f"{c:.1f} s"))
+    checks.append(row("warm start ≤ 1 s from interpreter start", warm["median"], 1.0).format(f"{warm['median']:.2f} s"))
+    return "\n".join(lines + checks)
+
+
+@block("periodic-orbits")
+def periodic_orbits():
+    """``tw.analyze`` of the presets with a periodic orbit: the table of README "Periodic orbits"."""
+    import math
+
+    from ..analysis import analyze
+
+    lines = ["| preset | verdict | fixed point | period | power on the orbit | multipliers | observed contraction | "
+             "settled after |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for name in ("boom-fixed", "boom-variable", "clrs-tuned", "rrs"):
+        o = analyze(name).to_dict()
+        point = []
+        for coord, x in zip(o["coordinates"], o["fixed_point"]):
+            point.append(f"θ = {math.degrees(x):.2f}°".replace("-", "−") if coord == "theta_rad"
+                         else f"θ̇ = {x:.4g} rad/s")
+        mult = ", ".join("~0" if m["abs"] < 1e-7 else f"{m['abs']:.2g}" for m in o["multipliers"])
+        unit = "cycles" if o["coordinates"] == ["theta_dot_rad_s"] else "sets"
+        lines.append(f"| `{name}` | {o['verdict']} | {', '.join(point)} | {o['period_s']:.2f} s | "
+                     f"{o['average_power_W']:.4g} W | {mult} | {o['contraction_observed']:.2g} | "
+                     f"{o['steady_state_segments']} {unit} |")
+    return "\n".join(lines)
+
+
+@block("rrs-retraction")
+def rrs_retraction():
+    """Why the RRS's two metrics differ: its last retraction, by both metrics (README "Presets")."""
+    from ..engines import build_plan
+    from ..scenario import load_preset
+    from ..simulation import run_scenario
+
+    sc = load_preset("rrs")
+    res = run_scenario(sc, record=False)
+    p = res.phases[-1]
+    built = sc.build()
+    run = build_plan(built.system, built.schedule, built.initial, built.solver).run
+    # Appendix A's output times in a phase: linspace(t_phase_start, t_final, N)
+    interval = (run.thesis_t_final - p.t_start_s) / (run.thesis_samples - 1)
+    m = lambda x, f: format(x, f).replace("-", "−")
+    return (f"The gap between the two RRS metrics is the retraction: at its start the tether pushes (down to "
+            f"T = {m(p.tension_min_N, '.0f')} N, for {1e3 * p.negative_tension_s:.0f} ms), and the thesis's "
+            f"trapezoidal rule, whose first output interval in that phase is {interval:.2f} s long, counts that "
+            f"instant as {m(p.energy_thesis_J / 1e3, '+.1f')} kJ per set where the exact integral is "
+            f"{m(p.energy_J / 1e3, '.1f')} kJ (the last set's {p.name}, `tetherwing run rrs`).")
+
+
+OPT_LABELS = {"boom-fixed": "rigid boom, β and k_gen", "clrs": "CLRS, β1, β2, θ_switch, reel-out",
+              "rrs": "RRS, β1, β2, reel-in, reel-out, θ_switch",
+              "clrs-free": "CLRS + retraction, θ_end, cycles per set, constrained",
+              "rrs-free": "RRS + retraction, θ_end, cycles per set, constrained"}
+
+
+def _opt_parameters(rec):
+    names = {"beta_deg": "β = {:.1f}°", "generator_constant_N_m_s": "k_gen = {:.0f} N m s", "beta1_deg": "β1 = {:.1f}°",
+             "beta2_deg": "β2 = {:.1f}°", "theta_switch_deg": "θ_switch = {:.1f}°",
+             "reel_speed1_m_s": "reel-in {:.1f} m/s", "reel_speed2_m_s": "reel-out {:.2f} m/s",
+             "reel_speed5_m_s": "retraction {:.1f} m/s", "beta5_deg": "β5 = {:.1f}°", "theta_end_deg": "θ_end = {:.1f}°",
+             "cycles_per_set": "{:.0f} cycles per set"}
+    out = []
+    for key, value in rec["parameters"].items():
+        leaf = key.split(".")[-1]
+        lo, hi = rec["bounds"][leaf]
+        v = abs(value) if leaf == "reel_speed1_m_s" else value
+        text = names.get(leaf, leaf + " = {:.4g}").format(v).replace("-", "−").replace("reel−in", "reel-in") \
+            .replace("reel−out", "reel-out")
+        if min(abs(value - lo), abs(value - hi)) <= 1e-3 * (hi - lo):
+            text += " (the bound)"
+        out.append(text)
+    return ", ".join(out)
+
+
+@block("thesis-optimisations")
+def thesis_optimisations():
+    """The documented optimisation runs (``scripts/optimize_thesis_systems.py``'s artifact)."""
+    a = artifact("thesis_optimisations.json")
+    lines = [f"Documented runs (`{a['command']}`: DE, budget {a['budget']} + polish, seed {a['seed']}, "
+             f"{a['workers']} workers, {a['elapsed_s']:.0f} s in all on {a['date']} at a load average of "
+             f"{max(a['load_average']):.1f}; it writes `tetherwing/data/thesis_optimisations.json`, and "
+             "`tests/test_thesis_optimisations.py` runs each optimum again), first over what the thesis tuned, then "
+             "with more freedom under physically sensible constraints (the tether never pushes, |l̇| ≤ 40 m/s, "
+             "100 m ≤ l ≤ 400 m); the return strokes follow the deploy strokes:", "",
+             "| system | thesis | at the thesis's parameters | optimum | parameters | Loyd ratio |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for rec in a["cases"]:
+        at = "–" if rec["case"].endswith("-free") else _w(rec["at_thesis_W"])
+        best = _w(rec["optimum_W"]) if rec["feasible"] else "no feasible point"
+        lines.append(f"| {OPT_LABELS[rec['case']]} | {rec['thesis']} | {at} | {best} | {_opt_parameters(rec)} | "
+                     f"{rec['loyd_ratio']:.3g} |")
+    return "\n".join(lines)
+
+
+@block("accuracy")
+def accuracy_sample():
+    """The engines' errors over random scenarios (``scripts/accuracy_sample.py --out``'s artifact)."""
+    import numpy as np
+
+    a = artifact("accuracy_sample.json")
+    kinds = {"rrs": "RRS", "boom-fixed": "boom"}
+    done = {k: [c for c in a["cases"] if c["kind"] == k and c["errors"] is not None] for k in kinds}
+    total = {k: sum(c["kind"] == k for c in a["cases"]) for k in kinds}
+    lines = [f"Measured with `{a['command']}` ({a['date']}; writes `tetherwing/data/accuracy_sample.json`, and "
+             "`tests/test_accuracy_sample.py` runs a sample of its cases again): of the "
+             f"{total['rrs']} RRS-type scenarios {len(done['rrs'])} complete in the reference, of the "
+             f"{total['boom-fixed']} rigid-boom scenarios {len(done['boom-fixed'])}; every set's or cycle's power at "
+             f"the default tolerance (rtol = atol = {a['tolerance']['rtol']:g}) against scipy DOP853 at "
+             f"{a['reference']['rtol']:g}:", "",
+             "| engine | RRS: median, 90 %, max of \\|ΔP/P\\| | boom: median, 90 %, max of \\|ΔP/P\\| |",
+             "| --- | --- | --- |"]
+    for engine, label in (("compiled", "`compiled`"), ("scipy", "`scipy`"),
+                          ("reference_across_kinks", "reference integrated across the kinks (scipy at 1e-13, "
+                                                     "not split)")):
+        cells = []
+        for k in kinds:
+            e = np.array([np.inf if c["errors"][engine] is None else c["errors"][engine] for c in done[k]])
+            cells.append(f"{np.median(e):.1e}, {np.quantile(e, 0.9):.1e}, {np.max(e):.1e}")
+        lines.append(f"| {label} | {cells[0]} | {cells[1]} |")
+    return "\n".join(lines)
+
+
+#: the scenario of issue 9: a polar node crossed and recrossed inside one step (tests/test_engines.py)
+RECROSSING = {"beta1_deg": 74.072, "beta2_deg": 93.819, "beta3_deg": None, "beta4_deg": None,
+              "reel_speed1_m_s": -20.708, "reel_speed2_m_s": 5.173, "reel_speed3_m_s": None, "reel_speed4_m_s": None,
+              "theta_switch_deg": -47.552, "theta_end_deg": 53.207, "initial_length_m": 239.755,
+              "start.theta_deg": -53.207}
+
+
+@block("smooth-pieces")
+def smooth_pieces():
+    """What splitting at the polar's kinks gains on the RRS, and the example of issue 9, both computed."""
+    from ..scenario import load_preset
+    from ..simulation import run_scenario
+
+    ref_tol, tol = {"rtol": 1e-13, "atol": 1e-13}, {"rtol": 1e-10, "atol": 1e-10}
+    sc = load_preset("rrs").with_updates({"sets": 1})
+    ref = run_scenario(sc.with_updates(ref_tol), engine="scipy", record=False).average_power_W
+    runs = {s: run_scenario(sc.with_updates({**tol, "split_kinks": s}), engine="scipy", record=False)
+            for s in (True, False)}
+    err = {s: abs(r.average_power_W / ref - 1) for s, r in runs.items()}
+    n = {s: r.solver["rhs_evaluations"] for s, r in runs.items()}
+    x = load_preset("rrs").with_updates(RECROSSING)
+    fast = run_scenario(x.with_updates(tol), record=False).segments[2].average_power_accurate_W
+    refs = [run_scenario(x.with_updates({**ref_tol, "split_kinks": s}), engine="scipy",
+                         record=False).segments[2].average_power_accurate_W for s in (True, False)]
+    agree = abs(refs[0] / refs[1] - 1)
+    return (f"On the RRS (1 set, scipy engine against rtol 1e-13) splitting gives |ΔP/P| = {err[True]:.1g} at rtol "
+            f"1e-10 instead of {err[False]:.1g}, with {n[False] / n[True]:.1f} times fewer right-hand-side "
+            f"evaluations ({_int(n[True])} against {_int(n[False])}; `tests/test_accuracy.py` checks the gain). The "
+            f"example of issue 9 (`tests/test_engines.py`, RRS with β1 = 74.072°, reel-in −20.708 m/s, ...), whose "
+            f"set 3 gave 429.493796 W at every tolerance before the recrossing search, gives {fast:.10g} W at rtol "
+            f"1e-10; the reference (scipy at 1e-13) {refs[0]:.10g} W split and {refs[1]:.10g} W not split "
+            f"(|ΔP/P| = {agree:.1g} between them).")

@@ -1,0 +1,27 @@
+"""The README's speed table is what ``scripts/bench_pages.py`` measured, and its counts are today's code's.
+
+The wall times are the machine's on the day (they cannot be re-checked); the steps and right-hand-side
+evaluations of each compiled case at its stored tolerance are deterministic, and are checked here.
+"""
+
+import pytest
+
+from tetherwing.bench import CASES, LADDER, _measure
+from tetherwing.reproduce.pages import artifact
+from tetherwing.scenario import load_preset
+
+BENCH = artifact("bench.json")
+COMPILED = [t for t in BENCH["timings"] if t["engine"] == "compiled"]
+
+
+def test_every_case_has_both_engines_at_a_ladder_tolerance():
+    assert [(t["case"], t["engine"]) for t in BENCH["timings"]] == [(c, e) for c, _ in CASES for e in ("compiled", "scipy")]
+    assert all(t["rtol"] in LADDER and t["error"] <= BENCH["accuracy"] for t in BENCH["timings"])
+    assert all(t["wall_min_s"] <= t["wall_s"] <= t["wall_max_s"] for t in BENCH["timings"])
+
+
+@pytest.mark.parametrize("t", COMPILED, ids=[t["case"] for t in COMPILED])
+def test_a_compiled_case_takes_the_stored_steps(t):
+    built = load_preset(t["case"]).with_updates(dict(CASES)[t["case"]]).build()
+    out, _, _ = _measure(built, "compiled", t["rtol"], 1, 0.0)
+    assert (int(out.n_steps.sum()), int(out.n_rhs.sum())) == (t["steps"], t["rhs_evaluations"])
