@@ -507,3 +507,23 @@ def smooth_pieces():
             f"set 3 gave 429.493796 W at every tolerance before the recrossing search, gives {fast:.10g} W at rtol "
             f"1e-10; the reference (scipy at 1e-13) {refs[0]:.10g} W split and {refs[1]:.10g} W not split "
             f"(|ΔP/P| = {agree:.1g} between them).")
+
+
+@block("wind-coverage")
+def wind_coverage():
+    """What a run's ``wind`` says when its series is shorter than the run (docs/wind.md), from two runs."""
+    import tempfile
+
+    from ..scenario import load_preset
+    from ..simulation import run_scenario
+
+    rrs = load_preset("rrs")
+    turbulent = run_scenario(rrs.with_updates({"wind.model": "turbulence", "wind.turbulence_intensity": 0.1,
+                                               "wind.duration_s": 60.0}), record=False).wind
+    with tempfile.TemporaryDirectory(prefix="tetherwing-pages-") as tmp:
+        path = Path(tmp) / "w.csv"
+        path.write_text("t_s,speed_m_s\n0,10\n60,11\n", encoding="utf-8")
+        held = run_scenario(rrs.with_updates({"wind.model": "file", "wind.file": str(path)}), record=False).wind
+    held = held.replace(str(path), "w.csv")
+    return (f"For example, `rrs` in a 60 s turbulent series (I = 0.1): `wind` is \"{turbulent}\"; `rrs` in a wind "
+            f"file `w.csv` of two rows, at 0 s and 60 s: \"{held}\".")
