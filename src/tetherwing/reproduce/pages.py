@@ -278,6 +278,14 @@ def _findings():
             f"{b9.average_power_W:.1f} W for {b9.time_s:.2f} s; the thesis: −18 W for about 3 s).")
 
 
+def _exp(x):
+    """A power of ten as 1e-7 (not 1e-07)."""
+    import math
+
+    k = round(math.log10(x))
+    return f"1e{k}" if math.isclose(x, 10.0 ** k, rel_tol=1e-9) else f"{x:g}"
+
+
 def _ms(seconds):
     return f"{seconds * 1e3:.3g} ms" if seconds < 1 else f"{seconds:.3g} s"
 
@@ -300,12 +308,12 @@ def bench_tables():
              f"{max(b['load_average']):.1f}, one process; writes "
              "`tetherwing/data/bench.json`; `tests/test_bench_figures.py` runs every compiled case again at its "
              f"tolerance and checks its steps and evaluations): each engine at the loosest tolerance within "
-             f"|ΔP/P| ≤ {b['accuracy']:g} of scipy at rtol 1e-12; wall time per simulation as the median, with the "
+             f"|ΔP/P| ≤ {_exp(b['accuracy'])} of scipy at rtol 1e-12; wall time per simulation as the median, with the "
              "range over its repeats.", "",
              "| case | engine | rtol | wall per simulation | range (repeats) | RHS evaluations | steps |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
     for t in rows:
-        lines.append(f"| {BENCH_LABELS.get(t['case'], t['case'])} | {t['engine']} | {t['rtol']:.0e} | "
+        lines.append(f"| {BENCH_LABELS.get(t['case'], t['case'])} | {t['engine']} | {_exp(t['rtol'])} | "
                      f"{_ms(t['wall_s'])} | {_ms(t['wall_min_s'])}-{_ms(t['wall_max_s'])} ({t['repeats']}) | "
                      f"{_int(t['rhs_evaluations'])} | {_int(t['steps'])} |")
     r = b["ratios"]
