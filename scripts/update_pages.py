@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 
 from tetherwing.io import atomic_write_text
+import tetherwing.cli.page_blocks  # noqa: F401  (registers the blocks that show command output)
 from tetherwing.reproduce.pages import BLOCKS, pages, regions, render
 
 ROOT = Path(__file__).resolve().parents[1]

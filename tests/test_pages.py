@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+import tetherwing.cli.page_blocks  # noqa: F401  (registers the blocks that show command output)
 from tetherwing.reproduce.pages import BLOCKS, pages, regions, render
 
 ROOT = Path(__file__).resolve().parents[1]

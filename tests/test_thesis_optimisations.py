@@ -8,6 +8,7 @@ ratio, its constraints, and the run at the thesis's parameters.
 import pytest
 
 import tetherwing as tw
+from tetherwing.optimize.evaluation import rounded_updates
 from tetherwing.optimize.quantities import QUANTITIES, parse_constraint
 from tetherwing.reproduce.pages import artifact
 
@@ -18,8 +19,12 @@ CASES = artifact("thesis_optimisations.json")["cases"]
 def test_each_optimum_runs_to_its_stored_power(rec):
     base = tw.load_preset(rec["preset"]).with_updates(rec["fixed"])
     at = tw.run(base, record=False)
-    assert (at.average_power_W if at.completed else None) == pytest.approx(rec["at_thesis_W"], rel=1e-9)
-    sc = base.with_updates(rec["parameters"])
+    if rec["at_thesis_W"] is None:  # the published CLRS stalls
+        assert not at.completed
+    else:
+        assert at.average_power_W == pytest.approx(rec["at_thesis_W"], rel=1e-9)
+    keys = list(rec["parameters"])
+    sc = base.with_updates(rounded_updates(base, keys, [rec["parameters"][k] for k in keys]))  # as optimize does
     res = tw.run(sc, record=False)
     assert rec["feasible"] and res.completed
     assert res.average_power_W == pytest.approx(rec["optimum_W"], rel=1e-9)

@@ -205,27 +205,6 @@ def operating_range_section():
     return markdown(artifact("operating_range.json"))
 
 
-#: the power-curve example of the site's wind page: the thesis's RRS as reeling factors, β1 and β2 re-optimised
-POWER_CURVE_EXAMPLE = ("power-curve", "rrs", "--reeling-factors", "--wind", "4:16:4", "--vary", "beta1_deg=50:90",
-                       "--vary", "beta2_deg=85:105", "--budget", "30", "--weibull", "2,8", "--quiet")
-
-
-@block("power-curve-example")
-def power_curve_example():
-    """The example command of docs/site/wind.md and what it prints (run through the command line's main)."""
-    import contextlib
-    import io
-
-    from ..cli.main import main
-
-    out = io.StringIO()
-    with contextlib.redirect_stdout(out):
-        code = main(list(POWER_CURVE_EXAMPLE))
-    if code != 0:
-        raise RuntimeError(f"tetherwing {' '.join(POWER_CURVE_EXAMPLE)} exited {code}")
-    return "\n".join(["```text", "$ tetherwing " + " ".join(POWER_CURVE_EXAMPLE), out.getvalue().rstrip(), "```"])
-
-
 def _id_ranges(ids):
     """The report's item ids as the README names them: tables, figures by chapter, other items."""
     tables = [i[len("table-"):] for i in ids if i.startswith("table-")]
@@ -284,6 +263,13 @@ def _exp(x):
 
     k = round(math.log10(x))
     return f"1e{k}" if math.isclose(x, 10.0 ** k, rel_tol=1e-9) else f"{x:g}"
+
+
+def _e(x, digits=1):
+    """A small number as 7e-10, 1.2e-7 (no zero-padded exponent)."""
+    import re
+
+    return re.sub(r"e([+-])0*(\d)", r"e\1\2", format(x, f".{digits - 1}e"))
 
 
 def _ms(seconds):
@@ -508,13 +494,13 @@ def smooth_pieces():
     refs = [run_scenario(x.with_updates({**ref_tol, "split_kinks": s}), engine="scipy",
                          record=False).segments[2].average_power_accurate_W for s in (True, False)]
     agree = abs(refs[0] / refs[1] - 1)
-    return (f"On the RRS (1 set, scipy engine against rtol 1e-13) splitting gives |ΔP/P| = {err[True]:.1g} at rtol "
-            f"1e-10 instead of {err[False]:.1g}, with {n[False] / n[True]:.1f} times fewer right-hand-side "
+    return (f"On the RRS (1 set, scipy engine against rtol 1e-13) splitting gives |ΔP/P| = {_e(err[True])} at rtol "
+            f"1e-10 instead of {_e(err[False])}, with {n[False] / n[True]:.1f} times fewer right-hand-side "
             f"evaluations ({_int(n[True])} against {_int(n[False])}; `tests/test_accuracy.py` checks the gain). The "
             f"example of issue 9 (`tests/test_engines.py`, RRS with β1 = 74.072°, reel-in −20.708 m/s, ...), whose "
             f"set 3 gave 429.493796 W at every tolerance before the recrossing search, gives {fast:.10g} W at rtol "
             f"1e-10; the reference (scipy at 1e-13) {refs[0]:.10g} W split and {refs[1]:.10g} W not split "
-            f"(|ΔP/P| = {agree:.1g} between them).")
+            f"(|ΔP/P| = {_e(agree)} between them).")
 
 
 @block("wind-coverage")
