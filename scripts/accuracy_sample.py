@@ -79,6 +79,9 @@ def main(argv=None):
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", help="store every case as JSON (the README's artifact)")
     args = parser.parse_args(argv)
+    if not (1 <= args.n <= 100000 and 1 <= args.workers <= 64):
+        print("accuracy_sample: --n in [1, 100000], --workers in [1, 64]", file=sys.stderr)
+        return 2
     load = os.getloadavg()[0]
     rng = np.random.default_rng(args.seed)
     cases = [rrs_case(rng) for _ in range(args.n)] + [boom_case(rng) for _ in range(args.n)]

@@ -30,6 +30,9 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
     a = ap.parse_args(argv)
+    if not 1 <= a.repeats <= 1000:
+        print("bench_pages: --repeats: expected an integer in [1, 1000]", file=sys.stderr)
+        return 2
     load = os.getloadavg()[0]
     figures = run_bench(repeats=a.repeats, log=lambda m: print(m, file=sys.stderr, flush=True))
     figures.update(load_average=[round(load, 2), round(os.getloadavg()[0], 2)],  # the machine is shared
