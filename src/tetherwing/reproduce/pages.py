@@ -464,7 +464,7 @@ def accuracy_sample():
         cells = []
         for k in kinds:
             e = np.array([np.inf if c["errors"][engine] is None else c["errors"][engine] for c in done[k]])
-            cells.append(f"{np.median(e):.1e}, {np.quantile(e, 0.9):.1e}, {np.max(e):.1e}")
+            cells.append(f"{_e(np.median(e), 2)}, {_e(np.quantile(e, 0.9), 2)}, {_e(np.max(e), 2)}")
         lines.append(f"| {label} | {cells[0]} | {cells[1]} |")
     return "\n".join(lines)
 
