@@ -4,7 +4,7 @@
 annual energy of the idealised and the realistic RRS, the turbulence table); ``scripts/wind_and_control.py``
 writes its result to ``tetherwing/data/operating_range.json`` (the optimisations take minutes), the page
 blocks of ``reproduce.pages`` render that file, and ``tests/test_operating_range.py`` runs a sample of its
-rows again (every unoptimised row, the stored optimum of a few speeds, one turbulent seed).
+rows again (every unoptimised row, every stored optimum at its speed, two seeds of each turbulence row).
 
 Two rules keep the figures honest:
 
