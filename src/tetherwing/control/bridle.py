@@ -59,6 +59,7 @@ class BridleLaw:
 
     code: int
     name: str
+    summary = ""                # what it does, in a phrase (the schema's description of the law choice)
     fixed_beta_rad: Optional[float] = None
     params: tuple = ()          # LawParam of each per-stroke value, in the order ``from_values`` takes them
     section_fields: tuple = ()  # keys of its own in the boom's bridle section
@@ -95,6 +96,7 @@ class FixedBridle(BridleLaw):
     beta_rad: float
     code = LAW_FIXED
     name = "fixed"
+    summary = "beta held per stroke (or phase)"
     params = (LawParam("beta", "deg", "bridle angle"),)
 
     @property
@@ -128,6 +130,8 @@ class AlphaTrackingBridle(BridleLaw):
     alpha_rad: float
     code = LAW_ALPHA
     name = "alpha-tracking"
+    summary = ("beta set from the measured inflow angle so that the angle of attack is the stroke's (or phase's) "
+               "target, through the actuator with its lag and rate limit")
     params = (LawParam("alpha", "deg", "target angle of attack"),)
 
     def splits(self, system):
@@ -219,6 +223,7 @@ class TorqueMaxBridle(BridleLaw):
     design_arm_m: Optional[float] = None
     code = LAW_TABLE
     name = "torque-max"
+    summary = "the quasi-static torque-maximising law of section 2.4 (its table keys)"
     systems = ("rigid-boom",)
     # beta* changes at every table node inside every cell, so there are no smooth pieces to split into
     section_fields = (

@@ -203,7 +203,8 @@ def _boom_law_fields():
     """The boom's bridle section: the law, each law's deploy and return values (the return mirrors the deploy
     stroke where not given) and each law's own keys (``control.BRIDLE_LAWS``)."""
     laws = laws_for("rigid-boom")
-    out = [Field("law", "choice", "-", "The bridle law: " + "; ".join(f"{n}: {LAW_TEXT[n]}" for n in laws) + ".",
+    out = [Field("law", "choice", "-", "The bridle law: " + "; ".join(f"{n}: {law.summary}" for n, law in laws.items())
+                 + ".",
                  REQUIRED, choices=tuple(laws))]
     for name, law in laws.items():
         for p in law.params:
@@ -221,19 +222,10 @@ def _scaled(section, key, factor):
     return lambda d: None if d[section][key] is None else factor * d[section][key]
 
 
-# what each law does, for the choice's description
-LAW_TEXT = {
-    "fixed": "beta held per stroke (or phase)",
-    "torque-max": "the quasi-static torque-maximising law of section 2.4 (its table keys)",
-    "alpha-tracking": "beta set from the measured inflow angle so that the angle of attack is the stroke's (or "
-                      "phase's) target, through the actuator with its lag and rate limit",
-}
-
-
 def _schedule_law_field():
     laws = laws_for("tethered-wing")
     return Field("bridle_law", "choice", "-", "The bridle law of every phase: " + "; ".join(
-        f"{n}: {LAW_TEXT[n]}" for n in laws) + ".", FALLBACK_LAW.name, choices=tuple(laws))
+        f"{n}: {law.summary}" for n, law in laws.items()) + ".", FALLBACK_LAW.name, choices=tuple(laws))
 
 
 def _phase_law_fields(k, mirror=None, retraction=False):
