@@ -1,4 +1,4 @@
-"""Bridle-angle laws: fixed, alpha-tracking, and the quasi-static torque-maximising law of section 2.4.
+"""Bridle-angle laws: fixed, alpha-tracking, theta-linear, and the quasi-static torque-maximising law of section 2.4.
 
 A law is declared once, here: a small frozen object that names its ``code`` (the branch of the
 compiled dispatch ``physics.laws.bridle_command``), gives its parameters for the compiled function
@@ -21,7 +21,7 @@ import numpy as np
 
 from ..fields import _f, _i
 from ..physics import torque_table
-from ..physics.layout import LAW_ALPHA, LAW_FIXED, LAW_TABLE
+from ..physics.layout import LAW_ALPHA, LAW_FIXED, LAW_TABLE, LAW_THETA_LINEAR
 
 ANGLE_RANGE = (-360.0, 360.0)
 
@@ -30,7 +30,8 @@ ANGLE_RANGE = (-360.0, 360.0)
 class LawParam:
     """One per-stroke parameter of a bridle law, as the scenario gives it.
 
-    ``stem`` and ``unit`` name its keys (``beta1_deg``; ``return_beta_deg``), ``what`` says what it is, ``low``
+    ``stem`` and ``unit`` name its keys (``beta1_deg``; ``return_beta_deg``; a unitless one, ``-``, has no unit
+    suffix: ``beta_slope1``), ``what`` says what it is, ``low``
     and ``high`` bound it, ``to_si`` converts it (degrees to radians), and the mirrored strokes (phases 3, 4 of a
     set; the boom's return stroke) take ``mirror`` times the stroke they mirror where not given.
     """
@@ -45,7 +46,8 @@ class LawParam:
 
     def key(self, phase=None, prefix=""):
         """Its key: of phase ``phase`` of a tethered wing's schedule, or of the boom's stroke (``prefix``)."""
-        return f"{prefix}{self.stem}{'' if phase is None else phase}_{self.unit}"
+        suffix = "" if self.unit == "-" else f"_{self.unit}"
+        return f"{prefix}{self.stem}{'' if phase is None else phase}{suffix}"
 
 
 class BridleLaw:
@@ -143,6 +145,41 @@ class AlphaTrackingBridle(BridleLaw):
 
     def describe(self):
         return f"alpha-tracking {math.degrees(self.alpha_rad):.6g} deg"
+
+
+@dataclass(frozen=True)
+class ThetaLinearBridle(BridleLaw):
+    """beta scheduled linearly on the tether (or boom) angle: beta = beta_0 + k theta (``physics.laws``).
+
+    The simplest law between the thesis's fixed angle (k = 0) and its torque-maximising table: beta
+    changes smoothly across a stroke instead of jumping at the phase switch, e.g. easing the angle of
+    attack towards the stroke's end. The mirrored strokes take -beta_0 and the same k: the mirror image
+    theta -> -theta, beta -> -beta of beta_0 + k theta is -beta_0 + k theta.
+
+    Parameters
+    ----------
+    beta0_rad : float
+        beta at theta = 0 [rad].
+    slope : float
+        k = d beta / d theta [-] (rad per rad, deg per deg).
+    """
+
+    beta0_rad: float
+    slope: float
+    code = LAW_THETA_LINEAR
+    name = "theta-linear"
+    summary = "beta = beta_0 + k theta, scheduled on the tether (boom) angle per stroke (or phase)"
+    params = (LawParam("beta_zero", "deg", "bridle angle at theta = 0, beta_0"),
+              LawParam("beta_slope", "-", "slope d beta / d theta, k (deg per deg)", -10.0, 10.0, float, 1.0))
+
+    def splits(self, system):
+        return True  # alpha moves smoothly with theta and theta': the polar's kinks are crossed, not parked on
+
+    def law_parameters(self, system, tables):
+        return (float(self.beta0_rad), float(self.slope))
+
+    def describe(self):
+        return f"theta-linear {math.degrees(self.beta0_rad):.6g} deg + {self.slope:.6g} theta"
 
 
 def as_law(bridle):
@@ -274,7 +311,7 @@ class TorqueMaxBridle(BridleLaw):
         return table
 
 
-BRIDLE_LAWS = {law.name: law for law in (FixedBridle, TorqueMaxBridle, AlphaTrackingBridle)}  # scenario name -> law
+BRIDLE_LAWS = {law.name: law for law in (FixedBridle, TorqueMaxBridle, AlphaTrackingBridle, ThetaLinearBridle)}  # scenario name -> law
 FALLBACK_LAW = FixedBridle  # its keys are always accepted (a preset's angles may stay), and a phase 5 whose law's
                             # values are not given holds its fixed angle
 

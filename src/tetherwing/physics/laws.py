@@ -12,7 +12,7 @@ from .aerodynamics import apparent_wind, inflow_angle
 from .bridle import table_beta
 from .jit import inlined, kernel
 from .kinematics import wing_motion
-from .layout import LAW_ALPHA, LAW_FIXED, LAW_TABLE, Y_THETA, Y_THETA_DOT
+from .layout import LAW_ALPHA, LAW_FIXED, LAW_TABLE, LAW_THETA_LINEAR, Y_THETA, Y_THETA_DOT
 from .polar import fold_angle
 from .wind import free_stream
 
@@ -21,6 +21,13 @@ from .wind import free_stream
 def fixed_law(t, y, model, phase):
     """beta = law_params[0] [rad], held through the phase."""
     return phase.law_params[0]
+
+
+@inlined
+def theta_linear_law(t, y, model, phase):
+    """beta = beta_0 + k theta [rad]: ``law_params[0]`` = beta_0 [rad] (beta at theta = 0), ``law_params[1]`` = k
+    [-] (rad per rad); theta is the state's (the ground frame's), so the schedule does not turn with the wind."""
+    return phase.law_params[0] + phase.law_params[1] * y[Y_THETA]
 
 
 @inlined
@@ -57,14 +64,17 @@ def bridle_command(t, y, model, phase):
         return alpha_tracking_law(t, y, model, phase)
     if phase.law == LAW_TABLE:
         return torque_table_law(t, y, model, phase)
+    if phase.law == LAW_THETA_LINEAR:
+        return theta_linear_law(t, y, model, phase)
     return math.nan
 
 
 @inlined
 def known_law(code):
     """Whether ``bridle_command`` has a branch for this law code."""
-    return code == LAW_FIXED or code == LAW_ALPHA or code == LAW_TABLE
+    return code == LAW_FIXED or code == LAW_ALPHA or code == LAW_TABLE or code == LAW_THETA_LINEAR
 
 
 # checked against bridle_command by a test
-LAW_FUNCTIONS = {LAW_FIXED: fixed_law, LAW_TABLE: torque_table_law, LAW_ALPHA: alpha_tracking_law}
+LAW_FUNCTIONS = {LAW_FIXED: fixed_law, LAW_TABLE: torque_table_law, LAW_ALPHA: alpha_tracking_law,
+                 LAW_THETA_LINEAR: theta_linear_law}

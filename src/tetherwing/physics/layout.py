@@ -122,6 +122,7 @@ N_MODE_EVENTS = 2
 LAW_FIXED = 0
 LAW_TABLE = 1
 LAW_ALPHA = 2     # angle-of-attack tracking: beta = alpha_target + gamma (the inflow angle)
+LAW_THETA_LINEAR = 3  # beta scheduled on the tether (boom) angle: beta = beta_0 + k theta
 N_LAW_PARAMS = 2  # parameters a law may take per phase (physics.laws); more need only a larger number here
 
 # --- the free stream (physics.wind): uniform in the plane, piecewise in time. model.wind_knots holds the
