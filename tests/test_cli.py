@@ -109,7 +109,7 @@ def test_presets_one_line_each(capsys):
     lines = capsys.readouterr().out.strip().splitlines()
     assert [ln.split()[0] for ln in lines] == ["boom-fixed", "boom-variable", "clrs", "clrs-tuned",
                                                "clrs-tuned-realistic", "clrs-tuned-realistic-tuned", "half-cycle",
-                                               "rrs", "rrs-realistic", "rrs-realistic-tuned"]
+                                               "rrs", "rrs-realistic", "rrs-realistic-tuned", "rrs-vertical"]
 
 
 @pytest.mark.slow

@@ -13,6 +13,7 @@ from .engines.signals import aux_at_samples
 from .errors import InputError, shown
 from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SPEED, A_SPEED, A_TENSION, AUX_NAMES,
                              OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME,
+                             S_WIND_SEEN,
                              S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH,
                              Y_THETA, Y_THETA_DOT)
 from .results import METRICS, Failure, PhaseRecord, Result, SegmentRecord, TensionSummary, UpperBound
@@ -170,9 +171,8 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
         segments.append(SegmentRecord(seg.kind, seg.index, done, t0, t1, dur, e, e_th, e / dur if ok else None,
                                       e_th / dur if ok else None, e_el, e_el / dur if ok else None, *drum))
     alpha, c_l, c_d = system.wing.loyd_point()
-    # Loyd's limit at the mean wind of the run (V_inf itself for a steady wind)
     t_run = phases[-1].t_end_s if phases else 0.0
-    loyd_wind = system.wind.mean_speed(0.0, t_run)
+    loyd_wind = _loyd_wind(system, plan, out, len(phases), t_run)
     tension = None
     if system.kind == SYSTEM_TETHER:  # the boom's phases carry no tension
         lows = [p.tension_min_N for p in phases if np.isfinite(p.tension_min_N)]
@@ -213,6 +213,16 @@ def _drum_energy(system, plan, out, i):
     if k < 0 or i > plan.n_phases or (i > 0 and not np.isfinite(out.t_end[i - 1])):
         return None
     return 0.5 * system.winch.drum_mass_kg * float(_state_at(plan, out, i)[k]) ** 2
+
+
+def _loyd_wind(system, plan, out, n_run, t_run):
+    """The wind speed Loyd's limit is taken at [m s⁻¹]: the mean over the run of the wind the wing sees. Without shear
+    that is the free stream's time average (V_inf itself for a steady wind); with shear, the integral of V(z(t), t)
+    at the wing's height (the state ``wind_seen_m``) over the run's duration."""
+    k = int(plan.model.slots[S_WIND_SEEN])
+    if k < 0 or n_run == 0 or not t_run > 0.0 or not np.isfinite(out.y_end[n_run - 1][k]):
+        return system.wind.mean_speed(0.0, t_run)
+    return float(out.y_end[n_run - 1][k] - plan.y0[k]) / t_run
 
 
 def _upper_bound(system, plan, out, n_run, wind_speed):
@@ -297,6 +307,7 @@ def _failure(i, ph, code, out, plan):
         "tether_length": f"{where}: the tether shortened to {plan.min_length:g} m (length <= 0 in the limit) "
                          f"before {goal}",
         "non_finite": f"{where}: the state became non-finite before {goal}",
+        "ground": f"{where}: the wing reached the ground (z = h + r sin theta = 0) before {goal}",
         "unknown_law": f"{where}: its bridle law (code {plan.phases.law[i]}) has no compiled function "
                        "(physics.laws.bridle_command)",
         "solver_failed": f"{where}: the integrator failed before {goal}: {out.message}",

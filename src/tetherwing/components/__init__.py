@@ -11,10 +11,12 @@ declaration, its entry below, its slots in ``physics.layout`` and its term in ``
 from .actuator import ActuatorEffect, BridleActuator
 from .added_mass import AddedMass, AddedMassEffect, added_mass_conflict
 from .base import Effect
+from .environment import Environment, EnvironmentEffect
+from .shear import Shear, ShearEffect
 from .tether_line import DRAG_MODELS, TetherLine, TetherLineEffect
 from .winch import CONTROLS, Winch, WinchEffect
 
-EFFECTS = (TetherLineEffect(), WinchEffect(), ActuatorEffect(), AddedMassEffect())
+EFFECTS = (TetherLineEffect(), WinchEffect(), ActuatorEffect(), AddedMassEffect(), EnvironmentEffect(), ShearEffect())
 
 
 def effect(name):
@@ -30,5 +32,5 @@ def effects_for(system_label):
     return tuple(e for e in EFFECTS if e.applies(system_label))
 
 
-__all__ = ["EFFECTS", "effect", "effects_for", "Effect", "ActuatorEffect", "BridleActuator", "AddedMass", "AddedMassEffect",
+__all__ = ["EFFECTS", "effect", "effects_for", "Effect", "Environment", "EnvironmentEffect", "Shear", "ShearEffect", "ActuatorEffect", "BridleActuator", "AddedMass", "AddedMassEffect",
            "added_mass_conflict", "DRAG_MODELS", "TetherLine", "TetherLineEffect", "CONTROLS", "Winch", "WinchEffect"]

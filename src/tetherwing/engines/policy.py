@@ -11,7 +11,8 @@ engine inlines and the scipy engine calls:
   the phase is integrated piece by piece (the law's ``split`` flag) and the first piece;
 - ``classify``: what a residual did over a step (nothing, a crossing to locate, a step that ended
   on a node, a dip inside the step to search for);
-- ``rule_outcome``: the verdict of a rule's slot;
+- ``rule_outcome``: the verdict of a rule's slot; ``hit_outcome``: whether the event an engine located
+  ends the phase, and with which verdict (a rule; a mode event that ends the run, the ground);
 - ``after_edge``: at a piece's edge, whether alpha enters the next segment or touched the node and
   goes back, and which residual starts the new piece at 0; ``is_bounce`` and ``unsplit_end``: zero-
   length pieces in a row mean the dynamics pin alpha on the node, and the engine steps across it
@@ -22,10 +23,10 @@ engine inlines and the scipy engine calls:
 Each engine keeps only what is its own: its steps, its dense output, locating a crossing on it.
 """
 
-from ..physics import PhaseSpec, rhs_at, settle_after, settle_mode, switch_mode
+from ..physics import PhaseSpec, mode_outcome, mode_residual, rhs_at, settle_after, settle_mode, switch_mode
 from ..physics.jit import allocating, kernel
 from ..physics.laws import known_law
-from ..physics.layout import (N_MODE_EVENTS, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_REVERSED,
+from ..physics.layout import (N_MODE_EVENTS, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOME_REVERSED,
                               OUTCOME_TETHER_LENGTH, OUTCOME_UNKNOWN_LAW, P_MIN_LENGTH, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .rules import (EDGE_TOL, current_segment, detector_crossed, end_crossed, enters, hidden_dip, next_segment,
                     splits, start_check, watch_for)
@@ -57,6 +58,31 @@ def rule_outcome(slot):
     if slot == R_REST:
         return OUTCOME_AT_REST
     return OUTCOME_TETHER_LENGTH
+
+
+@kernel
+def hit_outcome(hit):
+    """The verdict the event in slot ``hit`` ends the phase with: a rule's (R_END .. R_FLOOR), a mode event's that
+    ends the run (``physics.modes.mode_outcome``: the ground); ``OUTCOME_NOT_RUN`` where the phase goes on (no
+    event, a piece edge, a mode event with a reset)."""
+    if hit < 0:
+        return OUTCOME_NOT_RUN
+    if hit < R_EDGE:
+        return rule_outcome(hit)
+    if hit >= R_MODE:
+        return mode_outcome(hit - R_MODE)
+    return OUTCOME_NOT_RUN
+
+
+@kernel
+def start_outcome(y, model, aux):
+    """The verdict of a mode event that ends the run and has happened already at a phase's start (the wing on or
+    under the ground), else ``OUTCOME_NOT_RUN``."""
+    for k in range(N_MODE_EVENTS):
+        verdict = mode_outcome(k)
+        if verdict != OUTCOME_NOT_RUN and mode_residual(k, y, model, aux) <= 0.0:
+            return verdict
+    return OUTCOME_NOT_RUN
 
 
 @kernel
@@ -133,6 +159,9 @@ def begin_phase(t, y, model, phase, end_kind, end_value, opts, dydt, aux):
     n_rhs = 1
     if not known_law(phase.law):
         return OUTCOME_UNKNOWN_LAW, 1.0, n_rhs
+    ended = start_outcome(y, model, aux)
+    if ended != OUTCOME_NOT_RUN:
+        return ended, 1.0, n_rhs
     if settle_mode(t, y, model, phase, aux):  # e.g. a taut tether whose tension is negative goes slack
         rhs_at(t, y, model, phase, -1, dydt, aux)
         n_rhs += 1

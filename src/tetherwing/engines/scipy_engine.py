@@ -24,7 +24,7 @@ from ..physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_COMPLETED, OU
 from .base import Engine
 from .output import EngineOutput
 from .policy import (EV_DIP, EV_LOCATE, EV_NONE, EV_ON_NODE, N_RES, R_EDGE, R_MODE, after_edge, apply_mode,
-                     begin_phase, classify, cross_knot, is_bounce, phase_rules, rule_outcome, unsplit_end)
+                     begin_phase, classify, cross_knot, hit_outcome, is_bounce, phase_rules, unsplit_end)
 from .rules import (EDGE_TOL, current_segment, edges_of, end_residual_at, floor_residual, rest_residual_at,
                     reversal_residual, rule_before_edge, thesis_grid, trapezoid)
 
@@ -377,7 +377,7 @@ class ScipyEngine(Engine):
                     tension0 = tension1
                 dense.add(t_cut, sol)
                 if 0 <= hit < R_EDGE:
-                    verdict = rule_outcome(hit)
+                    verdict = hit_outcome(hit)
                     t, y = t_cut, y_cut
                     break
                 if hit >= R_EDGE:
@@ -389,6 +389,9 @@ class ScipyEngine(Engine):
                     if tie != OUTCOME_NOT_RUN:
                         verdict = tie
                         break
+                if hit_outcome(hit) != OUTCOME_NOT_RUN:  # a mode event that ends the run (the ground)
+                    verdict = hit_outcome(hit)
+                    break
                 if hit >= R_MODE:
                     # a mode event (the tether going slack or snapping taut): reset the state and restart there
                     seg, _ = apply_mode(hit - R_MODE, t, y, plan.model, model.spec, split, f_work, aux_work)

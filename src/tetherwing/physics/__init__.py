@@ -15,7 +15,8 @@ from .dynamics import (angle_of_attack_at, angle_of_attack_tuples, derivatives_a
                        rhs_tuples, wing_radius)
 from .laws import bridle_command
 from .loyd import best_loyd_alpha, loyd_power
-from .modes import controlled_states, has_modes, mode_residual, settle_after, settle_mode, switch_mode
+from .modes import (controlled_states, has_modes, mode_outcome, mode_residual, settle_after, settle_mode,
+                    switch_mode)
 from .polar import fold_angle, induced_drag, interp_periodic, lift_slope_factor, wing_coefficients
 from .tether import drum_power, tether_angular_acceleration, tether_tension
 
@@ -28,7 +29,7 @@ __all__ = [
     "rhs_tuples", "wing_radius",
     "bridle_command",
     "best_loyd_alpha", "loyd_power",
-    "controlled_states", "has_modes", "mode_residual", "settle_after", "settle_mode", "switch_mode",
+    "controlled_states", "has_modes", "mode_outcome", "mode_residual", "settle_after", "settle_mode", "switch_mode",
     "fold_angle", "induced_drag", "interp_periodic", "lift_slope_factor", "wing_coefficients",
     "drum_power", "tether_angular_acceleration", "tether_tension",
 ]

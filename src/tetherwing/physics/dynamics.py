@@ -18,6 +18,7 @@ from .laws import bridle_command
 from .layout import P_BOOM_LENGTH, P_DENSITY, P_AREA, P_ASPECT_RATIO, P_EFFECTS, P_GENERATOR_CONSTANT, P_INERTIA, \
     P_LIFT_FACTOR, P_SPAN_EFFICIENCY, P_WIND_SPEED, P_WING_MASS, SYSTEM_BOOM, Y_LENGTH, Y_THETA, Y_THETA_DOT
 from .loads import general_kinematics
+from .shear import wind_at_wing
 from .tether import drum_power, tether_angular_acceleration, tether_tension
 from .wind import free_stream
 
@@ -128,10 +129,11 @@ def angle_of_attack_at(t, y, model, phase):
     """alpha [rad] at (t, y): the same flow as ``rhs`` sees, without the forces."""
     if model.params[P_EFFECTS] > 0.0:
         beta, _, _, _, r, r_dot = general_kinematics(t, y, model, phase)
+        wind, direction = wind_at_wing(t, y[Y_THETA], r, model, phase)
     else:
         beta = bridle_command(t, y, model, phase)
         r, r_dot = wing_radius(model.kind, y[Y_LENGTH], phase.reel_speed, model.params)
-    wind, direction = free_stream(t, model, phase)
+        wind, direction = free_stream(t, model, phase)
     return flow(y[Y_THETA] - direction, y[Y_THETA_DOT], r, r_dot, beta, wind)[2]
 
 

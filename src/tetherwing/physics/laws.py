@@ -14,7 +14,7 @@ from .jit import inlined, kernel
 from .kinematics import wing_motion
 from .layout import LAW_ALPHA, LAW_FIXED, LAW_TABLE, LAW_THETA_LINEAR, Y_THETA, Y_THETA_DOT
 from .polar import fold_angle
-from .wind import free_stream
+from .shear import wind_at_wing
 
 
 @inlined
@@ -48,7 +48,7 @@ def alpha_tracking_law(t, y, model, phase):
     is followed with its lag and rate limit. Compiled once and called, not inlined (compile time).
     """
     _, _, r, r_dot = wing_motion(y, model, phase)
-    wind, direction = free_stream(t, model, phase)
+    wind, direction = wind_at_wing(t, y[Y_THETA], r, model, phase)
     theta = y[Y_THETA] - direction
     vax, vay = apparent_wind(theta, y[Y_THETA_DOT], r, r_dot, wind)
     return fold_angle(phase.law_params[0] + inflow_angle(theta, vax, vay))

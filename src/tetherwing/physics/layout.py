@@ -45,7 +45,20 @@ P_WINCH_TENSION_SETPOINT = 29  # tension control: machine force [N]
 P_BRIDLE_TIME_CONSTANT = 30  # bridle actuator: first-order lag [s] (0: beta follows its law at once)
 P_BRIDLE_RATE_LIMIT = 31  # bridle actuator: |d beta / dt| limit [rad s-1] (inf: none)
 P_TETHER_DRAG_MODEL = 32  # TETHER_DRAG_DISTRIBUTED (the line's cross-flow drag, a moment) or TETHER_DRAG_LUMPED
-N_PARAMS = 33
+P_VERTICAL = 33           # 1: the plane of motion is vertical (theta an elevation, z = h + r sin theta); 0: horizontal
+P_GRAVITY = 34            # g along -z in the plane [m s-2] (0 in a horizontal plane)
+P_STATION_HEIGHT = 35     # h, the ground station's (drum's, boom pivot's) height above the ground [m]
+P_BOOM_MASS_MOMENT = 36   # m_b l_b / 2, the boom's first mass moment about its pivot [kg m] (rigid boom)
+P_SHEAR = 37              # SHEAR_NONE, SHEAR_POWER or SHEAR_LOG (physics.shear)
+P_SHEAR_EXPONENT = 38     # power law: V(z) = V_ref (z / z_ref)^this [-]
+P_SHEAR_ROUGHNESS = 39    # log law: V(z) = V_ref ln(z / z_0) / ln(z_ref / z_0), z_0 [m]
+P_SHEAR_HEIGHT = 40       # z_ref, where the wind's speed is V_ref (wind.speed_m_s and its history) [m]
+N_PARAMS = 41
+
+# --- the wind's profile over height (physics.shear)
+SHEAR_NONE = 0
+SHEAR_POWER = 1
+SHEAR_LOG = 2
 
 # --- the tether's drag (physics.tether_drag)
 TETHER_DRAG_DISTRIBUTED = 0  # the cross-flow drag of the straight line, integrated along it: a moment, no radial force
@@ -78,16 +91,17 @@ S_SLACK_TIME = 8      # time slack [s]
 S_SNAPS = 9           # times the tether snapped taut
 S_SNAP_LOSS = 10      # kinetic energy the snaps destroyed [J]
 S_LINE_LOSS = 11      # kinetic energy of the tether's line lost where it went slack [J] (a slack tether with mass)
+S_WIND_SEEN = 12      # the integral of the wind speed at the wing, V(z(t), t) [m] (with shear: its mean is Loyd's)
 OPTIONAL_STATES = ("reel_speed_m_s", "electrical_energy_J", "winch_loss_J", "winch_limit_time_s",
                    "beta_actuator_rad", "radius_m", "radius_rate_m_s", "slack", "slack_time_s", "snaps",
-                   "snap_loss_J", "line_loss_J")
+                   "snap_loss_J", "line_loss_J", "wind_seen_m")
 N_OPTIONAL = len(OPTIONAL_STATES)
 # bookkeeping states: times and counts (integrals of indicators) and flags changed only at events. They follow
 # the states the step control sees, stand after them in y, and are left out of the error estimate (as CVODES's
 # quadrature variables can be): an indicator's jump would only make the control reject steps. The energies
 # (electrical, losses) are not among them: they are results, and their integrands have kinks (eta_g P
 # generating, P / eta_m motoring) that the error estimate must see to keep them to the tolerance
-QUADRATURES = (S_LIMIT_TIME, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_LINE_LOSS)
+QUADRATURES = (S_LIMIT_TIME, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_LINE_LOSS, S_WIND_SEEN)
 
 # --- auxiliary outputs of the right-hand side (quantities at a state, not integrated)
 A_TENSION = 0     # tether tension T [N] (rigid boom: radial pull of the wing on the boom tip)
@@ -106,7 +120,7 @@ A_BETA_COMMAND = 12      # bridle angle the law commands [rad] (= beta without a
 A_TAUT_TENSION = 13      # least tension along the taut tether [N] (at the drum or at the wing; 0 while slack): a slack
                          # tether goes slack where it falls to 0
 A_LIMIT_DEMAND = 14      # the winch's demand as a fraction of its limit (force, power or speed) [-]: > 1 is limited
-A_WIND_SPEED = 15        # free-stream speed V(t) [m s-1]
+A_WIND_SPEED = 15        # free-stream speed V(t) at the wing [m s-1] (V(z, t) at its height z with shear)
 A_WIND_DIRECTION = 16    # free-stream direction phi(t) from the i axis, positive towards +theta [rad]
 AUX_NAMES = ("tension_N", "alpha_rad", "apparent_wind_m_s", "beta_rad", "power_W", "lift_coefficient",
              "drag_coefficient", "lift_N", "drag_N", "electrical_power_W", "machine_force_N", "drum_speed_m_s",
@@ -116,7 +130,8 @@ N_AUX = len(AUX_NAMES)
 # --- mode events of the model (physics.modes): where the dynamics change form, with a reset
 M_SLACKEN = 0     # the taut tension falls to 0: the tether goes slack
 M_SNAP = 1        # the wing reaches the tether length: the tether snaps taut
-N_MODE_EVENTS = 2
+M_GROUND = 2      # the wing reaches the ground, z = h + r sin theta = 0 (a vertical plane): the run ends (ground)
+N_MODE_EVENTS = 3
 
 # --- bridle laws (the compiled dispatch is physics.laws.bridle_command)
 LAW_FIXED = 0
@@ -156,6 +171,7 @@ OUTCOME_SOLVER_FAILED = 6
 OUTCOME_UNREACHABLE = 7
 OUTCOME_STEP_BUDGET = 8
 OUTCOME_UNKNOWN_LAW = 9  # a phase's bridle law code has no compiled function (physics.laws.known_law)
+OUTCOME_GROUND = 10      # the wing reached the ground (physics.modes, M_GROUND)
 OUTCOMES = {
     OUTCOME_NOT_RUN: ("not_run", None, None),
     OUTCOME_COMPLETED: ("completed", None, None),
@@ -168,4 +184,5 @@ OUTCOMES = {
     OUTCOME_UNREACHABLE: ("unreachable", "unreachable", None),
     OUTCOME_STEP_BUDGET: ("step_budget", "step_budget", None),
     OUTCOME_UNKNOWN_LAW: ("unknown_law", "unknown_law", None),
+    OUTCOME_GROUND: ("ground", "ground", None),
 }

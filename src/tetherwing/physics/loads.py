@@ -2,9 +2,10 @@
 
 ``wing_loads`` is the common first part of the right-hand sides with effects (``tethered_wing``,
 ``rigid_boom``): the bridle angle through its actuator, the wing's position and speed (slack or
-taut), the free stream, the flow and the polar, the aerodynamic force with the lumped tether drag
-where that model is chosen, its polar components, and the added-mass force beyond the added inertia
-(``added_mass.fluid_force``).
+taut), the free stream at the wing's height (``shear.wind_at_wing``), the flow and the polar, the
+aerodynamic force with the lumped tether drag where that model is chosen, the wing's weight in a
+vertical plane (``gravity``), their polar components, and the added-mass force beyond the added
+inertia (``added_mass.fluid_force``; the added mass has no weight).
 """
 
 import math
@@ -12,14 +13,16 @@ import math
 from .actuator import bridle_rate
 from .added_mass import chord_normal, fluid_force
 from .aerodynamics import aerodynamic_force, flow
+from .gravity import weight_in_wind_frame
 from .jit import inlined
 from .kinematics import wing_motion
 from .laws import bridle_command
-from .layout import (P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_LIFT_FACTOR, P_SPAN_EFFICIENCY, S_BETA,
-                     Y_LENGTH, Y_THETA, Y_THETA_DOT)
+from .layout import (P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_GRAVITY, P_LIFT_FACTOR, P_SPAN_EFFICIENCY,
+                     P_WING_MASS, S_BETA, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .polar import piece_coefficients
+from .shear import wind_at_wing
 from .tether_drag import tether_drag_coefficient
-from .wind import free_stream, free_stream_rate
+from .wind import free_stream_rate
 
 
 @inlined
@@ -41,15 +44,16 @@ def wing_loads(t, y, model, phase, piece):
     tuple
         (beta [rad], beta command [rad], beta' [rad s⁻¹], l' [m s⁻¹], slack, r [m], r' [m s⁻¹], theta in the wind's
         frame [rad], its cos and sin, v_a (x, y) [m s⁻¹], alpha [rad], C_L, C_D [-], q = 1/2 rho S |v_a|^2 [N], the
-        aerodynamic force (x, y) in the wind's frame [N], F_r, F_theta [N] (its polar components with the
-        added-mass force beyond the added inertia), n_r, n_theta [-], V [m s⁻¹], phi [rad]).
+        aerodynamic force and the wing's weight (x, y) in the wind's frame [N], F_r, F_theta [N] (their polar
+        components with the added-mass force beyond the added inertia), n_r, n_theta [-], V at the wing [m s⁻¹],
+        phi [rad]).
     """
     p = model.params
     slots = model.slots
     theta = y[Y_THETA]
     theta_dot = y[Y_THETA_DOT]
     beta, beta_command, l_dot, slack, r, r_dot = general_kinematics(t, y, model, phase)
-    wind, direction = free_stream(t, model, phase)
+    wind, direction = wind_at_wing(t, theta, r, model, phase)
     theta = theta - direction  # the aerodynamics and their projections in the wind's frame (physics.wind)
     vax, vay, alpha = flow(theta, theta_dot, r, r_dot, beta, wind)
     c_l, c_d = piece_coefficients(alpha, piece, model.nodes, model.cl, model.cd, p[P_ASPECT_RATIO],
@@ -57,6 +61,11 @@ def wing_loads(t, y, model, phase, piece):
     if not slack:
         c_d += tether_drag_coefficient(y[Y_LENGTH], p)
     fx, fy, q = aerodynamic_force(vax, vay, c_l, c_d, p[P_DENSITY], p[P_AREA])
+    g = p[P_GRAVITY]
+    if g != 0.0:
+        wx, wy = weight_in_wind_frame(p[P_WING_MASS], g, direction)
+        fx += wx
+        fy += wy
     c = math.cos(theta)
     s = math.sin(theta)
     f_r = c * fx + s * fy

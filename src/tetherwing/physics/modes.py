@@ -1,4 +1,4 @@
-"""Mode events of the model: the tether going slack, and snapping taut again.
+"""Mode events of the model: the tether going slack, and snapping taut again; the wing reaching the ground.
 
 A tether that cannot push (``P_SLACK``) goes slack where the least tension along it falls to zero
 (``A_TAUT_TENSION``: with a massive line the tension varies along it and is least at the drum or at the
@@ -25,11 +25,17 @@ J_0 l' the machine converts (electricity and losses, as its power). The kinetic 
 Carnot's, 1/2 (v+ - v-)^T (m I + m_a n n^T)(v+ - v-) + 1/2 (M + mu l)(x - l'-)^2 + mu l w^2 / 6.
 The engines locate both events on the dense output, like the polar's nodes, and apply ``switch_mode``
 there.
+
+In a vertical plane the wing reaching the ground (its height z = h + r sin theta falling to 0,
+``gravity.ground_residual``) is a mode event too, located the same way; it has no reset: it ends the
+run with the outcome ``mode_outcome`` names (``ground``), through the event policy (``engines.policy``).
 """
 
 from .added_mass import chord_normal
+from .gravity import ground_residual
 from .jit import kernel
-from .layout import (A_DRAG, A_LIFT, A_TAUT_TENSION, M_SLACKEN, M_SNAP, P_ADDED_MASS, P_DRUM_MASS, P_TETHER_LINE_DENSITY, P_WING_MASS,
+from .layout import (A_DRAG, A_LIFT, A_TAUT_TENSION, M_GROUND, M_SLACKEN, M_SNAP, OUTCOME_GROUND, OUTCOME_NOT_RUN,
+                     P_ADDED_MASS, P_DRUM_MASS, P_TETHER_LINE_DENSITY, P_VERTICAL, P_WING_MASS,
                      S_ELECTRICAL, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, S_SNAP_LOSS, S_SNAPS,
                      S_WINCH_LOSS, Y_ENERGY, Y_LENGTH, Y_THETA_DOT)
 from .loads import general_kinematics
@@ -38,16 +44,28 @@ from .winch import electrical_power
 
 @kernel
 def has_modes(model):
-    """Whether the model has mode events (a tether that can go slack)."""
-    return model.slots[S_SLACK] >= 0
+    """Whether the model has mode events (a tether that can go slack; a ground in a vertical plane)."""
+    return model.slots[S_SLACK] >= 0 or model.params[P_VERTICAL] > 0.0
+
+
+@kernel
+def mode_outcome(k):
+    """The outcome mode event k ends the run with (the ground), or ``OUTCOME_NOT_RUN`` for an event after which the
+    run goes on (the reset of ``switch_mode``)."""
+    if k == M_GROUND:
+        return OUTCOME_GROUND
+    return OUTCOME_NOT_RUN
 
 
 @kernel
 def mode_residual(k, y, model, aux):
     """Residual of mode event k at state y (``aux``: the right-hand side's outputs there); it fires at 0.
 
-    Slackening: the taut tension, while taut. Snapping: l - r, while slack. 1 where the event cannot occur.
+    Slackening: the taut tension, while taut. Snapping: l - r, while slack. The ground: the wing's height. 1 where
+    the event cannot occur.
     """
+    if k == M_GROUND:
+        return ground_residual(y, model)
     slots = model.slots
     if slots[S_SLACK] < 0:
         return 1.0
@@ -59,7 +77,10 @@ def mode_residual(k, y, model, aux):
 
 @kernel
 def switch_mode(k, t, y, model, phase):
-    """Apply mode event k to the state y in place (see the module docstring)."""
+    """Apply mode event k to the state y in place (see the module docstring); an event that ends the run
+    (``mode_outcome``) changes nothing."""
+    if mode_outcome(k) != OUTCOME_NOT_RUN:
+        return
     slots = model.slots
     p = model.params
     mu = p[P_TETHER_LINE_DENSITY]

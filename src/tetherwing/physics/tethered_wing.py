@@ -4,8 +4,8 @@
 (Appendix A.3.2), exactly the thesis's operations. ``general_rhs``: with the effects beyond it on
 (``P_EFFECTS``): a tether that cannot push (``modes``), a winch with inertia, limits and
 efficiencies (``winch``), the tether's distributed drag (``tether_drag``) and mass, a bridle
-actuator (``actuator``) and the added mass of the wing (``added_mass``); the loads on the wing
-come from ``loads.wing_loads``.
+actuator (``actuator``), the added mass of the wing (``added_mass``) and gravity in a vertical
+plane (``gravity``); the loads on the wing come from ``loads.wing_loads``.
 
 Equations (docs/realistic.md derives them). The wing (mass m, added mass m_a along the chord
 normal n = (n_r, n_theta)) sits at r = l u_r while the tether is taut; the tether is straight, of
@@ -14,9 +14,10 @@ a_r = l'' - l theta'^2 and a_theta = l theta'' + 2 l' theta':
 
 - angular momentum of wing and tether about the ground station (material leaves the drum with
   none):  m a_theta + m_a n_theta (n . a) + mu l l' theta' + mu l^2 theta'' / 3 = F_theta + M_t / l,
-  M_t the tether's drag moment;
+  M_t the moment of the tether's drag and of its weight (-mu g l^2 cos theta / 2 in a vertical plane);
 - the wing's radial balance gives the tension at the wing, T_l = F_r - m a_r - m_a n_r (n . a), and
-  the tether's, element by element, the tension at the drum T_0 = T_l + mu l^2 theta'^2 / 2 - mu l l'';
+  the tether's, element by element, the tension at the drum
+  T_0 = T_l + mu l^2 theta'^2 / 2 - mu l l'' - mu g l sin theta (F includes the wing's weight);
 - the drum (winch): (J / r_d^2) l'' = T_0 - F_m - F_f, or l'' = 0 with the reel speed prescribed.
 
 Where l'' is known (prescribed reel speed, or speed control within the machine's limits) the
@@ -30,15 +31,16 @@ import math
 from .aerodynamics import wing_force
 from .jit import inlined
 from .laws import bridle_command
-from .layout import (CONTROL_SPEED, P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_DRUM_MASS, P_LIFT_FACTOR,
-                     P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_LINE_DENSITY, P_WINCH_SPEED_LIMIT,
-                     P_WING_MASS, S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED,
-                     S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_BETA, S_WINCH_LOSS, Y_ENERGY, Y_LENGTH, Y_THETA,
-                     Y_THETA_DOT)
+from .gravity import line_weight_along, line_weight_moment
+from .layout import (CONTROL_SPEED, P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_DRUM_MASS, P_GRAVITY,
+                     P_LIFT_FACTOR, P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_LINE_DENSITY,
+                     P_WINCH_SPEED_LIMIT, P_WING_MASS, S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE,
+                     S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_BETA, S_WINCH_LOSS, S_WIND_SEEN,
+                     Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .loads import wing_loads
 from .outputs import write_outputs
 from .tether import drum_power, tether_angular_acceleration, tether_tension
-from .tether_drag import tether_drag_moment
+from .shear import line_drag_moment
 from .wind import free_stream
 from .winch import (electrical_power, force_limit, friction_force, speed_control_acceleration,
                     speed_limit_acceleration, torque_control_force)
@@ -70,10 +72,11 @@ def thesis_rhs(t, y, model, phase, piece, dydt, aux):
 
 
 @inlined
-def taut_motion(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_ddot):
+def taut_motion(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_ddot, w_line):
     """(theta'' [rad s⁻²], T_0 [N], T_l [N]) of the taut tether for a given l'': the tension at the drum and at the
-    wing. ``f_theta`` is the tangential force of the angular-momentum equation (the tether's drag moment included,
-    over l); ``f_r`` the radial force on the wing."""
+    wing. ``f_theta`` is the tangential force of the angular-momentum equation (the tether's drag and weight moments
+    included, over l); ``f_r`` the radial force on the wing; ``w_line`` the line's weight along it, towards the
+    station [N] (``gravity.line_weight_along``)."""
     m_theta = m + m_a * n_theta * n_theta
     w2 = theta_dot * theta_dot
     b = (f_theta - 2.0 * m_theta * l_dot * theta_dot + m_a * n_theta * n_r * (l * w2 - l_ddot)
@@ -82,24 +85,26 @@ def taut_motion(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_d
     a_r = l_ddot - l * w2
     a_theta = l * theta_ddot + 2.0 * l_dot * theta_dot
     tension_wing = f_r - m * a_r - m_a * n_r * (n_r * a_r + n_theta * a_theta)
-    return theta_ddot, tension_wing + mu * l * l * w2 / 2.0 - mu * l * l_ddot, tension_wing
+    return theta_ddot, tension_wing + mu * l * l * w2 / 2.0 - mu * l * l_ddot - w_line, tension_wing
 
 
 @inlined
-def taut_motion_of(theta, l, l_dot, theta_dot, fx, fy, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_ddot, f_extra):
+def taut_motion_of(theta, l, l_dot, theta_dot, fx, fy, f_r, f_theta, m, m_a, n_r, n_theta, mu, l_ddot, f_extra,
+                   w_line):
     """``taut_motion``, by the thesis's own formulas where the extra terms vanish (no added mass, no tether mass, no
-    tether drag moment ``f_extra`` [N]), so that a neutral effect leaves every number as the thesis's, bit for bit."""
+    tether drag or weight moment ``f_extra`` [N]), so that a neutral effect leaves every number as the thesis's, bit
+    for bit (``fx``, ``fy``: the force on the wing, its weight included)."""
     if m_a == 0.0 and mu == 0.0 and f_extra == 0.0:
         tension = tether_tension(theta, theta_dot, l, fx, fy, m, l_ddot)
         return tether_angular_acceleration(theta, theta_dot, l, l_dot, fx, fy, m), tension, tension
-    return taut_motion(l, l_dot, theta_dot, f_r, f_theta + f_extra, m, m_a, n_r, n_theta, mu, l_ddot)
+    return taut_motion(l, l_dot, theta_dot, f_r, f_theta + f_extra, m, m_a, n_r, n_theta, mu, l_ddot, w_line)
 
 
 @inlined
 def taut_motion_free_drum(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta, mu, drum_mass, machine_force,
-                          friction):
+                          friction, w_line):
     """(theta'' [rad s⁻²], l'' [m s⁻²], T_0 [N], T_l [N]) of the taut tether where the machine force is given
-    (``f_theta`` with the tether's drag moment over l, as for ``taut_motion``)."""
+    (``f_theta`` with the tether's drag and weight moments over l, ``w_line`` as for ``taut_motion``)."""
     m_theta = m + m_a * n_theta * n_theta
     w2 = theta_dot * theta_dot
     m11 = m_theta * l + mu * l * l / 3.0
@@ -108,12 +113,12 @@ def taut_motion_free_drum(l, l_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_thet
     m21 = m_a * n_r * n_theta * l
     m22 = drum_mass + m + m_a * n_r * n_r + mu * l
     c2 = (f_r + (m + m_a * n_r * n_r) * l * w2 - 2.0 * m_a * n_r * n_theta * l_dot * theta_dot + mu * l * l * w2 / 2.0
-          - machine_force - friction)
+          - machine_force - friction - w_line)
     det = m11 * m22 - m12 * m21
     theta_ddot = (c1 * m22 - m12 * c2) / det
     l_ddot = (m11 * c2 - m21 * c1) / det
     tension = drum_mass * l_ddot + machine_force + friction
-    return theta_ddot, l_ddot, tension, tension - mu * l * l * w2 / 2.0 + mu * l * l_ddot
+    return theta_ddot, l_ddot, tension, tension - mu * l * l * w2 / 2.0 + mu * l * l_ddot + w_line
 
 
 @inlined
@@ -189,26 +194,34 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         tension = -line * l_ddot
         least = 0.0
     else:
-        # the line's distributed cross-flow drag: a moment about the ground station, carried as f_extra / l
-        f_extra = tether_drag_moment(s, wind, theta_dot, length, p) / length
+        # the line's distributed cross-flow drag (at each element's wind) and, in a vertical plane, its weight:
+        # moments about the ground station, carried as f_extra / l; its weight along it lightens the drum end
+        f_extra = line_drag_moment(t, model, phase, s, wind, y[Y_THETA], theta_dot, length) / length
+        w_line = 0.0
+        g = p[P_GRAVITY]
+        if g != 0.0 and mu != 0.0:
+            f_extra += line_weight_moment(mu, g, length, y[Y_THETA]) / length
+            w_line = line_weight_along(mu, g, length, y[Y_THETA])
         if dynamic:
             if control == CONTROL_SPEED:
                 l_ddot = speed_control_acceleration(phase.reel_speed, l_dot, p)
                 theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r,
-                                                                   f_theta, m, m_a, n_r, n_theta, mu, l_ddot, f_extra)
+                                                                   f_theta, m, m_a, n_r, n_theta, mu, l_ddot, f_extra,
+                                                                   w_line)
                 machine = tension - drum_mass * l_ddot - friction
                 limited = limited or abs(l_dot) > p[P_WINCH_SPEED_LIMIT]
             else:
                 machine = torque_control_force(control, l_dot, p)
                 theta_ddot, l_ddot, tension, tension_wing = taut_motion_free_drum(
                     length, l_dot, theta_dot, f_r, f_theta + f_extra, m, m_a, n_r, n_theta, mu, drum_mass, machine,
-                    friction)
+                    friction, w_line)
                 a = speed_limit_acceleration(l_dot, p)
                 if (l_ddot - a) * (1.0 if l_dot >= 0.0 else -1.0) > 0.0:
                     # the speed loop holds the drum below its limit: the acceleration it allows, continuously
                     l_ddot = a
                     theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r,
-                                                                       f_theta, m, m_a, n_r, n_theta, mu, a, f_extra)
+                                                                       f_theta, m, m_a, n_r, n_theta, mu, a, f_extra,
+                                                                       w_line)
                     machine = tension - drum_mass * a - friction
                     limited = True
             limit = force_limit(l_dot, p)
@@ -218,11 +231,11 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
                 limited = True
                 theta_ddot, l_ddot, tension, tension_wing = taut_motion_free_drum(
                     length, l_dot, theta_dot, f_r, f_theta + f_extra, m, m_a, n_r, n_theta, mu, drum_mass, machine,
-                    friction)
+                    friction, w_line)
         else:
             l_ddot = 0.0
             theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r, f_theta,
-                                                               m, m_a, n_r, n_theta, mu, 0.0, f_extra)
+                                                               m, m_a, n_r, n_theta, mu, 0.0, f_extra, w_line)
             machine = tension - friction
         r_ddot = l_ddot
         # T(s) is concave along the line (d2T/ds2 = -mu theta'^2): its least value is at an end
@@ -252,6 +265,8 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         dydt[slots[S_SNAP_LOSS]] = 0.0
         if slots[S_LINE_LOSS] >= 0:
             dydt[slots[S_LINE_LOSS]] = 0.0
+    if slots[S_WIND_SEEN] >= 0:
+        dydt[slots[S_WIND_SEEN]] = wind
     write_outputs(aux, max(tension, 0.0) if p[P_SLACK] > 0.0 else tension, alpha, math.sqrt(vax * vax + vay * vay),
                   beta, mechanical, c_l, c_d, q * c_l, q * c_d, electrical, machine, l_dot, beta_command, least, demand,
                   wind, direction)

@@ -19,7 +19,7 @@ from ..dop853_tableau import ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
 from ..output import (F_ALPHA_MAX, F_ENERGY, F_ENERGY_THESIS, F_NEGATIVE_S, F_T_END, F_T_START, F_TENSION_MAX,
                       F_TENSION_MIN, I_OUTCOME, I_RHS, I_STEPS, PHASE_FLOATS, PHASE_INTS)
 from ..policy import (N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REV, R_TENSION, after_edge, apply_mode, begin_phase,
-                      cross_knot, is_bounce, phase_rules, rule_outcome, unsplit_end)
+                      cross_knot, hit_outcome, is_bounce, phase_rules, rule_outcome, unsplit_end)
 from ..rules import current_segment, rule_before_edge
 from .dop853 import dense_eval, dense_setup, finite, initial_step, step
 from .events import EPS, alpha_rate, alpha_rate_from, first_event, locate, residuals
@@ -226,7 +226,8 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             if tie >= 0:
                 hit = tie
         tension_cut = work.auxcut[A_TENSION]
-        ends = hit >= 0 and hit < R_EDGE
+        ending = hit_outcome(hit)  # a rule, or a mode event that ends the run (policy)
+        ends = ending != OUTCOME_NOT_RUN
         final = ends or (hit < 0 and t_cut >= t_limit)
         # -- the step's share of the phase's records, on [t, t_cut]
         need_dense = ((grid_k < th_n and grid_k * grid_h + t_start <= t_cut) or (record and opts.dense_points > 0)
@@ -271,7 +272,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         tension = tension_cut
         h_last = h_used
         if ends:
-            verdict = rule_outcome(hit)
+            verdict = ending
             t = t_cut
             break
         if hit >= R_MODE:
