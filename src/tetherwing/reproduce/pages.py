@@ -128,6 +128,8 @@ PRESET_ROWS = (
      "`scripts/size_realistic.py --tune`", "–"),
     ("clrs-tuned-realistic-tuned", "`clrs-tuned-realistic`, tether length and control re-optimised",
      "`scripts/size_realistic.py --tune`", "–"),
+    ("rrs-vertical", "`rrs`'s system in a vertical plane: gravity, the ground, the IEC wind profile",
+     "Table 4.3; the schedule from `scripts/search_vertical.py`", "–"),
 )
 
 
