@@ -48,8 +48,8 @@ def assert_agree(ref, fast, dt=5e-8, dp=1e-9):
 
 @pytest.mark.parametrize("preset", ["boom-fixed", "boom-variable", "half-cycle", "clrs", "clrs-tuned", "rrs"])
 def test_every_preset_agrees(preset):
-    # the thesis's presets; the realistic ones are tests/test_realistic.py's
-    assert {p for p in tw.preset_names() if "realistic" not in p} == \
+    # the thesis's presets; the realistic ones are tests/test_realistic.py's, the vertical one test_vertical_plane.py's
+    assert {p for p in tw.preset_names() if "realistic" not in p and "vertical" not in p} == \
         {"boom-fixed", "boom-variable", "half-cycle", "clrs", "clrs-tuned", "rrs"}
     table_law = preset == "boom-variable"
     assert_agree(*both(tw.load_preset(preset)), dt=2e-6 if table_law else 5e-8, dp=1e-8 if table_law else 1e-9)
