@@ -14,7 +14,7 @@ s theta', has no closed form with a power or log profile, so ``line_drag_moment`
 Gauss-Legendre quadrature (4 nodes on each of 8 equal panels; docs/realistic.md gives its error);
 where f is uniform (no shear, or a power law of exponent 0) it is the exact integral of
 ``tether_drag``. References: IEC 61400-1 (2019) 6.3 (the normal wind profile, a = 0.2); Stull (1988)
-9.7 (the neutral log law); Archer (2013) and Schmehl et al. on profiles for airborne wind energy.
+9.7 (the neutral log law).
 """
 
 import math
