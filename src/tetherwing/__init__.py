@@ -9,29 +9,63 @@ Quick use::
     res.to_pandas(); res.plot("figures/")
 """
 
+import sys
+import types
+from importlib import import_module
+
 from ._version import __version__
 
-from .compile_cache import install as _install_compile_cache
+# The public names, each imported from its module at its first use (PEP 562): ``import tetherwing`` and the
+# command line's --help load no numba, numpy or scipy; ``from tetherwing import X`` and ``tw.X`` work as before.
+_PUBLIC = {
+    ".control": ("AlphaTrackingBridle", "BridleGrid", "FixedBridle", "LengthReaches", "Phase", "Schedule",
+                 "StrokePhase", "ThetaDotReaches", "ThetaReaches", "TorqueMaxBridle", "boom_cycles", "half_cycle",
+                 "reeling_sets"),
+    ".engines": ("ENGINES", "SolverOptions"),
+    ".errors": ("InputError",),
+    ".io": ("builtin_polar", "read_polar_csv"),
+    ".models": ("InitialState", "Polar", "RigidBoom", "TetheredWing", "Wind", "Wing"),
+    ".results": ("Failure", "PhaseRecord", "Result", "SegmentRecord"),
+    ".scenario": ("Scenario", "as_scenario", "load", "load_preset", "load_scenario", "preset_names"),
+    ".simulation": ("run_scenario", "simulate"),
+    ".sweep": ("sweep",),
+    ".optimize": ("optimize",),
+    ".analysis": ("analyze",),
+    ".analysis.robustness": ("robustness",),
+    ".optimize.power_curve": ("power_curve",),
+}
+_WHERE = {name: module for module, names in _PUBLIC.items() for name in names}
+_ALIASES = {"run": "run_scenario"}
 
-_install_compile_cache()  # before any compiled function is decorated (see compile_cache)
 
-from .control import (AlphaTrackingBridle, BridleGrid, FixedBridle, LengthReaches, Phase, Schedule, StrokePhase,
-                      ThetaDotReaches, ThetaReaches, TorqueMaxBridle, boom_cycles, half_cycle, reeling_sets)
-from .engines import ENGINES, SolverOptions
-from .errors import InputError
-from .io import builtin_polar, read_polar_csv
-from .models import InitialState, Polar, RigidBoom, TetheredWing, Wind, Wing
-from .results import Failure, PhaseRecord, Result, SegmentRecord
-from .scenario import Scenario, as_scenario, load, load_preset, load_scenario, preset_names
-from .simulation import run_scenario, simulate
-from .sweep import sweep
-from .optimize import optimize
-from .analysis import analyze
-from .analysis.robustness import robustness
-from . import power_curve as _energy_yield  # noqa: F401  the package first: loaded later, it would replace
-from .optimize.power_curve import power_curve  # the name tw.power_curve with itself (the function is the API)
+_SHADOWED = {"sweep", "optimize", "power_curve"}  # subpackages whose name is also an entry point's
 
-run = run_scenario
+
+class _Package(types.ModuleType):
+    def __setattr__(self, name, value):
+        # importing the subpackage of an entry point's name sets it as the package's attribute: the attribute
+        # stays the function (the API), the subpackage is in sys.modules
+        if name in _SHADOWED and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package
+
+
+def __getattr__(name):
+    target = _ALIASES.get(name, name)
+    module = _WHERE.get(target)
+    if module is None:
+        raise AttributeError(f"module 'tetherwing' has no attribute {name!r}")
+    value = getattr(import_module(module, __name__), target)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE) | set(_ALIASES))
+
 
 __all__ = [
     "AlphaTrackingBridle", "BridleGrid", "ENGINES", "Failure", "FixedBridle", "InitialState", "InputError",

@@ -11,11 +11,12 @@ import numpy as np
 from ..analysis import analyze
 from ..results import json_ready
 from .common import EXIT_OK, load_with_overrides
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("analyze", help="periodic orbit by Newton shooting, Floquet multipliers, stability, basin",
+    p = sub.add_parser("analyze", help=command_help("analyze"),
                        epilog=epilog("analyze"),
                        description="Fixed point of the cycle-to-cycle (rigid boom) or set-to-set (tethered wing) "
                                    "return map, its multipliers and the verdict asymptotically stable / unstable / "

@@ -10,6 +10,7 @@ from ..errors import InputError, require_int_in, shown
 from ..io import atomic_write_bytes, check_output_file
 from ..simulation import run_scenario
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
+from .commands import command_help
 from .exit_codes import epilog
 
 SPEED_RANGE = (1e-3, 1e6)   # simulated seconds per second of animation
@@ -32,7 +33,7 @@ def _int(flag, text, low, high):
 def add_parser(sub):
     from ..plotting.animation import DEFAULT_FPS, MAX_FRAMES
 
-    p = sub.add_parser("animate", help="animate a run: wing, tether, forces, traces (.gif, .mp4, .html)",
+    p = sub.add_parser("animate", help=command_help("animate"),
                        epilog=epilog("animate"),
                        description="Animate a preset or scenario file: the wing (its chord line), the tether, the "
                                    "lift, drag and apparent-wind vectors, the ground station and a trail, beside "

@@ -7,11 +7,12 @@ import math
 from ..bench import run_bench, to_json
 from ..errors import InputError, require_int_in, shown
 from .common import EXIT_OK
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("bench", help="time both engines at matched accuracy and print the figures",
+    p = sub.add_parser("bench", help=command_help("bench"),
                        epilog=epilog("bench"),
                        description="Time rrs (3 sets), clrs and boom-fixed (4 cycles) with both engines, each at "
                                    "the loosest tolerance within --accuracy of scipy DOP853 at rtol 1e-12.")

@@ -8,11 +8,12 @@ from ..control import TorqueMaxBridle
 from ..errors import InputError
 from ..io import atomic_save_figure, atomic_write_text, check_output_file
 from .common import EXIT_OK, load_with_overrides, output_name, report_stream
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("bridle-table", help="compute, export and plot the torque-maximising bridle table",
+    p = sub.add_parser("bridle-table", help=command_help("bridle-table"),
                        epilog=epilog("bridle-table"),
                        description="The quasi-static law of section 2.4 for a rigid-boom scenario with "
                                    "bridle.law: torque-max (grid from its bridle.table_* keys).")

@@ -4,17 +4,18 @@ from __future__ import annotations
 
 from ..scenario import load_preset, parameters_markdown, preset_names
 from .common import EXIT_OK
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parsers(sub):
-    p = sub.add_parser("presets", help="list the presets, one line each", epilog=epilog("presets"))
+    p = sub.add_parser("presets", help=command_help("presets"), epilog=epilog("presets"))
     p.set_defaults(func=presets)
-    p = sub.add_parser("show", help="print a preset as a complete scenario file that can be edited and run",
+    p = sub.add_parser("show", help=command_help("show"),
                        epilog=epilog("show"))
     p.add_argument("preset", metavar="PRESET")
     p.set_defaults(func=show)
-    p = sub.add_parser("parameters", help="print the reference of every scenario key (Markdown)",
+    p = sub.add_parser("parameters", help=command_help("parameters"),
                        epilog=epilog("parameters"))
     p.set_defaults(func=parameters)
 

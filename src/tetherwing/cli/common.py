@@ -9,9 +9,7 @@ from ..io import STDOUT, parse_value
 from ..scenario import load
 from ..scenario.schema import schema_names
 
-EXIT_OK = 0
-EXIT_INCOMPLETE = 1
-EXIT_BAD_INPUT = 2
+from .exit_codes import EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_OK, fail  # noqa: F401 (the commands' names)
 
 
 def parse_assignments(items, flag="--set"):
@@ -32,12 +30,6 @@ def load_with_overrides(spec, assignments, engine=None):
     if engine is not None:
         updates["solver.engine"] = engine
     return scenario.with_updates(updates) if updates else scenario
-
-
-def fail(message):
-    """Print the one line of a refusal (every long word cut, unprintable characters escaped); exit status 2."""
-    print(f"tetherwing: error: {printable(bounded(message))}", file=sys.stderr)
-    return EXIT_BAD_INPUT
 
 
 def report_stream(*outputs):

@@ -6,6 +6,20 @@ any work where it can be known then), 130 interrupted (Ctrl-C). What 0 and 1 mea
 
 from __future__ import annotations
 
+import sys
+
+from ..errors import bounded, printable
+
+EXIT_OK = 0
+EXIT_INCOMPLETE = 1
+EXIT_BAD_INPUT = 2
+
+
+def fail(message):
+    """Print the one line of a refusal (every long word cut, unprintable characters escaped); exit status 2."""
+    print(f"tetherwing: error: {printable(bounded(message))}", file=sys.stderr)
+    return EXIT_BAD_INPUT
+
 COMMON = "2 bad input (one stderr line naming the option or file and what it accepts); 130 interrupted"
 
 EXIT_CODES = {

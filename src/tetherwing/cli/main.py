@@ -5,14 +5,12 @@ from __future__ import annotations
 import argparse
 import sys
 
+from importlib import import_module
+
 from .. import __version__
 from ..errors import InputError
-from . import analyze, animate, bench, bridle, catalog, optimize, power_curve, reproduce, robustness, run, schema, sweep
-from .common import fail
-
-COMMANDS = (run.add_parser, catalog.add_parsers, bridle.add_parser, sweep.add_parsers, bench.add_parser, reproduce.add_parser,
-            optimize.add_parser, power_curve.add_parser, robustness.add_parser, analyze.add_parser, animate.add_parser,
-            schema.add_parser)
+from .commands import COMMANDS, SIMULATING
+from .exit_codes import fail
 
 
 _ARGV = []  # the command line being parsed, so that its own text is never quoted back (see _Parser.error)
@@ -52,15 +50,32 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(fail(f"{message} (see {self.prog} --help)"))
 
 
-def build_parser():
+def build_parser(only=None):
+    """The command line's parser: every command's (``only`` None), or the commands of ``only`` (names) in full and
+    the others by name and help alone, so that a run imports its own command's module and no other."""
     parser = _Parser(prog="tetherwing", description="Simulate 2D tethered wings for airborne wind energy "
                      "(rigid boom and reeled tether), after Ramesh (2014).")
     parser.add_argument("--version", action="version", version=f"tetherwing {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
-    for add in COMMANDS:
-        add(sub)
+    modules = [m for m, _ in COMMANDS.values()] if only is None else [COMMANDS[n][0] for n in only]
+    done = set()
+    for module in dict.fromkeys(modules):
+        cli = import_module(f".{module}", __package__)
+        (getattr(cli, "add_parser", None) or cli.add_parsers)(sub)
+        done.update(n for n, (m, _) in COMMANDS.items() if m == module)
+    for name, (_, help_) in COMMANDS.items():
+        if name not in done:
+            sub.add_parser(name, help=help_, add_help=False)
     return parser
+
+
+def _command_of(argv):
+    """The command named on the command line, or None (options only, or a name no command has)."""
+    for word in argv:
+        if not word.startswith("-"):
+            return word if word in COMMANDS else None
+    return None
 
 
 def _compile_notice(what):
@@ -80,11 +95,11 @@ def _printable_streams():
 
 def main(argv=None):
     _printable_streams()
-    parser = build_parser()
     _ARGV[:] = list(sys.argv[1:] if argv is None else argv)
+    command = _command_of(_ARGV)
+    parser = build_parser(only=() if command is None else (command,))
     args = parser.parse_args(argv)
-    if args.command in ("run", "sweep", "optimize", "analyze", "reproduce", "bench", "power-curve", "robustness",
-                        "animate"):
+    if args.command in SIMULATING:
         from ..engines import compiled
         compiled.ON_COMPILE = _compile_notice
     try:

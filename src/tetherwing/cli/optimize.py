@@ -10,11 +10,12 @@ from ..optimize import METHODS, QUANTITIES, optimize, scenario_path
 from ..optimize.quantities import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..sweep.spec import vary_flag
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("optimize", help="optimise parameters (DE, CMA-ES, Nelder-Mead) under constraints",
+    p = sub.add_parser("optimize", help=command_help("optimize"),
                        epilog=epilog("optimize"),
                        description="Maximise an objective of a preset or scenario over --vary bounds, under "
                                    "--constraint bounds; writes the optimum as a scenario file.")

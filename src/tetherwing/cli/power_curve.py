@@ -19,11 +19,12 @@ from ..power_curve import (annual_energy, curve_summary, parse_rayleigh, parse_w
 from ..sweep.store import _pandas, write_table
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
 from .optimize import _bounds
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("power-curve", help="power curve over wind speed (re-optimised per speed) and annual energy",
+    p = sub.add_parser("power-curve", help=command_help("power-curve"),
                        epilog=epilog("power-curve"),
                        description="Run or optimise a preset or scenario at each wind speed of --wind START:STOP:N "
                                    "and write the power curve (table, awesIO YAML, figure, the scenario of each "

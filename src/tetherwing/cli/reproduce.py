@@ -4,11 +4,12 @@ from __future__ import annotations
 
 from ..io import check_output_dir, check_side_dir
 from .common import EXIT_OK
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("reproduce", help="write the reproduction report (Markdown, HTML, figures, data)",
+    p = sub.add_parser("reproduce", help=command_help("reproduce"),
                        epilog=epilog("reproduce"),
                        description="Every table and figure of chapters 2-4 and Appendix B B.2, computed by "
                                    "tetherwing, side by side with what the thesis publishes.")

@@ -9,11 +9,12 @@ from ..results import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..engines import ENGINES
 from ..io import atomic_save_figure
 from .common import EXIT_OK, load_with_overrides
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("robustness", help="average power over seeded IEC turbulence, against the steady wind",
+    p = sub.add_parser("robustness", help=command_help("robustness"),
                        epilog=epilog("robustness"),
                        description="Fly a preset or scenario in --seeds turbulent winds (wind.model: turbulence at "
                                    "its wind.speed_m_s) and report the mean, spread and failures against the steady "

@@ -13,11 +13,12 @@ from ..sampling import MAX_DT_S, MIN_DT_S, check_dt
 from ..simulation import run_scenario
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides, output_name, report_stream
 from .text_report import summary
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("run", help="simulate a preset or scenario file", epilog=epilog("run"),
+    p = sub.add_parser("run", help=command_help("run"), epilog=epilog("run"),
                        description="Simulate a preset or scenario file and print the verdict and average power.")
     p.add_argument("scenario", metavar="PRESET|FILE", help="preset name (see 'tetherwing presets') or YAML file")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",

@@ -7,11 +7,12 @@ import json
 from ..io import STDOUT, atomic_write_text, check_output_file
 from ..scenario import scenario_json_schema
 from .common import EXIT_OK, output_name
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("schema", help="print the JSON Schema of scenario files (for editors)", epilog=epilog("schema"),
+    p = sub.add_parser("schema", help=command_help("schema"), epilog=epilog("schema"),
                        description="JSON Schema (draft 2020-12) of scenario files, generated from the scenario "
                                    "schema: every key with its type, unit, range, choices and default; unknown "
                                    "keys refused; the sections chosen by system and schedule.kind.")

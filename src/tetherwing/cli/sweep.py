@@ -13,11 +13,12 @@ from ..io import atomic_save_figure, check_output_file
 from ..sweep import EXECUTORS, make_spec, parse_vary, read_table, run_sweep
 from ..sweep.store import csv_text
 from .common import EXIT_OK, load_with_overrides
+from .commands import command_help
 from .exit_codes import epilog
 
 
 def add_parsers(sub):
-    p = sub.add_parser("sweep", help="run a parameter sweep (grid, random or Latin hypercube), resumable",
+    p = sub.add_parser("sweep", help=command_help("sweep"),
                        epilog=epilog("sweep"),
                        description="Evaluate a preset or scenario over a grid of keys (or random/LHS samples "
                                    "within bounds), in parallel; results are written incrementally.")
@@ -38,7 +39,7 @@ def add_parsers(sub):
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(func=sweep_main)
 
-    p = sub.add_parser("plot-sweep", help="plot a sweep: curves against one key, or a map over two",
+    p = sub.add_parser("plot-sweep", help=command_help("plot-sweep"),
                        epilog=epilog("plot-sweep"),
                        description="1D: a column against --x, one line per value of --y; 2D (--map): a heatmap "
                                    "over --x and --y. Failed points are marked, not hidden.")

@@ -18,6 +18,10 @@ non-finite state is then a named failure of the run (``non_finite``), never a tr
 
 from numba import njit
 
+from ..compile_cache import install as _install_compile_cache
+
+_install_compile_cache()  # before any compiled function is decorated: every one is decorated through this module
+
 kernel = njit(cache=True, _nrt=False, error_model="numpy")
 inlined = njit(cache=True, inline="always", error_model="numpy")
 allocating = njit(cache=True, error_model="numpy")
