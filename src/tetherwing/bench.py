@@ -188,6 +188,20 @@ def _first_result(env):
     return wall, float(proc.stdout.strip())
 
 
+_HELP = ("import sys, contextlib, io\nfrom tetherwing.cli.main import main\nwith contextlib.redirect_stdout(io.StringIO()):\n"
+         "    try:\n        main(['--help'])\n    except SystemExit:\n        pass")
+
+
+def _process_time(code):
+    """Seconds of a new interpreter running ``code``, start to exit."""
+    t0 = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise RuntimeError(proc.stderr.strip().splitlines()[-1])
+    return wall
+
+
 def _range(values):
     return {"min": float(min(values)), "median": float(np.median(values)), "max": float(max(values)),
             "runs": len(values)}
@@ -205,6 +219,11 @@ def startup_times(log=print, cold=True, warm_repeats=3):
         env = dict(os.environ, NUMBA_CACHE_DIR=cache) if cold else dict(os.environ)
         runs = {"cold": [_first_result(env)]} if cold else {}
         runs["warm"] = [_first_result(env) for _ in range(warm_repeats)]
+    for label, code in (("help", _HELP), ("import", "import tetherwing")):
+        times = [_process_time(code) for _ in range(max(warm_repeats, 5))]
+        out[label] = {"process_s": _range(times)}
+        log(f"{'tetherwing --help' if label == 'help' else 'import tetherwing'} in a new process ({len(times)} runs, "
+            f"min-median-max): {min(times):.3f}-{np.median(times):.3f}-{max(times):.3f} s")
     for label, values in runs.items():
         out[label] = {"process_s": _range([v[0] for v in values]), "in_process_s": _range([v[1] for v in values])}
         p, q = out[label]["process_s"], out[label]["in_process_s"]
