@@ -459,23 +459,37 @@ class ScipyEngine(Engine):
         ys[:, 0], ys[:, -1] = y0, y1
         power = np.array([aux(grid[k], ys[:, k])[A_POWER] for k in range(grid.size)])
         out.energy_thesis[i] = trapezoid(grid, power)
-        # tension extremes: step ends plus tension_points samples per step; where an inner sample beats both
-        # ends, the extremum is found by a bounded scalar search on the dense output
+        # tension extremes: step ends, tension_points samples per step and a probe a hair inside each end; an
+        # extremum is inside the step where a sample beats its neighbours or a probe beats its end and the
+        # sample next to it, and is found there by a bounded scalar search on the dense output (as the compiled
+        # engine's measures.tension_range does)
         steps = dense.steps
         n = plan.run.tension_points
         frac = np.linspace(0.0, 1.0, n + 2)
         tt = (steps[:-1, None] + np.diff(steps)[:, None] * frac[None, :])
         tension = np.array([[aux(x)[A_TENSION] for x in row] for row in tt])
-        ext = [aux(t0, y0)[A_TENSION], aux(t1, y1)[A_TENSION], float(tension.min()), float(tension.max())]
+        tension[0, 0], tension[-1, -1] = aux(t0, y0)[A_TENSION], aux(t1, y1)[A_TENSION]
+        ext = [float(tension.min()), float(tension.max())]
+
+        def search(sign, a, b):
+            r = minimize_scalar(lambda x: -sign * aux(x)[A_TENSION], bounds=(a, b), method="bounded",
+                                options={"xatol": 1e-9 * max(abs(t0), 1.0)})
+            ext.append(-sign * r.fun)
         # a phase cut by its budget has taken tens of thousands of steps: a search per step would cost more than
         # they did, so its extremes are the sampled ones (no preset's phase ends so)
-        for k, row in enumerate(tension if verdict != OUTCOME_STEP_BUDGET else ()):
+        for k, row in enumerate(tension if (verdict != OUTCOME_STEP_BUDGET and n > 0) else ()):
+            delta = 1e-6 * (tt[k, -1] - tt[k, 0])
+            # the phase's pieces are one smooth integration here (a step never spans an event): the start's probe
+            # is that of the step itself
+            probes = (aux(tt[k, 0] + delta)[A_TENSION], aux(tt[k, -1] - delta)[A_TENSION])
             for sign in (1.0, -1.0):
-                q = int(np.argmax(sign * row))
-                if 0 < q < n + 1:
-                    r = minimize_scalar(lambda x: -sign * aux(x)[A_TENSION], bounds=(tt[k, q - 1], tt[k, q + 1]),
-                                        method="bounded", options={"xatol": 1e-9 * max(abs(t0), 1.0)})
-                    ext.append(-sign * r.fun)
+                for q in range(1, n + 1):
+                    if sign * row[q] > sign * row[q - 1] and sign * row[q] > sign * row[q + 1]:
+                        search(sign, tt[k, q - 1], tt[k, q + 1])
+                if sign * probes[0] > sign * row[0] and sign * probes[0] > sign * row[1]:
+                    search(sign, tt[k, 0], tt[k, 1])
+                if sign * probes[1] > sign * row[-1] and sign * probes[1] > sign * row[-2]:
+                    search(sign, tt[k, -2], tt[k, -1])
         out.tension_min[i] = float(np.min(ext))
         out.tension_max[i] = float(np.max(ext))
         at_steps = np.array([aux(s) for s in steps] + [aux(t0, y0), aux(t1, y1)])

@@ -19,16 +19,10 @@ def _tension_at(x, t, h, y, model, phase, piece, work):
 
 
 @kernel
-def _tension_extremum(sign, t, h, t_cut, q, n, v_q, y, model, phase, piece, watch, work):
-    """Extremum of T (sign +1: maximum, -1: minimum) between samples q-1 and q+1 of the step.
-
-    Brent's minimisation of -sign * T (``events.brent_min``) from sample q (value ``v_q``).
-    Returns (T there [N], evaluations).
-    """
-    a = t + (t_cut - t) * (q - 1) / (n + 1)
-    b = t + (t_cut - t) * (q + 1) / (n + 1)
-    x = t + (t_cut - t) * q / (n + 1)
-    _, fx, evals = brent_min(R_TENSION, -sign, a, b, x, -sign * v_q, t, h, y, model, phase, piece, watch, work)
+def _tension_extremum(sign, a, b, x, v_x, t, h, y, model, phase, piece, watch, work):
+    """Extremum of T (sign +1: maximum, -1: minimum) on [a, b] inside the step [t, t + h], by Brent's minimisation
+    of -sign * T (``events.brent_min``) from x (value ``v_x``). Returns (T there [N], evaluations)."""
+    _, fx, evals = brent_min(R_TENSION, -sign, a, b, x, -sign * v_x, t, h, y, model, phase, piece, watch, work)
     return -sign * fx, evals
 
 
@@ -36,27 +30,51 @@ def _tension_extremum(sign, t, h, t_cut, q, n, v_q, y, model, phase, piece, watc
 def tension_range(t, h, t_cut, tension, tension_cut, n_points, y, model, phase, piece, watch, work):
     """Lowest and highest tension [N] inside the step [t, t_cut] (ends excluded), and the evaluations used.
 
-    ``n_points`` equally spaced samples of the dense output; where one beats both step ends the
-    extremum is inside the step and is located by Brent's method.
+    ``n_points`` equally spaced samples of the dense output, and a probe a hair inside each end (where the
+    tension turns there). An extremum is inside the step where a sample beats its neighbours, or where a probe
+    beats both its end and the sample next to it (T moves away from the end and comes back past it by that
+    sample: the extremum lies between, however close to the end); each is located by Brent's method.
     """
-    lo_q, lo_v, hi_q, hi_v = np.int64(-1), tension, np.int64(-1), tension  # int64: a literal -1 compiles twice
-    n = 0
-    for q in range(1, n_points + 1):
-        tq = t + (t_cut - t) * q / (n_points + 1)
-        tq_tension = _tension_at(tq, t, h, y, model, phase, piece, work)
-        n += 1
-        if tq_tension < lo_v:
-            lo_q, lo_v = q, tq_tension
-        if tq_tension > hi_v:
-            hi_q, hi_v = q, tq_tension
-    if hi_q > 0 and hi_v > tension_cut:
-        v, nq = _tension_extremum(1.0, t, h, t_cut, hi_q, n_points, hi_v, y, model, phase, piece, watch, work)
-        n += nq
-        hi_v = max(hi_v, v)
-    if lo_q > 0 and lo_v < tension_cut:
-        v, nq = _tension_extremum(-1.0, t, h, t_cut, lo_q, n_points, lo_v, y, model, phase, piece, watch, work)
-        n += nq
-        lo_v = min(lo_v, v)
+    span = t_cut - t
+    delta = 1e-6 * span
+    probe_a = _tension_at(t + delta, t, h, y, model, phase, piece, work)
+    probe_b = _tension_at(t_cut - delta, t, h, y, model, phase, piece, work)
+    n = 2
+    lo_v, hi_v = tension, tension
+    prev2, prev1 = tension, tension  # the two points before the current one, along start, samples, end
+    first = last = tension
+    for q in range(1, n_points + 2):
+        tq = t_cut if q == n_points + 1 else t + span * q / (n_points + 1)
+        if q == n_points + 1:
+            v = tension_cut
+        else:
+            v = _tension_at(tq, t, h, y, model, phase, piece, work)
+            n += 1
+            if q == 1:
+                first = v
+            last = v
+        if q >= 2:  # the previous point, sample q - 1, against its neighbours
+            x = t + span * (q - 1) / (n_points + 1)
+            below = t + span * (q - 2) / (n_points + 1)
+            for sign in (1.0, -1.0):
+                if sign * prev1 > sign * prev2 and sign * prev1 > sign * v:
+                    e, ne = _tension_extremum(sign, below, tq, x, prev1, t, h, y, model, phase, piece, watch, work)
+                    n += ne
+                    lo_v, hi_v = min(lo_v, e), max(hi_v, e)
+            lo_v, hi_v = min(lo_v, prev1), max(hi_v, prev1)
+        prev2, prev1 = prev1, v
+    s1 = t + span / (n_points + 1)
+    sn = t + span * n_points / (n_points + 1)
+    for sign in (1.0, -1.0):
+        if sign * probe_a > sign * tension and sign * probe_a > sign * first:
+            e, ne = _tension_extremum(sign, t, s1, t + delta, probe_a, t, h, y, model, phase, piece, watch, work)
+            n += ne
+            lo_v, hi_v = min(lo_v, e), max(hi_v, e)
+        if sign * probe_b > sign * tension_cut and sign * probe_b > sign * last:
+            e, ne = _tension_extremum(sign, sn, t_cut, t_cut - delta, probe_b, t, h, y, model, phase, piece, watch,
+                                      work)
+            n += ne
+            lo_v, hi_v = min(lo_v, e), max(hi_v, e)
     return lo_v, hi_v, n
 
 

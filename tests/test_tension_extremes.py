@@ -1,0 +1,34 @@
+"""The tension extremes of a phase are where the tension has them, however close to a step's end.
+
+Truth: issue 22 ("Correctness"): ``rrs`` reported 347.289 N at the default tolerance against 347.3885 N from a
+tight reference: in the reel-out phases the maximum lay between a step's last sample and its end, below the end
+value at no sample. A probe a hair inside each step end now sees the tension turn there (engines'
+``tension_range``). Reference: the compiled engine at rtol = atol = 1e-13 with 20 samples a step (its steps many
+and short, sampled densely: its search does not lean on the probes).
+"""
+
+import dataclasses
+
+import pytest
+
+import tetherwing as tw
+
+
+@pytest.fixture(scope="module")
+def rrs():
+    built = tw.load_preset("rrs").with_updates({"sets": 1}).build()
+    tight = dataclasses.replace(built.solver, rtol=1e-13, atol=1e-13, tension_points=20)
+    ref = tw.simulate(built.system, built.schedule, built.initial, solver=tight, engine="compiled", record=False)
+    return built, ref
+
+
+@pytest.mark.parametrize("engine", ["compiled", "scipy"])
+def test_every_phases_tension_extremes_match_the_tight_reference(rrs, engine):
+    built, ref = rrs
+    res = tw.simulate(built.system, built.schedule, built.initial, solver=built.solver, engine=engine, record=False)
+    for got, want in zip(res.phases, ref.phases):
+        # the default rtol 1e-10 moves the trajectory itself by some 1e-9 of the tension's scale: the bound is that,
+        # not the search's (which missed the maximum by up to 2e-4)
+        scale = 5e-9 * max(abs(want.tension_max_N), abs(want.tension_min_N))
+        assert got.tension_max_N == pytest.approx(want.tension_max_N, rel=0, abs=scale), got.index
+        assert got.tension_min_N == pytest.approx(want.tension_min_N, rel=0, abs=scale), got.index
