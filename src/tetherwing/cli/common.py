@@ -4,14 +4,12 @@ from __future__ import annotations
 
 import sys
 
-from ..errors import InputError, bounded, named, printable, shown
+from ..errors import InputError, named, shown
 from ..io import STDOUT, parse_value
 from ..scenario import load
 from ..scenario.schema import schema_names
 
-EXIT_OK = 0
-EXIT_INCOMPLETE = 1
-EXIT_BAD_INPUT = 2
+from .exit_codes import EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_OK, fail  # noqa: F401 (the commands' names)
 
 
 def parse_assignments(items, flag="--set"):
@@ -44,12 +42,6 @@ def add_reeling_factors(parser):
                              "scenario's own wind speed, before --set: the schedule then scales with the wind "
                              "(--set wind.speed_m_s=8), the return stroke's derived speeds following "
                              "(Scenario.with_reeling_factors)")
-
-
-def fail(message):
-    """Print the one line of a refusal (every long word cut, unprintable characters escaped); exit status 2."""
-    print(f"tetherwing: error: {printable(bounded(message))}", file=sys.stderr)
-    return EXIT_BAD_INPUT
 
 
 def report_stream(*outputs):
