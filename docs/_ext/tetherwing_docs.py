@@ -57,20 +57,30 @@ def slug(title):
     return re.sub(r"[^a-z0-9]+", "-", title.lower()).strip("-")
 
 
+def _prose_lines(text):
+    """(line, whether it is prose) for each line of a Markdown text: fenced code blocks and their fences are not."""
+    fence = None
+    for line in text.splitlines():
+        stripped = line.lstrip()
+        if fence is None and stripped[:3] in ("```", "~~~"):
+            fence = stripped[:3]
+            yield line, False
+        elif fence is not None:
+            if stripped.startswith(fence):
+                fence = None
+            yield line, False
+        else:
+            yield line, True
+
+
 def readme_sections(text):
     """[(level, title, own lines)] of a Markdown text; the text before the first ``##`` is ``(1, "", lines)``.
 
     Headings inside fenced code blocks are code, not headings.
     """
     sections = [(1, "", [])]
-    fence = None
-    for line in text.splitlines():
-        stripped = line.lstrip()
-        if fence is None and stripped[:3] in ("```", "~~~"):
-            fence = stripped[:3]
-        elif fence is not None and stripped.startswith(fence):
-            fence = None
-        elif fence is None:
+    for line, prose in _prose_lines(text):
+        if prose:
             m = re.match(r"(#{2,6}) (.+?)\s*#*\s*$", line)
             if m:
                 sections.append((len(m.group(1)), m.group(2), []))
@@ -86,14 +96,9 @@ def run_in_headings(text, level=2):
     """A README section for the site: a paragraph that opens with a bold run-in title (``**Turbulence** (...)``)
     gets a heading of that title before it, so that the sidebars list it among the page's sections (the README
     keeps its bold titles; fenced code and lists are left alone)."""
-    out, fence, blank = [], None, True
-    for line in text.splitlines():
-        stripped = line.lstrip()
-        if fence is None and stripped[:3] in ("```", "~~~"):
-            fence = stripped[:3]
-        elif fence is not None and stripped.startswith(fence):
-            fence = None
-        elif fence is None and blank:
+    out, blank = [], True
+    for line, prose in _prose_lines(text):
+        if prose and blank:
             m = RUN_IN.match(line)
             if m:
                 out += ["#" * level + " " + m.group(1).rstrip(" .:"), ""]
