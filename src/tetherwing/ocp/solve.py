@@ -1,0 +1,355 @@
+"""The multi-start solve: the scenario's simulated cycle as the first guess, IPOPT from several starts, the best kept.
+
+IPOPT stops at local optima on this problem, so one answer from one start says little. The starts are:
+
+1. the guess: the scenario's own schedule simulated (``guess.cycle_of_result``), or a previous solution
+   (``--init FILE``), at its own period (or ``--period-guess``);
+2. where T_min bounds the tension: a continuation in T_min, which solves the problem with the tension free
+   from the guess and then raises T_min step by step (``CONTINUATION_STEPS``, geometrically closer to the
+   target) from that optimum's least tension up to T_min, each step from the last one's solution;
+3. the guess stretched to other periods (``guess.PERIOD_FACTORS``), then the guess with seeded smooth
+   perturbations of its controls.
+
+The best converged start is the result; the spread of the converged starts' powers and each start's IPOPT
+status, iterations and time are reported. A start that does not converge is a named verdict
+(``verdicts``), never an exception.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+
+from ..errors import InputError
+from .bounds import resolve
+from .guess import Start, cycle_of_result, cycle_of_solution, guess_grid, variants
+from .parameters import physics_of
+from .polars import SmoothPolar, mirror_symmetric
+from .settings import OcpSettings, check
+from .verdicts import CONVERGED, overall, verdict_of_status
+
+CONTINUATION_STEPS = 12      # T_min steps of the continuation start
+CONTINUATION_CLOSEST = 0.005  # its next-to-last step is this fraction of the first gap below T_min
+
+
+@dataclass
+class StartRecord:
+    """One start: how it was made, IPOPT's status and verdict, its cost and its optimum."""
+
+    label: str
+    status: str
+    verdict: str
+    iterations: int
+    seconds: float
+    average_power_W: Optional[float]
+    period_s: Optional[float]
+    max_violation: Optional[float]
+    message: str = ""
+    solves: int = 1
+    w: Optional[np.ndarray] = field(default=None, repr=False)
+
+    @property
+    def converged(self):
+        return self.verdict in CONVERGED
+
+    def to_dict(self):
+        return {k: v for k, v in self.__dict__.items() if k != "w"}
+
+
+@dataclass
+class Problem:
+    """Everything built for one scenario and settings, before any start is solved."""
+
+    scenario: object
+    built: object
+    settings: OcpSettings
+    phys: object
+    bounds: object
+    polar: SmoothPolar
+    deviation: object
+    thesis: object
+    cycle: object
+    init_cycle: object
+    period_guess_s: float
+    form: object
+    trans: object
+    power_scale_W: float
+    build_seconds: float
+
+
+def _scales(phys, bounds, cycle, power_scale):
+    return dict(theta_dot=max(1e-3, float(np.max(np.abs(cycle.theta_dot)))),
+                length=(bounds.length_max_m if math.isfinite(bounds.length_max_m) else
+                        max(1.0, float(np.max(cycle.length)))) if not phys.boom else phys.boom_length_m,
+                power=power_scale, force=3.0 * power_scale / phys.wind_speed_m_s, period=cycle.period_s)
+
+
+def prepare(scenario, settings=None, init=None, thesis=None):
+    """Build the problem (no solve): check the settings, simulate the scenario's schedule, resolve the bounds,
+    fit the smooth polar, transcribe.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    settings : OcpSettings, optional
+    init : (dict, str), optional
+        A previous solution's JSON data and where it came from (``--init FILE``).
+    thesis : Result, optional
+        The scenario's simulated run, if already at hand.
+
+    Raises
+    ------
+    InputError
+        One line for a setting out of range, contradictory bounds or an effect the model does not have.
+    """
+    from ..simulation import run_scenario
+    from .formulation import Formulation
+    from .transcription import Transcription
+
+    t0 = time.perf_counter()
+    settings = check(settings or OcpSettings())
+    built = scenario.build()
+    phys = physics_of(built.system)
+    if phys.boom:
+        for name in ("reel_speed_max_m_s", "reel_accel_max_m_s2", "length_min_m", "length_max_m"):
+            if getattr(settings, name) is not None:
+                raise InputError(f"{name}: the rigid boom has no tether to reel; leave it out")
+        if not settings.tension_free and settings.tension_min_N != 0.0 or math.isfinite(settings.tension_max_N):
+            raise InputError("tension_min/tension_max: the rigid boom has no tether tension to bound; leave them out")
+        settings = settings.with_updates(tension_min_N="free")
+    if thesis is None:
+        thesis = run_scenario(scenario, record=True)
+    lengths = None
+    if not phys.boom and thesis.completed and thesis.timeseries is not None:
+        ls = np.asarray(thesis.timeseries["length_m"], dtype=float)
+        lengths = (float(np.min(ls)), float(np.max(ls)))
+    bounds = resolve(settings, phys, built.schedule, lengths)
+    polar = SmoothPolar(built.system.wing.polar, bounds.alpha_max_rad)
+    if settings.half and not mirror_symmetric(built.system.wing.polar, bounds.alpha_max_rad):
+        raise InputError(f"half period: polar {built.system.wing.polar.name!r} is not mirror symmetric (c_l odd, "
+                         "c_d even) over the allowed angles of attack, so no mirror-symmetric orbit exists; "
+                         "use the full period")
+    deviation = polar.deviation(phys.aspect_ratio, phys.span_efficiency, phys.lift_factor)
+    init_cycle = cycle_of_solution(*init) if init is not None else None
+    try:
+        cycle = cycle_of_result(thesis, built.schedule)
+    except InputError:
+        if init_cycle is None:
+            raise
+        cycle = init_cycle
+    first = init_cycle if init_cycle is not None else cycle
+    period = settings.period_guess_s if settings.period_guess_s is not None else first.period_s
+    power_scale = float(built.system.loyd_limit_W())
+    form = Formulation(phys, bounds, settings, polar.casadi_section(), _scales(phys, bounds, first, power_scale))
+    horizon = period / 2.0 if settings.half else period
+    stroke_theta = _stroke_theta(settings, built)
+    theta0 = -stroke_theta if settings.beta_control == "stroke" else 0.0
+    trans = Transcription(form, settings.intervals, settings.half, theta0, (horizon / 20.0, horizon * 20.0), horizon,
+                          power_scale)
+    return Problem(scenario=scenario, built=built, settings=settings, phys=phys, bounds=bounds, polar=polar,
+                   deviation=deviation, thesis=thesis, cycle=cycle, init_cycle=init_cycle, period_guess_s=period,
+                   form=form, trans=trans, power_scale_W=power_scale, build_seconds=time.perf_counter() - t0)
+
+
+def _stroke_theta(settings, built):
+    if settings.beta_control != "stroke":
+        return None
+    if settings.stroke_theta_rad is not None:
+        return float(settings.stroke_theta_rad)
+    ends = [abs(ph.end.value) for ph in built.schedule.phases if type(ph.end).__name__ == "ThetaReaches"
+            and ph.end.value != 0.0]
+    if not ends:
+        raise InputError("stroke_theta: the scenario's schedule has no stroke end angle; expected --stroke-theta-deg")
+    return max(ends)
+
+
+class Solver:
+    """IPOPT on a problem's NLP, with the bounds that continuation changes."""
+
+    def __init__(self, problem):
+        import casadi as ca
+
+        s = problem.settings
+        self.problem = problem
+        trans = problem.trans
+        opts = {"ipopt.linear_solver": "mumps", "ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
+                "ipopt.max_iter": int(s.max_iterations), "ipopt.tol": float(s.tolerance),
+                "ipopt.mu_strategy": "adaptive"}
+        if math.isfinite(s.time_limit_s):
+            opts["ipopt.max_wall_time"] = float(s.time_limit_s)
+        t0 = time.perf_counter()
+        self.nlp = ca.nlpsol("ocp", "ipopt", trans.nlp(), opts)
+        self.g = ca.Function("g", [trans.w], [trans.g])
+        self.setup_seconds = time.perf_counter() - t0
+        self.tension_rows = np.array([k == "tension" for k in trans.constraint_kinds])
+
+    def run(self, w0, lbg=None):
+        """Solve from ``w0``: (w, status, iterations, seconds, message)."""
+        trans = self.problem.trans
+        t0 = time.perf_counter()
+        try:
+            sol = self.nlp(x0=w0, lbx=trans.lbw, ubx=trans.ubw, lbg=trans.lbg if lbg is None else lbg, ubg=trans.ubg)
+        except RuntimeError as exc:  # a NaN at the first point and the like: CasADi raises instead of returning
+            return None, "ipopt_failed", 0, time.perf_counter() - t0, str(exc).splitlines()[0][:200]
+        stats = self.nlp.stats()
+        w = np.array(sol["x"], dtype=float).ravel()
+        return w, str(stats.get("return_status", "unknown")), int(stats.get("iter_count", 0)), \
+            time.perf_counter() - t0, ""
+
+    def violation(self, w, lbg=None):
+        """Largest violation of the NLP's (scaled) constraints and variable bounds at ``w``."""
+        trans = self.problem.trans
+        g = np.array(self.g(w), dtype=float).ravel()
+        lo = trans.lbg if lbg is None else lbg
+        v = np.concatenate([np.maximum(lo - g, 0.0), np.maximum(g - trans.ubg, 0.0),
+                            np.maximum(trans.lbw - w, 0.0), np.maximum(w - trans.ubw, 0.0)])
+        return float(np.max(v)) if v.size else 0.0
+
+    def tension_min(self, w):
+        """Least tension over the grid's points [N]."""
+        trans = self.problem.trans
+        out = trans.outputs(trans.unpack(w))
+        return float(np.min(out["tension"]))
+
+
+def _record(solver, label, w, status, iterations, seconds, message, solves=1):
+    problem = solver.problem
+    verdict = verdict_of_status(status) if status != "ipopt_failed" else "ipopt_failed"
+    if w is None or not np.all(np.isfinite(w)):
+        return StartRecord(label, status, verdict if w is None else "non_finite", iterations, seconds, None, None,
+                           None, message, solves)
+    grid = problem.trans.unpack(w)
+    power = _average_power(problem, grid)
+    period = 2.0 * grid.horizon_s if problem.settings.half else grid.horizon_s
+    return StartRecord(label, status, verdict, iterations, seconds, power, period, solver.violation(w), message,
+                       solves, w)
+
+
+def _average_power(problem, grid):
+    """E(T_h) / T_h [W]: the objective's average power (electrical where a winch is modelled)."""
+    xi = {v.name: k for k, v in enumerate(problem.form.states)}
+    return float(grid.x[xi["energy"], -1] / grid.horizon_s)
+
+
+def _continuation(solver, w0, label):
+    """The continuation start (see the module docstring)."""
+    problem = solver.problem
+    t_min = problem.bounds.tension_min_N
+    rows = solver.tension_rows
+    scale = next(c.scale for c in problem.form.path_constraints if c.name == "tension")
+    lbg = problem.trans.lbg.copy()
+    lbg[rows] = -np.inf
+    w, status, iterations, seconds, message = solver.run(w0, lbg)
+    solves = 1
+    if w is None or verdict_of_status(status) not in CONVERGED:
+        return _record(solver, label, w, status, iterations, seconds, message or "the tension-free solve failed")
+    t_start = solver.tension_min(w)
+    if t_start < t_min:
+        ratio = CONTINUATION_CLOSEST ** (1.0 / (CONTINUATION_STEPS - 1))
+        targets = [t_min - (t_min - t_start) * ratio ** k for k in range(1, CONTINUATION_STEPS)] + [t_min]
+        for target in targets:
+            lbg[rows] = target / scale
+            w_next, status, it, sec, message = solver.run(w, lbg)
+            iterations += it
+            seconds += sec
+            solves += 1
+            if w_next is None:
+                break
+            w = w_next
+            if verdict_of_status(status) not in CONVERGED:
+                break
+    else:
+        status = "Solve_Succeeded"  # the tension-free optimum meets T_min: it is this problem's optimum too
+    return _record(solver, label, w, status, iterations, seconds, message, solves)
+
+
+@dataclass
+class OcpResult:
+    """A solved problem: every start, the best one and what places it (``solution`` writes it out)."""
+
+    problem: Problem
+    starts: List[StartRecord]
+    best: Optional[int]
+    verdict: str
+    setup_seconds: float
+
+    @property
+    def best_start(self):
+        return None if self.best is None else self.starts[self.best]
+
+    @property
+    def average_power_W(self):
+        b = self.best_start
+        return None if b is None else b.average_power_W
+
+    @property
+    def period_s(self):
+        b = self.best_start
+        return None if b is None else b.period_s
+
+    def grid(self):
+        """The best start's ``transcription.Grid`` (None without a converged start)."""
+        b = self.best_start
+        return None if b is None else self.problem.trans.unpack(b.w)
+
+    def spread(self):
+        """(least, largest) average power of the converged starts [W], and how many converged."""
+        powers = [s.average_power_W for s in self.starts if s.converged and s.average_power_W is not None]
+        if not powers:
+            return None, None, 0
+        return min(powers), max(powers), len(powers)
+
+
+def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=None):
+    """Solve the periodic optimal-control problem of ``scenario`` from several starts.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    settings : OcpSettings, optional
+    init : (dict, str), optional
+        A previous solution (its JSON data, and its origin for messages) to start from first.
+    thesis : Result, optional
+        The scenario's simulated run, if already at hand.
+    progress : callable, optional
+        Called with each ``StartRecord`` as it finishes.
+
+    Returns
+    -------
+    OcpResult
+    """
+    problem = prepare(scenario, settings, init, thesis)
+    solver = Solver(problem)
+    s = problem.settings
+    trans, phys = problem.trans, problem.phys
+    stroke_theta = -trans.theta0 if s.beta_control == "stroke" else None
+    seeds = [c for c in (problem.init_cycle, problem.cycle) if c is not None]
+    if problem.init_cycle is not None and problem.init_cycle is problem.cycle:
+        seeds = [problem.cycle]
+    first = seeds[0]
+    plan = [("guess", Start(c, problem.period_guess_s, "guess" if c is first and problem.init_cycle is None else
+                            ("previous solution" if c is problem.init_cycle else "simulated cycle")))
+            for c in seeds]
+    if not phys.boom and math.isfinite(problem.bounds.tension_min_N):
+        plan.append(("continuation", Start(first, problem.period_guess_s,
+                                           "continuation in T_min from the tension-free optimum")))
+    for st in variants(first, s.starts + 8, s.seed, problem.period_guess_s, problem.bounds.reel_speed_max_m_s)[1:]:
+        plan.append(("guess", st))
+    records = []
+    for kind, st in plan[:s.starts]:
+        w0 = trans.pack(guess_grid(trans, st, phys, stroke_theta))
+        if kind == "continuation":
+            rec = _continuation(solver, w0, st.label)
+        else:
+            rec = _record(solver, st.label, *solver.run(w0))
+        records.append(rec)
+        if progress is not None:
+            progress(rec)
+    converged = [k for k, r in enumerate(records) if r.converged and r.average_power_W is not None]
+    best = max(converged, key=lambda k: records[k].average_power_W) if converged else None
+    return OcpResult(problem=problem, starts=records, best=best, verdict=overall([r.verdict for r in records]),
+                     setup_seconds=solver.setup_seconds)
