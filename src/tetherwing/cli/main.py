@@ -7,12 +7,13 @@ import sys
 
 from .. import __version__
 from ..errors import InputError
-from . import analyze, animate, bench, bridle, catalog, optimize, power_curve, reproduce, robustness, run, schema, sweep
+from . import (analyze, animate, bench, bridle, catalog, optimal_control, optimize, power_curve, reproduce, robustness,
+               run, schema, sweep)
 from .common import fail
 
 COMMANDS = (run.add_parser, catalog.add_parsers, bridle.add_parser, sweep.add_parsers, bench.add_parser, reproduce.add_parser,
-            optimize.add_parser, power_curve.add_parser, robustness.add_parser, analyze.add_parser, animate.add_parser,
-            schema.add_parser)
+            optimize.add_parser, optimal_control.add_parser, power_curve.add_parser, robustness.add_parser,
+            analyze.add_parser, animate.add_parser, schema.add_parser)
 
 
 class _Parser(argparse.ArgumentParser):
