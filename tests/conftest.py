@@ -26,6 +26,21 @@ def rad(x):
     return math.radians(x)
 
 
+def require_ocp():
+    """Skip a test of the optimal-control extra when CasADi is missing, except where the environment variable
+    TETHERWING_REQUIRE_OCP is set (.ci/run's step that installs the extra), where that is a failure.
+
+    Not CI: .ci/run's first test run has no extra installed and must pass; its OCP step sets this variable.
+    """
+    import importlib.util
+
+    if importlib.util.find_spec("casadi") is not None:
+        return
+    if os.environ.get("TETHERWING_REQUIRE_OCP"):
+        pytest.fail("casadi (the extra tetherwing[ocp]) is missing where TETHERWING_REQUIRE_OCP is set")
+    pytest.skip("casadi (the extra tetherwing[ocp]) is not installed")
+
+
 def require(available, what):
     """Skip when an optional dependency is missing, except in CI (``CI`` set), where that is a failure.
 

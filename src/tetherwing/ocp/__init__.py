@@ -18,7 +18,10 @@ INSTALL_HINT = 'pip install "tetherwing[ocp]"'
 
 def casadi_available():
     """Whether CasADi can be imported (without importing it)."""
-    return importlib.util.find_spec("casadi") is not None
+    try:
+        return importlib.util.find_spec("casadi") is not None
+    except (ImportError, ValueError):  # a blocked module (sys.modules["casadi"] = None) has no spec
+        return False
 
 
 def solve_periodic(scenario, settings=None, **kw):
