@@ -104,8 +104,8 @@ def resolve(settings, phys, schedule, run_lengths):
         src["length_min_m"] = "option" if s.length_min_m is not None else "simulated run"
         src["length_max_m"] = "option" if s.length_max_m is not None else "simulated run"
         if l_min is None or l_max is None:
-            raise InputError("length_min/length_max: the scenario's run did not complete, so the lengths it flies "
-                             "are unknown; expected --length-min and --length-max")
+            raise InputError("length_min/length_max: the scenario's schedule did not complete, so the lengths it "
+                             "flies are unknown; expected --length-min and --length-max")
         if not l_min < l_max:
             raise InputError(f"length_min {l_min:g} m and length_max {l_max:g} m: expected length_min < length_max")
         if s.tension_free:

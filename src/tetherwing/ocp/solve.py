@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import List, Optional
 
 import numpy as np
@@ -106,7 +106,7 @@ def prepare(scenario, settings=None, init=None, thesis=None):
     InputError
         One line for a setting out of range, contradictory bounds or an effect the model does not have.
     """
-    from ..simulation import run_scenario
+    from ..simulation import run_scenario, simulate
     from .formulation import Formulation
     from .transcription import Transcription
 
@@ -123,9 +123,15 @@ def prepare(scenario, settings=None, init=None, thesis=None):
         settings = settings.with_updates(tension_min_N="free")
     if thesis is None:
         thesis = run_scenario(scenario, record=True)
+    guess_run, guess_note = thesis, ""
+    if not thesis.completed and init is None:
+        # the schedule fails on this system (a realistic one): its cycle on the ideal system is the guess
+        guess_run = simulate(ideal_system(built.system), built.schedule, built.initial, solver=built.solver,
+                             record=True, name=scenario.name)
+        guess_note = " on the ideal system (the scenario's own run did not complete)"
     lengths = None
-    if not phys.boom and thesis.completed and thesis.timeseries is not None:
-        ls = np.asarray(thesis.timeseries["length_m"], dtype=float)
+    if not phys.boom and guess_run.completed and guess_run.timeseries is not None:
+        ls = np.asarray(guess_run.timeseries["length_m"], dtype=float)
         lengths = (float(np.min(ls)), float(np.max(ls)))
     bounds = resolve(settings, phys, built.schedule, lengths)
     polar = SmoothPolar(built.system.wing.polar, bounds.alpha_max_rad)
@@ -136,7 +142,9 @@ def prepare(scenario, settings=None, init=None, thesis=None):
     deviation = polar.deviation(phys.aspect_ratio, phys.span_efficiency, phys.lift_factor)
     init_cycle = cycle_of_solution(*init) if init is not None else None
     try:
-        cycle = cycle_of_result(thesis, built.schedule)
+        cycle = cycle_of_result(guess_run, built.schedule)
+        if guess_note:
+            cycle = replace(cycle, source=cycle.source + guess_note)
     except InputError:
         if init_cycle is None:
             raise
@@ -153,6 +161,17 @@ def prepare(scenario, settings=None, init=None, thesis=None):
     return Problem(scenario=scenario, built=built, settings=settings, phys=phys, bounds=bounds, polar=polar,
                    deviation=deviation, thesis=thesis, cycle=cycle, init_cycle=init_cycle, period_guess_s=period,
                    form=form, trans=trans, power_scale_W=power_scale, build_seconds=time.perf_counter() - t0)
+
+
+def ideal_system(system):
+    """The scenario's wing in its wind on the thesis's system: every effect beyond the thesis off."""
+    from ..models import RigidBoom, TetheredWing
+
+    wing = replace(system.wing, added_mass=False)
+    if isinstance(system, RigidBoom):
+        return RigidBoom(wing=wing, wind=system.wind, boom_length_m=system.boom_length_m,
+                         boom_mass_kg=system.boom_mass_kg, generator_constant_N_m_s=system.generator_constant_N_m_s)
+    return TetheredWing(wing=wing, wind=system.wind, min_length_m=system.min_length_m)
 
 
 def _stroke_theta(settings, built):
