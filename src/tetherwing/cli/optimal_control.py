@@ -207,7 +207,7 @@ def placing_line(place):
     kind = "electrical" if place["objective"] == "electrical" else "mechanical"
     sched = place["schedule_W"]
     if sched is None:
-        vs = "the scenario's schedule completed no cycle or set (simulated)"
+        vs = "? x the scenario's schedule, which completed no cycle or set (simulated) to compare with"
     else:
         out = place["schedule_outside_bounds"]
         where = "; outside these bounds: " + ", ".join(out) if out else "; within these bounds"
@@ -215,7 +215,7 @@ def placing_line(place):
         vs = f"{ratio}the scenario's schedule ({sched:.6g} W simulated{where})"
     loyd = place["loyd_limit_W"]
     theirs = place["schedule_loyd_ratio"]
-    return (f"placing: optimum {p:.6g} W ({kind}) = {vs}, = {place['loyd_ratio']:.3f} of Loyd's limit {loyd:.6g} W"
+    return (f"placing: optimum {p:.6g} W ({kind}) = {vs}; = {place['loyd_ratio']:.3f} of Loyd's limit {loyd:.6g} W"
             + (f" (the schedule: {theirs:.3f})" if theirs is not None else ""))
 
 

@@ -140,29 +140,42 @@ def thesis_bounds_check(result):
     problem = result.problem
     thesis, b = problem.thesis, problem.bounds
     seg = thesis.last_complete_segment()
-    if seg is None or thesis.timeseries is None or problem.phys.kind == SYSTEM_BOOM:
+    if seg is None or thesis.timeseries is None:
         return []
     ts = thesis.timeseries
     t = np.asarray(ts["t_s"], dtype=float)
     m = (t >= seg.t_start_s) & (t <= seg.t_end_s)
     outside = []
-    reel = float(np.max(np.abs(np.asarray(ts["reel_speed_m_s"])[m])))
-    if reel > b.reel_speed_max_m_s * (1 + 1e-9):
-        outside.append(f"|l'| up to {reel:.4g} m/s > {b.reel_speed_max_m_s:g}")
-    tension = float(np.min(np.asarray(ts["tension_N"])[m]))
-    if tension < b.tension_min_N:
-        outside.append(f"tension down to {tension:.4g} N < {b.tension_min_N:g}")
-    tmax = float(np.max(np.asarray(ts["tension_N"])[m]))
-    if tmax > b.tension_max_N:
-        outside.append(f"tension up to {tmax:.4g} N > {b.tension_max_N:g}")
-    ls = np.asarray(ts["length_m"])[m]
-    if float(np.min(ls)) < b.length_min_m * (1 - 1e-12):
-        outside.append(f"length down to {float(np.min(ls)):.4g} m < {b.length_min_m:g}")
-    if float(np.max(ls)) > b.length_max_m * (1 + 1e-12):
-        outside.append(f"length up to {float(np.max(ls)):.4g} m > {b.length_max_m:g}")
+    if problem.phys.kind != SYSTEM_BOOM:
+        reel = float(np.max(np.abs(np.asarray(ts["reel_speed_m_s"])[m])))
+        if reel > b.reel_speed_max_m_s * (1 + 1e-9):
+            outside.append(f"|l'| up to {reel:.4g} m/s > {b.reel_speed_max_m_s:g}")
+        tension = float(np.min(np.asarray(ts["tension_N"])[m]))
+        if tension < b.tension_min_N:
+            outside.append(f"tension down to {tension:.4g} N < {b.tension_min_N:g}")
+        tmax = float(np.max(np.asarray(ts["tension_N"])[m]))
+        if tmax > b.tension_max_N:
+            outside.append(f"tension up to {tmax:.4g} N > {b.tension_max_N:g}")
+        ls = np.asarray(ts["length_m"])[m]
+        if float(np.min(ls)) < b.length_min_m * (1 - 1e-12):
+            outside.append(f"length down to {float(np.min(ls)):.4g} m < {b.length_min_m:g}")
+        if float(np.max(ls)) > b.length_max_m * (1 + 1e-12):
+            outside.append(f"length up to {float(np.max(ls)):.4g} m > {b.length_max_m:g}")
     alpha = float(np.max(np.abs(np.radians(np.asarray(ts["alpha_deg"])[m]))))
     if alpha > b.alpha_max_rad * (1 + 1e-12):
         outside.append(f"|alpha| up to {math.degrees(alpha):.4g} deg > {math.degrees(b.alpha_max_rad):g}")
+    if problem.settings.beta_control == "rate":
+        beta, tt = np.unwrap(np.radians(np.asarray(ts["beta_deg"])[m])), t[m]
+        step = np.diff(beta)
+        dt = np.diff(tt)
+        jumps = (np.abs(step) > 1e-9) & (dt <= 0.0)
+        rate = float(np.max(np.abs(step[dt > 0.0]) / dt[dt > 0.0])) if np.any(dt > 0.0) else 0.0
+        if jumps.any() or rate > b.beta_rate_max_rad_s * (1 + 1e-9):
+            outside.append("beta steps at once" if jumps.any() else
+                           f"|beta'| up to {math.degrees(rate):.4g} deg/s > {math.degrees(b.beta_rate_max_rad_s):g}")
+    theta = float(np.max(np.abs(np.asarray(ts["theta_rad"])[m])))
+    if theta > b.theta_max_rad * (1 + 1e-12):
+        outside.append(f"|theta| up to {math.degrees(theta):.4g} deg > {math.degrees(b.theta_max_rad):g}")
     return outside
 
 
