@@ -231,6 +231,18 @@ class Transcription:
         cols.append(signs * grid.u[:, 0] if f.nu else grid.u[:, 0])
         return np.array(cols).T if f.nu else np.zeros((0, self.n_points))
 
+    def collocation_outputs(self, grid: Grid):
+        """Every reported quantity at the d N collocation points, each with its own interval's control (the last
+        point of an interval is the next one's start, where ``outputs`` takes the next control)."""
+        f = self.form
+        cols = [k * self.d + r for k in range(self.N) for r in range(1, self.d + 1)]
+        U = np.repeat(grid.u, self.d, axis=1) if f.nu else np.zeros((0, len(cols)))
+        P = np.repeat(np.asarray(grid.p, dtype=float)[:, None], len(cols), axis=1) if f.n_p \
+            else np.zeros((0, len(cols)))
+        Z = np.zeros((f.nz, len(cols)))
+        vals = np.array(f.outputs.map(len(cols))(grid.x[:, cols], U, Z, P))
+        return {name: vals[i] for i, name in enumerate(f.output_names)}
+
     def outputs(self, grid: Grid):
         """Every reported quantity at every state point, as a dict name -> array (exact electrical power)."""
         f = self.form
