@@ -143,11 +143,20 @@ def cycle_of_solution(data, origin):
                          "from 0")
     if not all(np.all(np.isfinite(a)) for a in arrays.values()):
         raise InputError(f"{origin}: full_period arrays must be finite")
-    power = arrays["power_W"]
+    return cycle_of_signals(dict(arrays, t_s=t), f"previous solution {origin}")
+
+
+def cycle_of_signals(sig, source):
+    """A ``Cycle`` of one period's signals (``solution.full_period``: t_s, theta_rad, ... at the grid's points),
+    rotated to start where theta crosses 0 upwards if it does not already."""
+    t = np.asarray(sig["t_s"], dtype=float)
+    power = np.asarray(sig["power_W"], dtype=float)
     energy = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(t))])
-    cyc = Cycle(t=t, theta=arrays["theta_rad"], theta_dot=arrays["theta_dot_rad_s"], length=arrays["length_m"],
-                reel_speed=arrays["reel_speed_m_s"], beta=np.unwrap(arrays["beta_rad"]), alpha=arrays["alpha_rad"],
-                energy=energy, tension=arrays["tension_N"], power=power, source=f"previous solution {origin}")
+    cyc = Cycle(t=t, theta=np.asarray(sig["theta_rad"], dtype=float),
+                theta_dot=np.asarray(sig["theta_dot_rad_s"], dtype=float),
+                length=np.asarray(sig["length_m"], dtype=float), reel_speed=np.asarray(sig["reel_speed_m_s"], dtype=float),
+                beta=np.unwrap(np.asarray(sig["beta_rad"], dtype=float)), alpha=np.asarray(sig["alpha_rad"], dtype=float),
+                energy=energy, tension=np.asarray(sig["tension_N"], dtype=float), power=power, source=source)
     zeros = _upward_zeros(np.concatenate([t, t[1:] + t[-1]]), np.concatenate([cyc.theta, cyc.theta[1:]]),
                           np.concatenate([cyc.theta_dot, cyc.theta_dot[1:]]))
     if zeros.size and abs(cyc.theta[0]) > 1e-9:

@@ -4,7 +4,8 @@ IPOPT stops at local optima on this problem, so one answer from one start says l
 
 1. the guess: the scenario's own schedule simulated (``guess.cycle_of_result``), or a previous solution
    (``--init FILE``), at its own period (or ``--period-guess``);
-2. where T_min bounds the tension: a continuation in T_min, which solves the problem with the tension free
+2. for the full period, the half-period problem's optimum (as many intervals) unfolded by the mirror symmetry;
+   where T_min bounds the tension: a continuation in T_min, which solves the problem with the tension free
    from the guess and then raises T_min step by step (``CONTINUATION_STEPS``, geometrically closer to the
    target) from that optimum's least tension up to T_min, each step from the last one's solution;
 3. the guess stretched to other periods (``guess.PERIOD_FACTORS``), then the guess with seeded smooth
@@ -286,6 +287,31 @@ def _continuation(solver, w0, label):
     return _record(solver, label, w, status, iterations, seconds, message, solves)
 
 
+def _from_half_period(solver, start):
+    """The full period's start from the half-period problem's optimum (same bounds and intervals), unfolded
+    by the mirror symmetry: a feasible full-period orbit, from which the full problem may break the symmetry."""
+    from .guess import cycle_of_signals
+    from .solution import full_period
+
+    problem = solver.problem
+    s = problem.settings
+    half = prepare(problem.scenario, s.with_updates(horizon="half", starts=1,
+                                                    period_guess_s=problem.period_guess_s), thesis=problem.thesis)
+    half_solver = Solver(half)
+    w, status, iterations, seconds, message = half_solver.run(half.trans.pack(guess_grid(half.trans, start,
+                                                                                          half.phys)))
+    if w is None or verdict_of_status(status) not in CONVERGED:
+        return _record(solver, start.label, None, status, iterations, seconds,
+                       message or "the half-period solve did not converge")
+    unfolded = full_period(OcpResult(problem=half, starts=[StartRecord("half", status, "optimal", iterations, seconds,
+                                                                      None, None, None, w=w)],
+                                     best=0, verdict="optimal", setup_seconds=0.0))
+    cycle = cycle_of_signals(unfolded, "the half-period optimum, unfolded")
+    w0 = problem.trans.pack(guess_grid(problem.trans, Start(cycle, cycle.period_s, start.label), problem.phys))
+    w_full, status, it, sec, message = solver.run(w0)
+    return _record(solver, start.label, w_full, status, iterations + it, seconds + sec, message, solves=2)
+
+
 @dataclass
 class OcpResult:
     """A solved problem: every start, the best one and what places it (``solution`` writes it out)."""
@@ -353,6 +379,9 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
     plan = [("guess", Start(c, problem.period_guess_s, "guess" if c is first and problem.init_cycle is None else
                             ("previous solution" if c is problem.init_cycle else "simulated cycle")))
             for c in seeds]
+    if not s.half and s.beta_control != "stroke" and mirror_symmetric(problem.built.system.wing.polar,
+                                                                      problem.bounds.alpha_max_rad):
+        plan.append(("half", Start(first, problem.period_guess_s, "the half-period optimum, unfolded")))
     if not phys.boom and math.isfinite(problem.bounds.tension_min_N):
         plan.append(("continuation", Start(first, problem.period_guess_s,
                                            "continuation in T_min from the tension-free optimum")))
@@ -363,6 +392,8 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
         w0 = trans.pack(guess_grid(trans, st, phys, stroke_theta))
         if kind == "continuation":
             rec = _continuation(solver, w0, st.label)
+        elif kind == "half":
+            rec = _from_half_period(solver, st)
         else:
             rec = _record(solver, st.label, *solver.run(w0))
         records.append(rec)
