@@ -267,3 +267,13 @@ def test_length_bound_below_the_run_is_one_line(ocp, rrs):
     with pytest.raises(InputError) as exc:
         ocp.solve_periodic(sc, OcpSettings(length_min_m=5000.0), thesis=thesis)
     assert "\n" not in str(exc.value) and "length_min" in str(exc.value)
+
+
+def test_full_period_from_the_unfolded_half_period(ocp):
+    """The full period: every state periodic (no mirror), and the half-period optimum unfolded is a start of it."""
+    from tetherwing.ocp.settings import OcpSettings
+
+    res = ocp.solve_periodic(tw.load_preset("boom-fixed"), OcpSettings(horizon="full", intervals=40, starts=2))
+    assert [s.label for s in res.starts] == ["guess", "the half-period optimum, unfolded"]
+    assert res.starts[1].verdict == "optimal" and res.starts[1].solves == 2
+    check_solution(res)
