@@ -32,9 +32,9 @@ def require_ocp():
 
     Not CI: .ci/run's first test run has no extra installed and must pass; its OCP step sets this variable.
     """
-    import importlib.util
+    from tetherwing.ocp import casadi_available
 
-    if importlib.util.find_spec("casadi") is not None:
+    if casadi_available():
         return
     if os.environ.get("TETHERWING_REQUIRE_OCP"):
         pytest.fail("casadi (the extra tetherwing[ocp]) is missing where TETHERWING_REQUIRE_OCP is set")

@@ -97,6 +97,7 @@ def test_thesis_rhs_matches_simulator(preset):
 
 @pytest.mark.parametrize("updates", [WINCH, LOSSY], ids=["speed-loop winch", "lossy drum"])
 def test_winch_rhs_matches_simulator(updates):
+    require_ocp()
     from tetherwing.ocp import terms
 
     built, plan, phys, f = setup(tw.load_preset("rrs").with_updates(updates))
