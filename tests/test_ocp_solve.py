@@ -227,7 +227,8 @@ def test_infeasible_tension_bound_is_a_verdict(ocp, rrs):
     from tetherwing.ocp.settings import OcpSettings
 
     sc, thesis = rrs
-    res = ocp.solve_periodic(sc, OcpSettings(intervals=30, starts=1, tension_min_N=3000.0), thesis=thesis)
+    # 10 kN at all times: several times the largest aerodynamic force the wing can make under these bounds
+    res = ocp.solve_periodic(sc, OcpSettings(intervals=30, starts=1, tension_min_N=1e4), thesis=thesis)
     assert res.best is None and res.verdict == "infeasible"
     assert res.starts[0].verdict == "infeasible"
 
@@ -277,3 +278,21 @@ def test_full_period_from_the_unfolded_half_period(ocp):
     assert [s.label for s in res.starts] == ["guess", "the half-period optimum, unfolded"]
     assert res.starts[1].verdict == "optimal" and res.starts[1].solves == 2
     check_solution(res)
+
+
+@pytest.mark.parametrize("settings, reel", [
+    (dict(tension_min_N="free"), "speed"),
+    (dict(tension_min_N=0.0), "acceleration"),
+    (dict(tension_min_N="free", reel_accel_max_m_s2=5.0), "acceleration"),
+    (dict(tension_min_N=0.0, reel_control="speed"), "speed"),
+])
+def test_reel_control_auto(ocp, rrs, settings, reel):
+    """l' is a state (l'' the control) where the tension is bounded below or l'' is: a jump of l' would be an
+    impulse of tension the bound cannot see."""
+    from tetherwing.ocp.settings import OcpSettings
+
+    sc, thesis = rrs
+    problem = ocp.prepare(sc, OcpSettings(intervals=10, **dict(BOUNDS, **settings)), thesis=thesis)
+    assert problem.form.reel == reel
+    names = [v.name for v in problem.form.states]
+    assert ("reel_speed" in names) == (reel == "acceleration")

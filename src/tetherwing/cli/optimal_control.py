@@ -55,8 +55,9 @@ def add_parser(sub):
                         "of attack the control; stroke: one constant beta per stroke (half period)")
     p.add_argument("--reel-control", choices=REEL_CONTROLS, default="auto",
                    help="speed: l' the control, piecewise constant (the thesis's model); acceleration: l'' the "
-                        "control; auto (default): acceleration where --reel-accel-max or the winch bounds it. A "
-                        "speed-loop winch makes its speed command the control")
+                        "control, l' a state; auto (default): acceleration where l'' is bounded (--reel-accel-max, "
+                        "the winch) or the tension is (--tension-min: a jump of l' takes an impulse of tension the "
+                        "bound cannot see), else speed. A speed-loop winch makes its speed command the control")
     p.add_argument("--reel-speed-max", type=float, metavar="M_S",
                    help="|l'| bound [m/s] (default: the winch's limit, else the largest |l'| of the scenario's "
                         "schedule outside its retraction)")

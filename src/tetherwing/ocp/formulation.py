@@ -73,8 +73,10 @@ class Formulation:
         if tether:
             if winch.dynamic:
                 self.reel = "command"
-            elif settings.reel_control == "acceleration" or (settings.reel_control == "auto"
-                                                               and not math.isinf(b.reel_accel_max_m_s2)):
+            elif settings.reel_control == "acceleration" or (settings.reel_control == "auto" and (
+                    not math.isinf(b.reel_accel_max_m_s2) or not math.isinf(b.tension_min_N))):
+                # a jump of l' between intervals takes an impulse m dl' of tension that no bound on T sees (a jump
+                # up needs the tether to push): where T is bounded below, l' is a state and T carries its -m l''
                 self.reel = "acceleration"
             else:
                 self.reel = "speed"

@@ -6,8 +6,9 @@ means no bound. The defaults and where they come from:
 - reel speed |l'| <= v_max: the winch's speed limit where one is modelled, else the largest |l'| of the
   scenario's schedule outside its retraction (the thesis's RRS: 12 m/s, its reel-in; its -200 m/s
   retraction is no reel speed a drum has);
-- reel acceleration |l''| <= a_max: the winch's limit, else none (l' is then piecewise constant, the
-  thesis's model of a reel speed that jumps between phases);
+- reel acceleration |l''| <= a_max: the winch's limit, else none; where neither a_max nor T_min bounds
+  anything, l' is the control, piecewise constant (the thesis's model of a reel speed that jumps between
+  phases), else l' is a state and l'' the control;
 - tether length l_min <= l <= l_max: the range the scenario's own schedule flies (simulated);
 - tension T >= 0 (a tether cannot push), no upper bound; ``tension_min=None`` after ``resolve`` is "free";
 - bridle rate |beta'| <= 180 deg/s (the design note's choice; the actuator's rate limit where one is
@@ -49,7 +50,8 @@ class OcpSettings:
         constant beta per stroke (a decision parameter; half period, phase fixed at theta(0) = -stroke_theta).
     reel_control : {'auto', 'speed', 'acceleration'}
         l' the control (piecewise constant), or l' a state and l'' the control; ``auto``: acceleration where
-        a_max is finite. A modelled speed-loop winch makes the speed command the control.
+        a_max is finite or the tension bounded below (a jump of l' takes an impulse of tension that the bound
+        cannot see), else speed. A modelled speed-loop winch makes the speed command the control.
     reel_speed_max_m_s, reel_accel_max_m_s2 : float or None
         v_max [m s⁻¹] and a_max [m s⁻²].
     length_min_m, length_max_m : float or None
