@@ -144,7 +144,7 @@ class Formulation:
     # -- the model -----------------------------------------------------------------------------------------------
     def _quantities(self, x, u, z, p, exact_generated=False):
         """Every physical quantity at (x, u, z, p) as a dict of expressions."""
-        phys, b = self.phys, self.bounds
+        phys = self.phys
         xi, ui = self._index(self.states), self._index(self.controls)
         theta, theta_dot = x[xi["theta"]], x[xi["theta_dot"]]
         out = {"theta": theta, "theta_dot": theta_dot}
