@@ -154,7 +154,7 @@ def test_figures_written(solved):
 def test_init_from_the_written_file(capsys, solved):
     _, _, data, _, path = solved
     code, out, _ = run(capsys, "optimal-control", "rrs", *FAST[:2], "--starts", "1", *FAST[4:], "--init", str(path))
-    assert code == 0 and "start 1: previous solution: optimal" in out
+    assert code == 0 and "start 1: previous solution: optimal (IPOPT Solve_Succeeded)" in out
     assert f"optimum: {data['average_power_W']:.6g} W" in out
 
 

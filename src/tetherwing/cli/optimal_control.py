@@ -196,8 +196,8 @@ def _start_line(k, rec):
     period = "" if rec.period_s is None else f", period {rec.period_s:.5g} s"
     solves = f" in {rec.solves} solves" if rec.solves > 1 else ""
     msg = f" ({rec.message})" if rec.message else ""
-    return (f"  start {k}: {rec.label}: {rec.verdict}, {rec.iterations} iterations{solves}, {rec.seconds:.1f} s, "
-            f"{power}{period}{msg}")
+    return (f"  start {k}: {rec.label}: {rec.verdict} (IPOPT {rec.status}), {rec.iterations} iterations{solves}, "
+            f"{rec.seconds:.1f} s, {power}{period}{msg}")
 
 
 def placing_line(place):
