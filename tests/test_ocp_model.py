@@ -153,9 +153,12 @@ def test_refuses_effects_it_does_not_model():
 
 
 def test_import_tetherwing_never_needs_casadi():
-    """With CasADi blocked, tetherwing, tetherwing.ocp (its casadi-free modules) and the CLI import."""
-    code = ("import sys; sys.modules['casadi'] = None\n"
-            "import tetherwing, tetherwing.ocp, tetherwing.ocp.settings, tetherwing.ocp.solution, tetherwing.cli.main\n"
+    """With CasADi blocked, tetherwing, every module of tetherwing.ocp (the documentation build reads them all) and
+    the CLI import; CasADi is imported when a problem is built."""
+    code = ("import sys, importlib, pkgutil; sys.modules['casadi'] = None\n"
+            "import tetherwing, tetherwing.ocp, tetherwing.cli.main\n"
+            "for m in pkgutil.iter_modules(tetherwing.ocp.__path__):\n"
+            "    importlib.import_module('tetherwing.ocp.' + m.name)\n"
             "assert not tetherwing.ocp.casadi_available()\n"
             "print('ok')")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)

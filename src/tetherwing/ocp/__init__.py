@@ -4,9 +4,9 @@
 average power of a scenario's system under bounds (reel speed, tether length, tension, angle of attack,
 bridle rate, winch limits), by direct collocation (Radau, degree 3) and IPOPT (docs/optimal-control.md).
 
-CasADi is imported lazily, only by the modules that build or solve the problem (``model``, ``terms``,
-``transcription``, ``solve``), so that ``import tetherwing`` and ``import tetherwing.ocp`` never need it;
-``casadi_available`` says whether it is installed, and the command says how to install it in one line.
+CasADi is imported lazily, when a problem is built (``backend.ca`` imports it at its first attribute), so
+that ``import tetherwing`` and every module of ``tetherwing.ocp`` import without it; ``casadi_available``
+says whether it is installed, and the command says how to install it in one line.
 """
 
 from __future__ import annotations

@@ -18,9 +18,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
 
+from .backend import ca
 from .model import boom_motion, tether_motion, winch_power, wing_flow
 
 INF = math.inf

@@ -13,7 +13,7 @@ simulator's outputs, for the test against ``physics.dynamics.rhs_at``.
 
 from __future__ import annotations
 
-import casadi as ca
+from .backend import ca
 
 from . import terms
 

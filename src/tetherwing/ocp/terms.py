@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 
-import casadi as ca
+from .backend import ca
 
 SIGN_EPS = 0.15  # [m s-1], as physics.winch.SIGN_EPS (tested equal)
 

@@ -19,9 +19,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
 
+from .backend import ca
 from .collocation import radau
 from .formulation import scale_vector
 
