@@ -171,3 +171,14 @@ def test_failed_solve_is_a_named_verdict_exit_1(capsys):
     require_ocp()
     code, out, err = run(capsys, "optimal-control", "rrs", *FAST, "--max-iterations", "2")
     assert code == 1 and "verdict: max_iterations" in out and "Traceback" not in out + err
+
+
+def test_note_where_the_reel_acceleration_is_unbounded(capsys):
+    """A tension bound without a bound on l'': the report says the optimum may chatter; with --reel-accel-max not."""
+    require_ocp()
+    code, out, _ = run(capsys, "optimal-control", "rrs", "--intervals", "20", "--starts", "1", "--max-iterations", "1",
+                       "--quiet")
+    assert "note: the tension is bounded below and l'' is not" in out
+    code, out, _ = run(capsys, "optimal-control", "rrs", "--intervals", "20", "--starts", "1", "--max-iterations", "1",
+                       "--quiet", "--reel-accel-max", "10")
+    assert "note:" not in out

@@ -254,7 +254,7 @@ def main(args):
         result = solve_periodic(scenario, settings, init=init, progress=progress)
     except InputError as exc:
         raise InputError(flag_names(str(exc))) from None
-    from ..ocp.solution import full_period, placing, to_json
+    from ..ocp.solution import full_period, notes, placing, to_json
 
     problem = result.problem
     trans = problem.trans
@@ -266,6 +266,8 @@ def main(args):
           f"(at {dev.cl_at_deg:.4g} deg), c_d {dev.cd_max:.3g} (at {dev.cd_at_deg:.4g} deg); peak C_L^3/C_D^2 "
           f"{dev.merit_linear:.5g} (table) -> {dev.merit_smooth:.5g} ({100 * (dev.merit_ratio - 1):+.2f} %)",
           file=report)
+    for line in notes(result):
+        print(f"note: {line}", file=report)
     if args.quiet:
         for k, rec in enumerate(result.starts, start=1):
             print(_start_line(k, rec), file=report)

@@ -195,6 +195,21 @@ def crosswind_bound_W(result):
     return 2.0 / 27.0 * phys.density_kg_m3 * phys.area_m2 * phys.wind_speed_m_s ** 3 * float(np.max(merit))
 
 
+def notes(result):
+    """What the reader of a solution should know about how well posed its problem is (one line each)."""
+    problem = result.problem
+    b, form = problem.bounds, problem.form
+    out = []
+    if form.tether and math.isfinite(b.tension_min_N) and math.isinf(b.reel_accel_max_m_s2):
+        out.append("the tension is bounded below and l'' is not: the optimum can chatter in l' between its bounds "
+                   "(or, with --reel-control speed, jump where the tension bound cannot see it) and rise with N; "
+                   "--reel-accel-max makes the problem well posed (docs/optimal-control.md)")
+    if form.beta_control == "alpha":
+        out.append("alpha is the control: the bridle rate is unbounded (beta = alpha + gamma follows the inflow "
+                   "at once)")
+    return out
+
+
 def placing(result):
     """The optimum against the scenario's own schedule (simulated) and Loyd's limit: a dict."""
     problem = result.problem
@@ -247,6 +262,7 @@ def to_data(result):
         "guess": {"source": problem.cycle.source, "period_s": problem.cycle.period_s,
                   "period_guess_s": problem.period_guess_s},
         "placing": placing(result),
+        "notes": notes(result),
     }
     if result.best is not None:
         grid = result.grid()
