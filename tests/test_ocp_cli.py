@@ -63,8 +63,8 @@ def test_boom_refuses_tether_bounds(capsys):
 
 def test_unsupported_effects_one_line(capsys):
     require_ocp()
-    code, _, err = run(capsys, "optimal-control", "rrs-realistic")
-    assert code == 2 and len(err.strip().splitlines()) == 1 and "tether drag" in err
+    code, _, err = run(capsys, "optimal-control", "rrs", "--set", "wind.model=eog")
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "varying wind" in err
 
 
 def test_outputs_checked_before_the_work(capsys, tmp_path):

@@ -9,8 +9,9 @@ P_gen (generated shaft power) exists where the electrical power's two efficienci
 half period, a mirror sign (theta, theta', beta, the bridle rate and alpha change sign, the rest not).
 
 Path constraints hold at every collocation point and at every interval's start (with that interval's
-control): the tension, the angle of attack, the speed loop's acceleration and the machine's force and
-power; P_gen >= P_shaft at the collocation points.
+control): the tension (at the drum T_0 and, on a massive line, at the wing T_l: the tension along the line
+is concave, so that its least value is min(T_0, T_l) and both ends bound it), the angle of attack, the speed
+loop's acceleration and the machine's force and power; P_gen >= P_shaft at the collocation points.
 """
 
 from __future__ import annotations
@@ -149,16 +150,18 @@ class Formulation:
         theta, theta_dot = x[xi["theta"]], x[xi["theta_dot"]]
         out = {"theta": theta, "theta_dot": theta_dot}
         beta = alpha = None
+        beta_rate = 0.0
         if self.beta_control == "rate":
             beta = x[xi["beta"]]
-            out["beta_rate"] = u[ui["beta_rate"]]
+            beta_rate = u[ui["beta_rate"]]
+            out["beta_rate"] = beta_rate
         elif self.beta_control == "alpha":
             alpha = u[ui["alpha"]]
         else:
             beta = p[0]
         if not self.tether:
             flow = wing_flow(phys, self.section, theta, theta_dot, phys.boom_length_m, 0.0, beta=beta, alpha=alpha)
-            motion = boom_motion(phys, flow, theta, theta_dot)
+            motion = boom_motion(phys, flow, theta, theta_dot, flow["beta"], beta_rate)
             out.update(length=ca.SX(phys.boom_length_m), reel_speed=ca.SX(0.0), reel_accel=ca.SX(0.0))
             out.update(flow)
             out.update(theta_ddot=motion["theta_ddot"], tension=motion["tension"], power=motion["power"])
@@ -175,10 +178,12 @@ class Formulation:
             l_ddot = (command - l_dot) / phys.winch.time_constant_s
             out["reel_command"] = command
         flow = wing_flow(phys, self.section, theta, theta_dot, length, l_dot, beta=beta, alpha=alpha)
-        motion = tether_motion(phys, flow, theta, theta_dot, length, l_dot, l_ddot)
+        motion = tether_motion(phys, flow, theta, theta_dot, length, l_dot, l_ddot, flow["beta"], beta_rate)
         out.update(flow)
         out.update(length=length, reel_speed=l_dot, reel_accel=l_ddot, theta_ddot=motion["theta_ddot"],
-                   tension=motion["tension"], power=motion["power"])
+                   tension=motion["tension"], power=motion["power"], tension_wing=motion["tension_wing"],
+                   least_tension=ca.fmin(motion["tension"], motion["tension_wing"]),
+                   tether_drag_moment=motion["drag_moment"])
         if self.electrical:
             shaft = winch_power(phys.winch, motion["tension"], l_dot, l_ddot, ca.SX(0.0))["shaft_power"]
             generated = ca.fmax(shaft, 0.0) if exact_generated else z[0]
@@ -215,6 +220,9 @@ class Formulation:
         if self.tether and not (math.isinf(b.tension_min_N) and math.isinf(b.tension_max_N)):
             cons.append(Constraint("tension", b.tension_min_N, b.tension_max_N, scales["force"]))
             exprs.append(q["tension"])
+            if self.phys.line_density_kg_m > 0.0:  # T(s) is concave along a massive line: both ends bound it
+                cons.append(Constraint("tension_wing", b.tension_min_N, b.tension_max_N, scales["force"]))
+                exprs.append(q["tension_wing"])
         if self.beta_control != "alpha":
             cons.append(Constraint("alpha", -b.alpha_max_rad, b.alpha_max_rad, b.alpha_max_rad))
             exprs.append(q["alpha"])
@@ -244,8 +252,9 @@ class Formulation:
 
 # quantities reported on the grid (those a configuration has)
 OUTPUTS = ("theta", "theta_dot", "theta_ddot", "length", "reel_speed", "reel_accel", "reel_command", "beta",
-           "beta_rate", "alpha", "gamma", "speed", "c_l", "c_d", "lift", "drag", "tension", "power",
-           "machine_force", "shaft_power", "electrical_power", "winch_loss", "objective_power")
+           "beta_rate", "alpha", "gamma", "speed", "c_l", "c_d", "lift", "drag", "tension", "tension_wing",
+           "least_tension", "tether_drag_moment", "power", "machine_force", "shaft_power", "electrical_power",
+           "winch_loss", "objective_power")
 
 
 def scale_vector(variables):

@@ -4,13 +4,18 @@ The symbolic model (``model``, ``terms``) is written from the same equations as 
 reads its parameters from here, taken from the same objects the simulator's parameter vector is filled from
 (``models.systems``), so that both see the same wing, wind and winch.
 
-Which effects the model has: the thesis's (ideal) tethered wing and rigid boom, and the ground station's
-winch (a speed-controlled drum with inertia, friction, speed, acceleration, torque and power limits and
-efficiencies; ``physics.winch``). A tether that cannot push enters as the bound T >= T_min, a bridle actuator
-as the bound on the bridle rate (its lag is not modelled). The tether's drag and mass and the wing's added
-mass are not in the symbolic model yet: their equations are being corrected in ``physics.realistic``, and a
-scenario with them on is refused in one line (``unsupported_effects``) rather than solved with other physics
-than the simulator's.
+Which effects the model has: every smooth effect of the corrected realistic physics (``physics.realistic``,
+docs/realistic.md) in a steady wind: the tether's drag (distributed, as the moment of the line's cross-flow
+drag, or the lumped quarter rule), its mass (the line's angular momentum, and the tension along it: T_0 at
+the drum, T_l at the wing), the wing's added mass (with beta a state, so that the chord's turning rate
+theta' - beta' is known), and the ground station's winch (a speed-controlled drum with inertia, friction,
+speed, acceleration, torque and power limits and efficiencies; ``physics.winch``). What is not smooth
+enters as a bound: a tether that cannot push as the least tension min(T_0, T_l) >= T_min (the NLP's
+orbit stays taut, so the slack and snap events never occur), the bridle actuator as the bound on the
+bridle rate (its lag is the controller's business, not the orbit's). A varying wind has no periodic
+orbit and is refused in one line (``unsupported_effects``). The scenario's torque-controlled reel-out (its
+generator law or tension set-point) is a control of its schedule: the optimum drives the drum by the speed
+loop's command throughout, within the same machine's limits.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ import math
 from dataclasses import dataclass
 
 from ..errors import InputError
+from ..physics.added_mass import added_mass
 from ..physics.layout import SYSTEM_BOOM, SYSTEM_TETHER
 
 
@@ -87,8 +93,20 @@ class OcpPhysics:
     winch : WinchParameters
     actuator_rate_rad_s : float
         The bridle actuator's rate limit [rad s⁻¹] (inf: none, or no actuator).
+    actuator : bool
+        The scenario has a bridle actuator (its bridle angle is a state).
     slack : bool
         The scenario's tether cannot push.
+    added_mass_kg : float
+        m_a = rho pi c^2 b / 4 [kg] along the chord normal (0: off).
+    line_density_kg_m, tether_diameter_m, tether_drag_coefficient : float
+        mu [kg m⁻¹], d [m] and C_D,t [-] of the tether (0: the thesis's massless, dragless rod).
+    tether_drag_model : {'none', 'distributed', 'lumped'}
+        How the tether's drag enters: not at all, as the moment of the line's cross-flow drag, or as the quarter
+        rule's share of the wing's drag coefficient.
+    reel_out_control : str
+        The scenario's reel-out control (``speed``, ``generator``, ``tension``), for the report: the optimum drives
+        the drum by the speed loop throughout.
     """
 
     kind: int
@@ -104,30 +122,64 @@ class OcpPhysics:
     generator_constant_N_m_s: float = 0.0
     winch: WinchParameters = WinchParameters()
     actuator_rate_rad_s: float = math.inf
+    actuator: bool = False
     slack: bool = False
+    added_mass_kg: float = 0.0
+    line_density_kg_m: float = 0.0
+    tether_diameter_m: float = 0.0
+    tether_drag_coefficient: float = 0.0
+    tether_drag_model: str = "none"
+    reel_out_control: str = "speed"
 
     @property
     def boom(self):
         return self.kind == SYSTEM_BOOM
 
+    @property
+    def distributed_drag(self):
+        """The tether's drag is the moment of the line's distributed cross-flow drag."""
+        return self.tether_drag_model == "distributed"
+
+    @property
+    def lumped_drag(self):
+        return self.tether_drag_model == "lumped"
+
+    @property
+    def thesis_line(self):
+        """No added mass, no line mass, no drag moment: the thesis's formulas hold (``realistic.taut_motion_of``
+        takes them there, so that a neutral effect changes no bit)."""
+        return self.added_mass_kg == 0.0 and self.line_density_kg_m == 0.0 and not self.distributed_drag
+
+    def effects(self):
+        """The effects beyond the thesis that the model flies, by name (for reports)."""
+        out = []
+        if self.tether_drag_model != "none":
+            out.append(f"tether drag ({self.tether_drag_model})")
+        if self.line_density_kg_m > 0.0:
+            out.append("tether mass")
+        if self.added_mass_kg > 0.0:
+            out.append("added mass")
+        if self.winch.modelled:
+            out.append("winch")
+        if self.actuator:
+            out.append("bridle actuator (as its rate bound)")
+        if self.slack:
+            out.append("a tether that cannot push (as the tension bound)")
+        return out
+
 
 def unsupported_effects(system):
     """Names of the scenario's effects that the symbolic model does not have (see the module docstring)."""
     out = []
-    tether = getattr(system, "tether", None)
-    if tether is not None and tether.diameter_m > 0.0:
-        if tether.drag_coefficient > 0.0:
-            out.append("tether drag (tether.diameter_m > 0)")
-        if tether.line_density_kg_m > 0.0:
-            out.append("tether mass (tether.diameter_m > 0)")
-    if system.wing.added_mass:
-        out.append("added mass (wing.added_mass)")
     if not system.wind.steady:
-        out.append("a varying wind (wind.model)")
-    winch = getattr(system, "winch", None)
-    if winch is not None and winch.reel_out_control != "speed":
-        out.append(f"torque-controlled reel-out (winch.reel_out_control = {winch.reel_out_control})")
+        out.append("a varying wind (wind.model): no periodic orbit")
     return out
+
+
+def _drag_model(tether):
+    if tether is None or not (tether.diameter_m > 0.0 and tether.drag_coefficient > 0.0):
+        return "none"
+    return tether.drag_model
 
 
 def physics_of(system):
@@ -136,26 +188,31 @@ def physics_of(system):
     Raises
     ------
     InputError
-        One line naming the effects the optimal-control model does not have yet.
+        One line naming the effects the optimal-control model does not have.
     """
     missing = unsupported_effects(system)
     if missing:
         raise InputError("optimal-control: the symbolic model does not have " + ", ".join(missing)
-                         + " yet; switch them off (e.g. --set tether.diameter_m=0) or use a scenario without them")
+                         + "; use a steady wind (wind.model: steady)")
     wing, wind = system.wing, system.wind
+    m_a = added_mass(float(wind.density_kg_m3), float(wing.chord_m), float(wing.span_m)) if wing.added_mass else 0.0
     common = dict(wind_speed_m_s=float(wind.speed_m_s), density_kg_m3=float(wind.density_kg_m3),
                   area_m2=float(wing.area_m2), aspect_ratio=float(wing.aspect_ratio),
                   span_efficiency=float(wing.span_efficiency), lift_factor=float(wing.lift_factor),
-                  wing_mass_kg=float(wing.mass_kg), actuator_rate_rad_s=float(system.actuator.max_rate_rad_s))
+                  wing_mass_kg=float(wing.mass_kg), actuator_rate_rad_s=float(system.actuator.max_rate_rad_s),
+                  actuator=not system.actuator.neutral, added_mass_kg=float(m_a))
     if system.kind == SYSTEM_BOOM:
         return OcpPhysics(kind=SYSTEM_BOOM, boom_length_m=float(system.boom_length_m),
                           inertia_kg_m2=float(system.inertia_kg_m2),
                           generator_constant_N_m_s=float(system.generator_constant_N_m_s), **common)
-    w = system.winch
+    w, t = system.winch, system.tether
     winch = WinchParameters(drum_mass_kg=float(w.drum_mass_kg), time_constant_s=float(w.speed_time_constant_s),
                             force_limit_N=float(w.force_limit_N), speed_limit_m_s=float(w.max_speed_m_s),
                             power_limit_W=float(w.max_power_W), accel_limit_m_s2=float(w.max_acceleration_m_s2),
                             generator_efficiency=float(w.generator_efficiency),
                             motor_efficiency=float(w.motor_efficiency), viscous_N_s_m=float(w.viscous_friction_N_s_m),
                             coulomb_N=float(w.coulomb_friction_N))
-    return OcpPhysics(kind=SYSTEM_TETHER, winch=winch, slack=bool(system.tether.slack), **common)
+    return OcpPhysics(kind=SYSTEM_TETHER, winch=winch, slack=bool(t.slack),
+                      line_density_kg_m=float(t.line_density_kg_m), tether_diameter_m=float(t.diameter_m),
+                      tether_drag_coefficient=float(t.drag_coefficient), tether_drag_model=_drag_model(t),
+                      reel_out_control=str(w.reel_out_control), **common)

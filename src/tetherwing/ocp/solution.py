@@ -33,7 +33,9 @@ SIGNALS = {
     "reel_command": ("reel_command_m_s", 1.0), "beta": ("beta_rad", -1.0), "beta_rate": ("beta_rate_rad_s", -1.0),
     "alpha": ("alpha_rad", -1.0), "gamma": ("inflow_angle_rad", -1.0), "speed": ("apparent_wind_m_s", 1.0),
     "c_l": ("lift_coefficient", -1.0), "c_d": ("drag_coefficient", 1.0), "lift": ("lift_N", -1.0),
-    "drag": ("drag_N", 1.0), "tension": ("tension_N", 1.0), "power": ("power_W", 1.0),
+    "drag": ("drag_N", 1.0), "tension": ("tension_N", 1.0), "tension_wing": ("tension_wing_N", 1.0),
+    "least_tension": ("least_tension_N", 1.0), "tether_drag_moment": ("tether_drag_moment_N_m", -1.0),
+    "power": ("power_W", 1.0),
     "machine_force": ("machine_force_N", 1.0), "shaft_power": ("shaft_power_W", 1.0),
     "electrical_power": ("electrical_power_W", 1.0), "winch_loss": ("winch_loss_W", 1.0),
 }

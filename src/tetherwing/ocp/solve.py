@@ -115,6 +115,11 @@ def prepare(scenario, settings=None, init=None, thesis=None):
     settings = check(settings or OcpSettings())
     built = scenario.build()
     phys = physics_of(built.system)
+    if phys.added_mass_kg > 0.0 and settings.beta_control != "rate":
+        why = ("the bridle angle alpha + gamma gives no rate" if settings.beta_control == "alpha" else
+               "beta jumps at the stroke's end, an impulse from the fluid")
+        raise InputError(f"beta_control {settings.beta_control}: the added-mass force (wing.added_mass) needs beta' "
+                         f"({why}); expected --beta-control rate")
     if phys.boom:
         for name in ("reel_speed_max_m_s", "reel_accel_max_m_s2", "length_min_m", "length_max_m"):
             if getattr(settings, name) is not None:
@@ -205,7 +210,7 @@ class Solver:
         self.nlp = ca.nlpsol("ocp", "ipopt", trans.nlp(), opts)
         self.g = ca.Function("g", [trans.w], [trans.g])
         self.setup_seconds = time.perf_counter() - t0
-        self.tension_rows = np.array([k == "tension" for k in trans.constraint_kinds])
+        self.tension_rows = np.array([k in ("tension", "tension_wing") for k in trans.constraint_kinds])
 
     def run(self, w0, lbg=None):
         """Solve from ``w0``: (w, status, iterations, seconds, message)."""
@@ -230,10 +235,10 @@ class Solver:
         return float(np.max(v)) if v.size else 0.0
 
     def tension_min(self, w):
-        """Least tension over the grid's points [N]."""
+        """Least tension over the grid's points [N] (along the line: the least of both ends)."""
         trans = self.problem.trans
         out = trans.outputs(trans.unpack(w))
-        return float(np.min(out["tension"]))
+        return float(np.min(out["least_tension"] if "least_tension" in out else out["tension"]))
 
 
 def _record(solver, label, w, status, iterations, seconds, message, solves=1):
