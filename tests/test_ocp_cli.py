@@ -173,12 +173,14 @@ def test_failed_solve_is_a_named_verdict_exit_1(capsys):
     assert code == 1 and "verdict: max_iterations" in out and "Traceback" not in out + err
 
 
-def test_note_where_the_reel_acceleration_is_unbounded(capsys):
-    """A tension bound without a bound on l'': the report says the optimum may chatter; with --reel-accel-max not."""
+def test_tension_bound_without_a_reel_acceleration_bound_is_one_line(capsys):
+    """T >= 0 (the default) on a prescribed drum without --reel-accel-max: one line naming the option, exit 2, before
+    any solve; with it the problem is solved and the report has no note about it."""
     require_ocp()
-    code, out, _ = run(capsys, "optimal-control", "rrs", "--intervals", "20", "--starts", "1", "--max-iterations", "1",
-                       "--quiet")
-    assert "note: the tension is bounded below and l'' is not" in out
+    code, out, err = run(capsys, "optimal-control", "rrs", "--intervals", "20", "--starts", "1")
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and "--reel-accel-max" in lines[0] and "--tension-min" in lines[0]
+    assert "start 1" not in out
     code, out, _ = run(capsys, "optimal-control", "rrs", "--intervals", "20", "--starts", "1", "--max-iterations", "1",
                        "--quiet", "--reel-accel-max", "10")
-    assert "note:" not in out
+    assert "note:" not in out and "|l''| <= 10 m/s^2" in out

@@ -143,7 +143,8 @@ def test_tension_bound_holds_at_points_and_interval_starts(ocp, rrs):
     from tetherwing.ocp.settings import OcpSettings
 
     sc, thesis = rrs
-    res = ocp.solve_periodic(sc, OcpSettings(intervals=30, starts=1, tension_min_N=0.0, **BOUNDS), thesis=thesis)
+    res = ocp.solve_periodic(sc, OcpSettings(intervals=30, starts=1, tension_min_N=0.0, reel_accel_max_m_s2=10.0,
+                                             **BOUNDS), thesis=thesis)
     out = check_solution(res)
     assert np.min(out["tension"]) > -1e-3  # [N]: the note's -2.8 N between interval starts does not slip through
     # the bound binds: somewhere the tether is (nearly) slack
@@ -228,7 +229,8 @@ def test_infeasible_tension_bound_is_a_verdict(ocp, rrs):
 
     sc, thesis = rrs
     # 10 kN at all times: several times the largest aerodynamic force the wing can make under these bounds
-    res = ocp.solve_periodic(sc, OcpSettings(intervals=30, starts=1, tension_min_N=1e4), thesis=thesis)
+    res = ocp.solve_periodic(sc, OcpSettings(intervals=30, starts=1, tension_min_N=1e4, reel_accel_max_m_s2=10.0),
+                             thesis=thesis)
     assert res.best is None and res.verdict == "infeasible"
     assert res.starts[0].verdict == "infeasible"
 
@@ -282,9 +284,9 @@ def test_full_period_from_the_unfolded_half_period(ocp):
 
 @pytest.mark.parametrize("settings, reel", [
     (dict(tension_min_N="free"), "speed"),
-    (dict(tension_min_N=0.0), "acceleration"),
+    (dict(tension_min_N=0.0, reel_accel_max_m_s2=10.0), "acceleration"),
     (dict(tension_min_N="free", reel_accel_max_m_s2=5.0), "acceleration"),
-    (dict(tension_min_N=0.0, reel_control="speed"), "speed"),
+    (dict(tension_min_N="free", reel_control="acceleration"), "acceleration"),
 ])
 def test_reel_control_auto(ocp, rrs, settings, reel):
     """l' is a state (l'' the control) where the tension is bounded below or l'' is: a jump of l' would be an
@@ -296,3 +298,35 @@ def test_reel_control_auto(ocp, rrs, settings, reel):
     assert problem.form.reel == reel
     names = [v.name for v in problem.form.states]
     assert ("reel_speed" in names) == (reel == "acceleration")
+
+
+@pytest.mark.parametrize("settings, words", [
+    (dict(tension_min_N=0.0), "reel_accel_max: required where the tension is bounded below"),
+    (dict(tension_min_N=50.0), "reel_accel_max: required where the tension is bounded below"),
+    (dict(tension_min_N=0.0, reel_control="speed", reel_accel_max_m_s2=10.0), "reel_control speed"),
+    (dict(tension_min_N="free", reel_control="speed", reel_accel_max_m_s2=10.0), "has no l'' to bound"),
+])
+def test_tension_bound_needs_a_reel_acceleration_bound(ocp, rrs, settings, words):
+    """With T >= T_min and l'' free the problem has no optimum (l' chatters, the power rises with N): one line naming
+    the option, before any solve; the speed model cannot take either bound."""
+    from tetherwing.ocp.settings import OcpSettings
+
+    sc, thesis = rrs
+    with pytest.raises(InputError) as exc:
+        ocp.prepare(sc, OcpSettings(intervals=10, **dict(BOUNDS, **settings)), thesis=thesis)
+    assert "\n" not in str(exc.value) and words in str(exc.value)
+
+
+def test_winch_acceleration_limit_bounds_the_reel_with_a_tension_bound(ocp):
+    """The scenario's winch gives the acceleration limit: T >= 0 needs no option, and the bound says where it comes
+    from; a speed loop without a limit bounds l'' by its own dynamics."""
+    from tetherwing.ocp.settings import OcpSettings
+
+    sc = tw.load_preset("rrs").with_updates(WINCH)
+    problem = ocp.prepare(sc, OcpSettings(intervals=10, length_min_m=50.0, length_max_m=400.0))
+    assert problem.bounds.reel_accel_max_m_s2 == 20.0 and problem.bounds.sources["reel_accel_max_m_s2"] == "winch"
+    assert problem.form.reel == "command"
+    loop = sc.with_updates({"winch.max_acceleration_m_s2": None})
+    problem = ocp.prepare(loop, OcpSettings(intervals=10, length_min_m=50.0, length_max_m=400.0))
+    assert math.isinf(problem.bounds.reel_accel_max_m_s2)
+    assert problem.bounds.sources["reel_accel_max_m_s2"].startswith("speed loop")

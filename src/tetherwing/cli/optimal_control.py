@@ -62,14 +62,18 @@ def add_parser(sub):
                    help="|l'| bound [m/s] (default: the winch's limit, else the largest |l'| of the scenario's "
                         "schedule outside its retraction)")
     p.add_argument("--reel-accel-max", type=float, metavar="M_S2",
-                   help="|l''| bound [m/s^2] (default: the winch's limit, else none)")
+                   help="|l''| bound [m/s^2] (default: the winch's limit, else none); required where the tension is "
+                        "bounded below on a drum without a speed loop (with l'' free the optimum chatters and has no "
+                        "limit as N grows)")
     p.add_argument("--length-min", type=float, metavar="M", help="tether length lower bound [m] (default: the "
                                                                  "shortest length of the scenario's simulated run)")
     p.add_argument("--length-max", type=float, metavar="M", help="tether length upper bound [m] (default: the "
                                                                  "longest length of the scenario's simulated run)")
     p.add_argument("--tension-min", default="0", metavar="N|free",
-                   help="tension lower bound [N], at every collocation point and interval start (default 0: a "
-                        "tether cannot push); 'free': no bound (the thesis's tether may push)")
+                   help="lower bound [N] of the least tension along the line (the drum's and, with tether mass, "
+                        "the wing's end), at every collocation point and interval start (default 0: a tether cannot "
+                        "push; needs --reel-accel-max or a winch that bounds l''); 'free': no bound (the thesis's "
+                        "tether may push)")
     p.add_argument("--tension-max", type=float, default=math.inf, metavar="N",
                    help="tension upper bound [N] (default none)")
     p.add_argument("--beta-rate-max-deg-s", type=float, metavar="DEG_S",
@@ -141,7 +145,8 @@ FLAGS = {"intervals": "--intervals", "starts": "--starts", "seed": "--seed", "ma
          "tension_max_N": "--tension-max", "period_guess_s": "--period-guess", "time_limit_s": "--time-limit",
          "beta_control": "--beta-control", "reel_speed_max": "--reel-speed-max", "length_min": "--length-min",
          "length_max": "--length-max", "tension_min": "--tension-min", "tension_max": "--tension-max",
-         "stroke_theta": "--stroke-theta-deg", "horizon": "--half-period/--full-period"}
+         "stroke_theta": "--stroke-theta-deg", "horizon": "--half-period/--full-period",
+         "reel_accel_max": "--reel-accel-max", "reel_control": "--reel-control"}
 _FLAG_RE = re.compile(r"\b(" + "|".join(sorted(map(re.escape, FLAGS), key=len, reverse=True)) + r")\b")
 
 
@@ -174,9 +179,15 @@ def _bounds_line(result):
         parts.append(f"|beta'| <= {math.degrees(b.beta_rate_max_rad_s):g} deg/s")
     parts.append(f"|alpha| <= {math.degrees(b.alpha_max_rad):g} deg")
     if not phys.boom:
-        parts.append(f"|l'| <= {b.reel_speed_max_m_s:g} m/s")
+        src = b.sources
+        parts.append(f"|l'| <= {b.reel_speed_max_m_s:g} m/s" + (" (the winch's limit)" if
+                                                                src.get("reel_speed_max_m_s") == "winch" else ""))
         if math.isfinite(b.reel_accel_max_m_s2):
-            parts.append(f"|l''| <= {b.reel_accel_max_m_s2:g} m/s^2")
+            parts.append(f"|l''| <= {b.reel_accel_max_m_s2:.4g} m/s^2" + (" (the winch's limit)" if
+                                                                         src.get("reel_accel_max_m_s2") == "winch"
+                                                                         else ""))
+        elif src.get("reel_accel_max_m_s2", "").startswith("speed loop"):
+            parts.append("|l''| <= 2 v_max / tau_w (the winch's speed loop)")
         parts.append(f"{b.length_min_m:.6g} <= l <= {b.length_max_m:.6g} m")
         t = ("T free" if math.isinf(b.tension_min_N) else f"T >= {b.tension_min_N:g} N")
         if math.isfinite(b.tension_max_N):

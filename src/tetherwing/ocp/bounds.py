@@ -55,6 +55,34 @@ def schedule_reel_speed(schedule):
     return max(speeds, default=0.0)
 
 
+def _check_reel_acceleration(settings, winch, t_min, a_max, src):
+    """Where the tension is bounded below, the reel acceleration must be bounded (one line if it is not).
+
+    With T >= T_min and l'' free the problem has no optimum: l' chatters between its bounds from one interval
+    to the next with tension spikes, and the power rises as the intervals grow (docs/optimal-control.md). A
+    speed-loop winch bounds l'' by its own dynamics (|l''| <= 2 v_max / tau_w, or its acceleration limit); a
+    prescribed drum needs --reel-accel-max. The speed model (l' piecewise constant) jumps where the bound cannot
+    see it, so it is refused with a tension bound.
+    """
+    if winch.dynamic:
+        if math.isinf(a_max):
+            src["reel_accel_max_m_s2"] = "speed loop (|l''| <= 2 v_max / tau_w)"
+        return
+    if settings.reel_control == "speed":
+        if math.isfinite(t_min):
+            raise InputError("reel_control speed: l' jumps between intervals, an impulse of tension that the bound "
+                             "tension_min cannot see; with the tension bounded expected --reel-control acceleration "
+                             "or auto and --reel-accel-max")
+        if math.isfinite(a_max):
+            raise InputError("reel_accel_max: the speed model (reel_control speed, l' piecewise constant) has no l'' "
+                             "to bound; expected --reel-control acceleration or auto")
+        return
+    if math.isfinite(t_min) and math.isinf(a_max):
+        raise InputError("reel_accel_max: required where the tension is bounded below (tension_min "
+                         f"{t_min:g} N): with l'' free the optimum chatters in l' and has no limit as the intervals "
+                         "grow; expected --reel-accel-max > 0 m/s^2, or --tension-min free")
+
+
 def resolve(settings, phys, schedule, run_lengths):
     """``Bounds`` of ``settings`` with its ``None`` filled in from the scenario.
 
@@ -119,6 +147,7 @@ def resolve(settings, phys, schedule, run_lengths):
         if not t_min < t_max:
             raise InputError(f"tension_min {t_min:g} N and tension_max {t_max:g} N: expected tension_min < "
                              "tension_max")
+        _check_reel_acceleration(s, w, t_min, a_max, src)
         force, power = w.force_limit_N, w.power_limit_W
     else:
         v_max = a_max = 0.0

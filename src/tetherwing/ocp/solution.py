@@ -198,14 +198,14 @@ def crosswind_bound_W(result):
 
 
 def notes(result):
-    """What the reader of a solution should know about how well posed its problem is (one line each)."""
+    """What the reader of a solution should know about its problem (one line each)."""
     problem = result.problem
-    b, form = problem.bounds, problem.form
+    form = problem.form
     out = []
-    if form.tether and math.isfinite(b.tension_min_N) and math.isinf(b.reel_accel_max_m_s2):
-        out.append("the tension is bounded below and l'' is not: the optimum can chatter in l' between its bounds "
-                   "(or, with --reel-control speed, jump where the tension bound cannot see it) and rise with N; "
-                   "--reel-accel-max makes the problem well posed (docs/optimal-control.md)")
+    if form.tether and problem.phys.reel_out_control != "speed":
+        out.append(f"the scenario reels out under torque control (winch.reel_out_control = "
+                   f"{problem.phys.reel_out_control}): the optimum drives the drum by its speed loop throughout, "
+                   "within the same machine's limits")
     if form.beta_control == "alpha":
         out.append("alpha is the control: the bridle rate is unbounded (beta = alpha + gamma follows the inflow "
                    "at once)")
