@@ -106,11 +106,21 @@ def test_report_places_the_optimum(solved):
     code, report, data, _, _ = solved
     assert code == 0
     lines = report.splitlines()
-    place = [x for x in lines if x.startswith("placing:")]
-    assert len(place) == 1
+    k = next(i for i, x in enumerate(lines) if x.startswith("placing"))
     p = data["average_power_W"]
-    assert f"optimum {p:.6g} W" in place[0] and "Loyd's limit" in place[0] and "scenario's schedule" in place[0]
-    assert f"{data['placing']['schedule_W']:.6g} W simulated" in place[0]
+    assert f"optimum {p:.6g} W" in lines[k]
+    runs = data["placing"]["schedules"]
+    entries = lines[k + 1:k + 1 + len(runs)]
+    assert [e.split(":")[0].strip() for e in entries] == [r["label"] for r in runs]
+    assert runs[0]["label"] == "scenario's schedule, as given" and not runs[0]["bounded"]
+    assert f"{data['placing']['schedule_W']:.6g} W" in entries[0] and "|l'| up to 200 m/s, 188 m/s above 12" in entries[0]
+    # under the optimum's bounds (T free here): the retraction held to 12 m/s, and alpha-tracking
+    bounded = [r for r in runs if r["bounded"]]
+    assert bounded and all("|l'| <= 12 m/s (winch.max_speed_m_s)" in r["applied"] for r in bounded)
+    assert any(r["label"].startswith("alpha-tracking at 5.681 deg") for r in bounded)
+    assert not any(o.startswith("|l'| up to") for r in bounded for o in r["outside"])
+    assert any(x.strip().startswith("Loyd's limit") for x in lines[k:])
+    assert any(x.strip().startswith("crosswind bound of the ideal model") for x in lines[k:])
     assert any(x.startswith("spread over 2 converged") for x in lines)
     assert sum(x.strip().startswith("start ") for x in lines) == 2
     assert any(x.startswith("optimum:") and "IPOPT iterations" in x for x in lines)
@@ -164,7 +174,7 @@ def test_json_on_standard_output(capsys):
                          "--out", "-")
     assert code == 0
     data = json.loads(out)
-    assert data["scenario"]["system"] == "rigid-boom" and "placing:" in err
+    assert data["scenario"]["system"] == "rigid-boom" and "placing (" in err
 
 
 def test_failed_solve_is_a_named_verdict_exit_1(capsys):

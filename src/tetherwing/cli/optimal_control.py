@@ -211,24 +211,50 @@ def _start_line(k, rec):
             f"{rec.seconds:.1f} s, {power}{period}{msg}")
 
 
-def placing_line(place):
-    """The line that places the optimum against the scenario's schedule and Loyd's limit."""
+def _schedule_entry(run, kind):
+    """One schedule's line of the placing: its power, how much of it completed, the bounds it leaves."""
+    segs = f"{run['segments_completed']} of {run['segments']} sets" if run["segments"] else "no set"
+    if run["power_W"] is None:
+        power = f"did not complete ({run['failure']}), no complete set or cycle"
+        done = ""
+    else:
+        ratio = f" = {run['ratio_to_optimum']:.3g} x the optimum" if run["ratio_to_optimum"] is not None else ""
+        power = f"{run['power_W']:.6g} W{ratio} (last complete set)"
+        done = "" if run["completed"] else f"; did not complete ({run['failure']}) after {segs}"
+    held = f"; held to {', '.join(run['applied'])}" if run["applied"] else ""
+    where = ("; outside these bounds: " + ", ".join(run["outside"])) if run["outside"] else "; within these bounds"
+    return f"  {run['label']}: {power}{done}{held}{where}"
+
+
+def placing_lines(place):
+    """The lines that place the optimum: the schedules (as given and under the optimum's bounds), Loyd's limit, the
+    upper bound (realistic systems) and the ideal model's crosswind bound."""
     p = place["optimum_W"]
     if p is None:
-        return "placing: no optimum to place"
-    kind = "electrical" if place["objective"] == "electrical" else "mechanical"
-    sched = place["schedule_W"]
-    if sched is None:
-        vs = "? x the scenario's schedule, which completed no cycle or set (simulated) to compare with"
-    else:
-        out = place["schedule_outside_bounds"]
-        where = "; outside these bounds: " + ", ".join(out) if out else "; within these bounds"
-        ratio = f"{place['ratio_to_schedule']:.3g} x " if place["ratio_to_schedule"] and sched > 0 else ""
-        vs = f"{ratio}the scenario's schedule ({sched:.6g} W simulated{where})"
-    loyd = place["loyd_limit_W"]
+        return ["placing: no optimum to place"]
+    kind = place["objective"]
+    lines = [f"placing ({kind} average power; the schedules simulated, under these bounds where said): optimum "
+             f"{p:.6g} W"]
+    lines += [_schedule_entry(run, kind) for run in place["schedules"]]
     theirs = place["schedule_loyd_ratio"]
-    return (f"placing: optimum {p:.6g} W ({kind}) = {vs}; = {place['loyd_ratio']:.3f} of Loyd's limit {loyd:.6g} W"
-            + (f" (the schedule: {theirs:.3f})" if theirs is not None else ""))
+    lines.append(f"  Loyd's limit {place['loyd_limit_W']:.6g} W: the optimum {place['loyd_ratio']:.4g}"
+                 + (f", the scenario's schedule {theirs:.4g}" if theirs is not None else ""))
+    b = place["upper_bound"]
+    if b is not None:
+        ref = b["electrical_W"] if kind == "electrical" else b["mechanical_W"]
+        line = (f"  upper bound (Loyd's limit with the tether's drag at the optimum's mean length {b['length_m']:.4g} m"
+                f"{', times the generator efficiency' if kind == 'electrical' else ''}): {ref:.6g} W, the optimum "
+                f"{b['fraction']:.3g} of it")
+        sb = place["schedule_upper_bound"]
+        if sb is not None:
+            sref = sb["electrical_W"] if kind == "electrical" else sb["mechanical_W"]
+            frac = f", the whole run {sb['fraction']:.3g} of it" if sb["fraction"] is not None else ""
+            line += f"; the scenario's run's: {sref:.6g} W at {sb['length_m']:.4g} m{frac}"
+        lines.append(line)
+    if place["crosswind_bound_W"] is not None:
+        lines.append(f"  crosswind bound of the ideal model (no periodic motion averages more): "
+                     f"{place['crosswind_bound_W']:.6g} W")
+    return lines
 
 
 def main(args):
@@ -273,6 +299,8 @@ def main(args):
     print(f"problem: {problem.built.system.label}, {problem.settings.horizon} period, N = {trans.N} Radau intervals "
           f"of degree 3: {trans.n_w} variables, {int(trans.g.shape[0])} constraints; {_bounds_line(result)}",
           file=report)
+    effects = problem.phys.effects()
+    print(f"model: {', '.join(effects) if effects else 'the thesis equations (no effect beyond them)'}", file=report)
     print(f"smooth polar: {problem.polar.describe()}; largest deviation from the table: c_l {dev.cl_max:.3g} "
           f"(at {dev.cl_at_deg:.4g} deg), c_d {dev.cd_max:.3g} (at {dev.cd_at_deg:.4g} deg); peak C_L^3/C_D^2 "
           f"{dev.merit_linear:.5g} (table) -> {dev.merit_smooth:.5g} ({100 * (dev.merit_ratio - 1):+.2f} %)",
@@ -295,7 +323,8 @@ def main(args):
               f"{b.iterations} IPOPT iterations, {b.seconds:.1f} s", file=report)
         spread = f"{lo:.6g} - {hi:.6g} W ({100 * (hi - lo) / hi:.2f} % below the best)" if hi else f"{lo:.6g} W"
         print(f"spread over {n} converged start(s) of {len(result.starts)}: {spread}", file=report)
-        print(placing_line(placing(result)), file=report)
+        for line in placing_lines(placing(result)):
+            print(line, file=report)
     if args.out is not None:
         from ..io import atomic_write_text
 

@@ -22,7 +22,6 @@ import math
 import numpy as np
 
 from .._version import __version__
-from ..physics.layout import SYSTEM_BOOM
 
 FORMAT = "tetherwing-optimal-control/1"
 
@@ -138,47 +137,28 @@ def strokes(period):
 
 
 def thesis_bounds_check(result):
-    """Where the scenario's own schedule (its last complete cycle or set, simulated) leaves the problem's bounds."""
+    """Where the scenario's own schedule (its last complete cycle or set, simulated) leaves the problem's bounds, and
+    by how much (``placing.outside_bounds``)."""
+    from .placing import outside_bounds
+
     problem = result.problem
-    thesis, b = problem.thesis, problem.bounds
-    seg = thesis.last_complete_segment()
-    if seg is None or thesis.timeseries is None:
-        return []
-    ts = thesis.timeseries
-    t = np.asarray(ts["t_s"], dtype=float)
-    m = (t >= seg.t_start_s) & (t <= seg.t_end_s)
-    outside = []
-    if problem.phys.kind != SYSTEM_BOOM:
-        reel = float(np.max(np.abs(np.asarray(ts["reel_speed_m_s"])[m])))
-        if reel > b.reel_speed_max_m_s * (1 + 1e-9):
-            outside.append(f"|l'| up to {reel:.4g} m/s > {b.reel_speed_max_m_s:g}")
-        tension = float(np.min(np.asarray(ts["tension_N"])[m]))
-        if tension < b.tension_min_N:
-            outside.append(f"tension down to {tension:.4g} N < {b.tension_min_N:g}")
-        tmax = float(np.max(np.asarray(ts["tension_N"])[m]))
-        if tmax > b.tension_max_N:
-            outside.append(f"tension up to {tmax:.4g} N > {b.tension_max_N:g}")
-        ls = np.asarray(ts["length_m"])[m]
-        if float(np.min(ls)) < b.length_min_m * (1 - 1e-12):
-            outside.append(f"length down to {float(np.min(ls)):.4g} m < {b.length_min_m:g}")
-        if float(np.max(ls)) > b.length_max_m * (1 + 1e-12):
-            outside.append(f"length up to {float(np.max(ls)):.4g} m > {b.length_max_m:g}")
-    alpha = float(np.max(np.abs(np.radians(np.asarray(ts["alpha_deg"])[m]))))
-    if alpha > b.alpha_max_rad * (1 + 1e-12):
-        outside.append(f"|alpha| up to {math.degrees(alpha):.4g} deg > {math.degrees(b.alpha_max_rad):g}")
-    if problem.settings.beta_control == "rate":
-        beta, tt = np.unwrap(np.radians(np.asarray(ts["beta_deg"])[m])), t[m]
-        step = np.diff(beta)
-        dt = np.diff(tt)
-        jumps = (np.abs(step) > 1e-9) & (dt <= 0.0)
-        rate = float(np.max(np.abs(step[dt > 0.0]) / dt[dt > 0.0])) if np.any(dt > 0.0) else 0.0
-        if jumps.any() or rate > b.beta_rate_max_rad_s * (1 + 1e-9):
-            outside.append("beta steps at once" if jumps.any() else
-                           f"|beta'| up to {math.degrees(rate):.4g} deg/s > {math.degrees(b.beta_rate_max_rad_s):g}")
-    theta = float(np.max(np.abs(np.asarray(ts["theta_rad"])[m])))
-    if theta > b.theta_max_rad * (1 + 1e-12):
-        outside.append(f"|theta| up to {math.degrees(theta):.4g} deg > {math.degrees(b.theta_max_rad):g}")
-    return outside
+    return outside_bounds(problem.thesis, problem.bounds, not problem.phys.boom,
+                          problem.settings.beta_control == "rate",
+                          problem.phys.actuator_rate_rad_s if problem.phys.actuator else math.inf)
+
+
+def mean_length_m(result):
+    """The optimum's time-averaged tether length over its period [m] (the collocation polynomial's integral)."""
+    problem = result.problem
+    trans, form = problem.trans, problem.form
+    grid = result.grid()
+    xi = {v.name: k for k, v in enumerate(form.states)}
+    if "length" not in xi:
+        return float(problem.phys.boom_length_m)
+    length = grid.x[xi["length"]]
+    d, B = trans.d, trans.col.B
+    total = sum(float(np.dot(B, length[k * d:k * d + d + 1])) for k in range(trans.N))
+    return total / trans.N
 
 
 def crosswind_bound_W(result):
@@ -212,13 +192,35 @@ def notes(result):
     return out
 
 
+def ideal_model(problem):
+    """The problem's model is the thesis's (no effect on the line, no winch): the crosswind bound holds."""
+    phys = problem.phys
+    return phys.thesis_line and phys.tether_drag_model == "none" and not phys.winch.modelled
+
+
 def placing(result):
-    """The optimum against the scenario's own schedule (simulated) and Loyd's limit: a dict."""
+    """The optimum against the schedules (``placing.compare_schedules``, run by the solve), Loyd's limit and the upper
+    bound: a dict. Every power is by the optimum's metric (electrical where a winch is modelled)."""
     problem = result.problem
     thesis = problem.thesis
     p = result.average_power_W
-    p_th = thesis.average_power_W
+    metric = "electrical" if problem.form.electrical else "accurate"
+    p_th = thesis.average_power(metric)
     loyd = thesis.loyd_limit_W
+    runs = []
+    for run in result.comparisons:
+        d = run.to_dict()
+        d["ratio_to_optimum"] = (d["power_W"] / p) if (p and d["power_W"] is not None) else None
+        runs.append(d)
+    bound = None
+    if p is not None:
+        from .placing import optimum_upper_bound
+
+        bound = optimum_upper_bound(problem, mean_length_m(result))
+        if bound is not None:
+            ref = bound["electrical_W" if metric == "electrical" else "mechanical_W"]
+            bound["fraction"] = p / ref if ref > 0 else None
+    sb = thesis.upper_bound
     return {
         "optimum_W": p,
         "objective": "electrical" if problem.form.electrical else "mechanical",
@@ -226,10 +228,13 @@ def placing(result):
         "schedule_completed": bool(thesis.completed),
         "schedule_outside_bounds": thesis_bounds_check(result),
         "ratio_to_schedule": (p / p_th) if (p is not None and p_th) else None,
+        "schedules": runs,
         "loyd_limit_W": loyd,
         "loyd_ratio": (p / loyd) if (p is not None and loyd) else None,
-        "schedule_loyd_ratio": thesis.loyd_ratio(),
-        "crosswind_bound_W": crosswind_bound_W(result),
+        "schedule_loyd_ratio": thesis.loyd_ratio(metric),
+        "upper_bound": bound,
+        "schedule_upper_bound": None if sb is None else {**sb.to_dict(), "fraction": thesis.bound_fraction()},
+        "crosswind_bound_W": crosswind_bound_W(result) if ideal_model(problem) else None,
     }
 
 

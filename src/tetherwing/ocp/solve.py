@@ -326,6 +326,7 @@ class OcpResult:
     best: Optional[int]
     verdict: str
     setup_seconds: float
+    comparisons: list = field(default_factory=list)
 
     @property
     def best_start(self):
@@ -354,7 +355,7 @@ class OcpResult:
         return min(powers), max(powers), len(powers)
 
 
-def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=None):
+def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=None, compare=True):
     """Solve the periodic optimal-control problem of ``scenario`` from several starts.
 
     Parameters
@@ -367,6 +368,8 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
         The scenario's simulated run, if already at hand.
     progress : callable, optional
         Called with each ``StartRecord`` as it finishes.
+    compare : bool
+        Run the schedules that place the optimum (``placing.compare_schedules``) after the solve.
 
     Returns
     -------
@@ -406,5 +409,10 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
             progress(rec)
     converged = [k for k, r in enumerate(records) if r.converged and r.average_power_W is not None]
     best = max(converged, key=lambda k: records[k].average_power_W) if converged else None
+    comparisons = []
+    if compare:
+        from .placing import compare_schedules
+
+        comparisons = compare_schedules(problem)
     return OcpResult(problem=problem, starts=records, best=best, verdict=overall([r.verdict for r in records]),
-                     setup_seconds=solver.setup_seconds)
+                     setup_seconds=solver.setup_seconds, comparisons=comparisons)
