@@ -68,6 +68,8 @@ def check_solution(result, tol=1e-6):
             force = 3.0 * problem.power_scale_W / problem.phys.wind_speed_m_s
             if math.isfinite(b.tension_min_N):
                 assert np.min(out["tension"]) >= b.tension_min_N - tol * force
+                if "tension_wing" in out:  # a massive line: both ends, so the least tension along it
+                    assert np.min(out["tension_wing"]) >= b.tension_min_N - tol * force
             if math.isfinite(b.reel_accel_max_m_s2):
                 assert np.all(np.abs(out["reel_accel"]) <= b.reel_accel_max_m_s2 * (1 + tol))
             if math.isfinite(b.force_limit_N):
@@ -171,6 +173,30 @@ def test_winch_problem_is_electrical_and_within_the_machine(ocp):
     assert res.average_power_W == pytest.approx(exact, rel=1e-5)
     # the losses cost: the electrical average is below the mechanical one
     assert res.average_power_W < to_data(res)["average_mechanical_power_W"]
+
+
+def test_realistic_sized_system(ocp):
+    """rrs-realistic-tuned with every effect: periodic, within every bound (the least tension along the massive line
+    >= 0 at both ends, the winch's limits, the actuator's rate), the electrical objective exact at the optimum; the
+    slack constraint binds, and the placing runs the scenario's schedule (already within what the simulator
+    imposes) and alpha-tracking."""
+    from tetherwing.ocp.settings import OcpSettings
+
+    res = ocp.solve_periodic(tw.load_preset("rrs-realistic-tuned"), OcpSettings(intervals=30, starts=1))
+    problem = res.problem
+    b = problem.bounds
+    assert problem.form.electrical and problem.form.reel == "command"
+    assert b.sources["reel_accel_max_m_s2"] == "winch" and b.sources["beta_rate_max_rad_s"] == "actuator"
+    assert [c.name for c in problem.form.path_constraints][:2] == ["tension", "tension_wing"]
+    out = check_solution(res)
+    assert np.min(out["least_tension"]) < 0.5  # [N]: the tether would go slack without the bound
+    trans = problem.trans
+    col = trans.collocation_outputs(res.grid())
+    weights = np.tile(trans.col.B[1:], trans.N) / trans.N
+    assert res.average_power_W == pytest.approx(float(weights @ col["electrical_power"]), rel=1e-5)
+    labels = [r.label for r in res.comparisons]
+    assert labels[0] == "scenario's schedule, as given" and res.comparisons[0].bounded
+    assert any(x.startswith("alpha-tracking") for x in labels) and any(x.startswith("thesis schedule") for x in labels)
 
 
 def test_boom_known_answer_one_beta_per_stroke(ocp, tmp_path):
