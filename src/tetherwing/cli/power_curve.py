@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..engines import ENGINES
 from ..errors import InputError
-from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_file, exclusive
+from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_dir, check_output_file, exclusive
 from ..optimize.power_curve import DEFAULT_OBJECTIVE, power_curve, wind_speeds
 from ..power_curve import (annual_energy, cut_in_speed, parse_rayleigh, parse_weibull, power_curve_document,
                            rated_point, read_histogram, write_power_curve_yaml)
@@ -45,6 +45,25 @@ def add_parser(sub):
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     p.add_argument("--engine", default=None, choices=sorted(ENGINES))
     p.add_argument("--quiet", action="store_true")
+    p.add_argument("--method", choices=("schedule", "ocp"), default="schedule",
+                   help="schedule (default): the scenario's schedule, optimised per speed with --vary; ocp: the "
+                        "periodic optimum at each speed (tetherwing optimal-control, the ocp extra), each solve "
+                        "warm-started from its neighbour's, beside the scenario's schedule")
+    g = p.add_argument_group("--method ocp", "the problem at the scenario's own wind speed (as optimal-control reads "
+                                             "them); its bounds are held at every speed")
+    g.add_argument("--intervals", type=int, metavar="N", help="collocation intervals (default 100)")
+    g.add_argument("--starts", type=int, metavar="N", help="starts per speed (default 2: the neighbour's optimum "
+                                                           "scaled, the schedule's cycle)")
+    g.add_argument("--reel-speed-max", type=float, metavar="M_S")
+    g.add_argument("--reel-accel-max", type=float, metavar="M_S2")
+    g.add_argument("--length-min", type=float, metavar="M")
+    g.add_argument("--length-max", type=float, metavar="M")
+    g.add_argument("--tension-min", metavar="N|free", help="default 0 (with --reel-accel-max or a winch's limit)")
+    g.add_argument("--beta-rate-max-deg-s", type=float, metavar="DEG_S")
+    g.add_argument("--alpha-max-deg", type=float, metavar="DEG")
+    g.add_argument("--scale-bounds", action="store_true",
+                   help="scale the bounds with the wind as the ideal model's similarity (reel speed and bridle rate "
+                        "as V, reel acceleration as V^2): P then scales as V^3 (the thesis's system only)")
     p.set_defaults(func=main)
 
 
@@ -77,7 +96,16 @@ def _outputs(out, curve, scenario, aep, rated):
         atomic_write_text(folder / f"{speed:g}ms.yaml", type(sc)(data, base_dir=sc.base_dir).to_yaml())
 
 
+OCP_ONLY = ("intervals", "starts", "reel_speed_max", "reel_accel_max", "length_min", "length_max", "tension_min",
+            "beta_rate_max_deg_s", "alpha_max_deg")
+
+
 def main(args):
+    if args.method == "ocp":
+        return main_ocp(args)
+    for name in OCP_ONLY + ("scale_bounds",):
+        if getattr(args, name) not in (None, False):
+            raise InputError(f"--{name.replace('_', '-')}: an option of --method ocp")
     scenario = load_with_overrides(args.scenario, args.set)
     speeds = wind_speeds(args.wind)
     if args.rated_power is not None and not (math.isfinite(args.rated_power) and args.rated_power > 0):
@@ -125,3 +153,116 @@ def main(args):
     return EXIT_OK if all(r["feasible"] for r in curve.rows) else EXIT_INCOMPLETE
 
 
+
+
+def _ocp_settings(args):
+    """``OcpSettings`` of the --method ocp options, read and checked as optimal-control reads its own."""
+    import argparse
+
+    from ..ocp.settings import DEFAULT_ALPHA_MAX_DEG
+    from .optimal_control import settings_of
+
+    ns = argparse.Namespace(
+        horizon="half", intervals=100 if args.intervals is None else args.intervals, beta_control="rate",
+        reel_control="auto", reel_speed_max=args.reel_speed_max, reel_accel_max=args.reel_accel_max,
+        length_min=args.length_min, length_max=args.length_max,
+        tension_min="0" if args.tension_min is None else args.tension_min, tension_max=math.inf,
+        beta_rate_max_deg_s=args.beta_rate_max_deg_s,
+        alpha_max_deg=DEFAULT_ALPHA_MAX_DEG if args.alpha_max_deg is None else args.alpha_max_deg,
+        theta_max_deg=math.inf, stroke_theta_deg=None, period_guess=None, starts=2 if args.starts is None else
+        args.starts, seed=args.seed, max_iterations=500, time_limit=600.0)
+    return settings_of(ns)
+
+
+def _fmt(value, spec=".6g"):
+    return f"{value:{spec}}" if value is not None and math.isfinite(value) else "-"
+
+
+def main_ocp(args):
+    """``power-curve --method ocp`` (see ``tetherwing.ocp.power_curve``)."""
+    import sys
+
+    from ..ocp import INSTALL_HINT, casadi_available
+
+    if not casadi_available():
+        print(f"tetherwing: error: power-curve --method ocp needs CasADi and IPOPT, which are not installed: "
+              f"{INSTALL_HINT}", file=sys.stderr)
+        return 2
+    for flag, given in (("--vary", args.vary), ("--constraint", args.constraint),
+                        ("--rated-power", args.rated_power is not None), ("--engine", args.engine is not None),
+                        ("--workers", args.workers != 1), ("--budget", args.budget != 120)):
+        if given:
+            raise InputError(f"{flag}: an option of --method schedule (the ocp method optimises every control "
+                             "itself under its bounds)")
+    from .optimal_control import flag_names
+
+    settings = _ocp_settings(args)
+    scenario = load_with_overrides(args.scenario, args.set)
+    speeds = wind_speeds(args.wind)
+    distribution = _distribution(args)
+    if args.resume and not args.out:
+        raise InputError("--resume needs --out FILE")
+    out = Path(args.out) if args.out else None
+    if out is not None:
+        if os.fspath(out) == STDOUT or out.suffix not in (".csv", ".parquet"):
+            raise InputError(f"--out {args.out}: expected a .csv or .parquet file name")
+        check_output_file("--out", out, regular_only=True)
+        for side in (out.with_suffix(".points.jsonl"), out.with_suffix(".awesio.yaml"), out.with_suffix(".png")):
+            check_output_file("--out", side, regular_only=True)
+        check_output_dir("--out", out.with_suffix(".solutions"))
+    from ..ocp.power_curve import ocp_power_curve
+
+    def progress(row):
+        if not args.quiet:
+            print(f"  {row['wind_speed_m_s']:g} m/s: {row['verdict']}, {_fmt(row['power_W'])} W, "
+                  f"{row['iterations']} iterations, {row['seconds']:.1f} s", file=sys.stderr, flush=True)
+
+    run = dict(scale_bounds=args.scale_bounds, resume=args.resume, progress=progress)
+    try:
+        if out is not None:
+            with exclusive(out):
+                curve = ocp_power_curve(scenario, speeds, settings, checkpoint=out.with_suffix(".points.jsonl"), **run)
+        else:
+            curve = ocp_power_curve(scenario, speeds, settings, **run)
+    except InputError as exc:
+        raise InputError(flag_names(str(exc))) from None
+    aep = aep_schedule = None
+    if distribution is not None:
+        aep = annual_energy(curve.speeds_m_s, curve.power_W, distribution)
+        aep_schedule = annual_energy(curve.speeds_m_s, curve.schedule_power_W, distribution)
+    if out is not None:
+        _ocp_outputs(out, curve, scenario, aep)
+    print(f"{'V [m/s]':>8} {'optimum [W]':>12} {'schedule [W]':>13} {'bound [W]':>11} {'Loyd [W]':>11}  verdict")
+    for r in curve.rows:
+        print(f"{r['wind_speed_m_s']:8.4g} {_fmt(r['power_W']):>12} {_fmt(r['schedule_power_W']):>13} "
+              f"{_fmt(r['upper_bound_W']):>11} {_fmt(r['loyd_limit_W']):>11}  {r['verdict']}"
+              + (f" ({r['reason']})" if r["reason"] else f", {r['iterations']} iterations, {r['seconds']:.1f} s"))
+    print(f"the optimum: {curve.objective} average power, {'bounds scaled with the wind' if curve.scale_bounds else 'bounds held at every speed'}"
+          f"; the schedule: the scenario's own at each speed (last complete set)")
+    if aep is not None:
+        print(f"annual energy in {aep.distribution}: the optimum {aep.aep_Wh / 1e3:.6g} kWh (mean {aep.mean_power_W:.6g} W)"
+              f", the schedule {aep_schedule.aep_Wh / 1e3:.6g} kWh (mean {aep_schedule.mean_power_W:.6g} W)"
+              + (f"; no optimum at {', '.join(f'{v:g}' for v in aep.missing_speeds_m_s)} m/s (zero)"
+                 if aep.missing_speeds_m_s else ""))
+    if out is not None:
+        print(f"power curve: {out} (awesIO: {out.with_suffix('.awesio.yaml')}, figure: {out.with_suffix('.png')}, "
+              f"solutions: {out.with_suffix('.solutions')})")
+    return EXIT_OK if all(r["feasible"] for r in curve.rows) else EXIT_INCOMPLETE
+
+
+def _ocp_outputs(out, curve, scenario, aep):
+    import json
+
+    from ..ocp.figures import power_curve_figure as ocp_figure
+
+    frame = _pandas().DataFrame(curve.rows)
+    write_table(frame, out)
+    doc = power_curve_document(name=scenario.name or out.stem, description=f"tetherwing optimal power curve of "
+                               f"{scenario.name or 'a scenario'} ({curve.objective}, periodic optimal control)",
+                               speeds_m_s=curve.speeds_m_s, power_W=curve.power_W, aep=aep)
+    write_power_curve_yaml(out.with_suffix(".awesio.yaml"), doc)
+    atomic_save_figure(ocp_figure(curve), out.with_suffix(".png"))
+    folder = out.with_suffix(".solutions")
+    folder.mkdir(exist_ok=True)
+    for speed, data in curve.solutions.items():
+        atomic_write_text(folder / f"{speed:g}ms.json", json.dumps(data, indent=1, allow_nan=False) + "\n")

@@ -70,3 +70,40 @@ def write_figures(result, period, directory):
         atomic_save_figure(fig, path)
         written.append(path)
     return written
+
+
+def power_curve_figure(curve):
+    """The optimal power curve (``ocp.power_curve.OcpCurve``) beside the scenario's schedule, the upper bound
+    (realistic systems) and Loyd's limit; speeds without an optimum marked. Returns a matplotlib Figure."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    rows = curve.rows
+    v = np.array([r["wind_speed_m_s"] for r in rows], dtype=float)
+    p = np.array([r["power_W"] for r in rows], dtype=float)
+    sched = np.array([r["schedule_power_W"] for r in rows], dtype=float)
+    bound = np.array([r["upper_bound_W"] for r in rows], dtype=float)
+    loyd = np.array([r["loyd_limit_W"] for r in rows], dtype=float)
+    fig = Figure(figsize=(7.5, 4.4))
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot(1, 1, 1)
+    ok = np.isfinite(p)
+    ax.plot(v[ok], p[ok], "o-", color="C0", label=f"optimum ({curve.objective}, periodic optimal control)")
+    done = np.isfinite(sched)
+    ax.plot(v[done], sched[done], "s--", color="C1", label="the scenario's schedule")
+    if np.any(np.isfinite(bound)):
+        ax.plot(v, bound, "-.", color="C2", label="upper bound (Loyd with the tether's drag)")
+    ax.plot(v, loyd, ":", color="0.4", label="Loyd's limit")
+    if np.any(~ok):
+        ax.plot(v[~ok], np.zeros((~ok).sum()), "x", color="C3", ms=9, label="no optimum")
+    finite = np.concatenate([p[ok], sched[done], bound[np.isfinite(bound)]])
+    if finite.size:
+        ax.set_ylim(min(0.0, float(finite.min())) * 1.1, max(float(finite.max()), 1e-9) * 1.3)
+    ax.set_xlabel(r"$V_\infty$ [m s$^{-1}$]")
+    ax.set_ylabel("average power [W]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title("Power curve: the optimum" + (" (bounds scaled with the wind)" if curve.scale_bounds else
+                                               " under the same bounds at every speed"), fontsize=9)
+    fig.tight_layout()
+    return fig
