@@ -194,3 +194,23 @@ def test_tension_bound_without_a_reel_acceleration_bound_is_one_line(capsys):
     code, out, _ = run(capsys, "optimal-control", "rrs", "--intervals", "20", "--starts", "1", "--max-iterations", "1",
                        "--quiet", "--reel-accel-max", "10")
     assert "note:" not in out and "|l''| <= 10 m/s^2" in out
+
+def test_bench_times_one_optimal_control_solve(monkeypatch):
+    """tetherwing bench's optimal-control figure: one solve of the ideal RRS with its size, iterations and seconds;
+    without the extra, one line saying so and no figure."""
+    import tetherwing.ocp as ocp
+    from tetherwing.ocp.bench import ocp_timing
+
+    lines = []
+    monkeypatch.setattr(ocp, "casadi_available", lambda: False)
+    assert ocp_timing(lines.append) is None and "not installed" in lines[0]
+    monkeypatch.undo()
+    require_ocp()
+    lines = []
+    out = ocp_timing(lines.append)
+    n = out["intervals"]
+    # states theta, theta', l, l', beta, E; controls beta', l''; 1 + nx (1 + 3N) + nu N variables
+    assert out["variables"] == 1 + 6 * (1 + 3 * n) + 2 * n
+    assert out["verdict"] == "optimal" and out["iterations"] > 0 and 0 < out["solve_s"] <= out["wall_s"]
+    assert len(lines) == 1 and lines[0].startswith("optimal control, ideal RRS") and f"{out['iterations']} IPOPT" \
+        in lines[0]

@@ -9,7 +9,8 @@ from .common import EXIT_OK
 def add_parser(sub):
     p = sub.add_parser("bench", help="time both engines at matched accuracy and print the figures",
                        description="Time rrs (3 sets), clrs and boom-fixed (4 cycles) with both engines, each at "
-                                   "the loosest tolerance within --accuracy of scipy DOP853 at rtol 1e-12.")
+                                   "the loosest tolerance within --accuracy of scipy DOP853 at rtol 1e-12; where the "
+                                   "ocp extra is installed, also one optimal-control solve of the ideal RRS.")
     p.add_argument("--repeats", type=int, default=7, help="timed repeats per compiled case (median)")
     p.add_argument("--accuracy", type=float, default=1e-6, help="|dP/P| each engine must reach")
     p.add_argument("--quick", action="store_true",
@@ -20,7 +21,10 @@ def add_parser(sub):
 
 
 def main(args):
+    from ..ocp.bench import ocp_timing
+
     figures = run_bench(repeats=args.repeats, accuracy=args.accuracy, quick=args.quick)
+    figures["optimal_control"] = ocp_timing()  # beside the engines' figures (None without the ocp extra)
     if args.json:
         print(to_json(figures))
     return EXIT_OK
