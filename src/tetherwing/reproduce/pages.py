@@ -14,6 +14,7 @@ would take minutes reads an artifact instead (a preset, a CSV that a script writ
 
 from __future__ import annotations
 
+import math
 import re
 from pathlib import Path
 
@@ -185,3 +186,96 @@ def added_mass_table():
         fmt = lambda v: "does not complete" if v is None else f"{v:.6g} {unit}"
         lines.append(f"| {label} | {m_a:.3g} kg | {fmt(values[0])} | {fmt(values[1])} | {change} |")
     return "\n".join(lines)
+
+
+# -- optimal control: read from the artifact scripts/ocp_results.py writes (the solves take minutes; no CasADi here)
+
+def _ocp_results():
+    import json
+
+    path = Path(__file__).resolve().parents[1] / "data" / "ocp_results.json"
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def _ocp_bounds(b):
+    parts = [f"\\|l'\\| ≤ {b['reel_speed_max_m_s']:g} m/s"]
+    if b["reel_accel_max_m_s2"] is not None:
+        parts.append(f"\\|l''\\| ≤ {b['reel_accel_max_m_s2']:.4g} m/s²")
+    parts.append(f"{b['length_min_m']:.4g}–{b['length_max_m']:.4g} m")
+    parts.append("T free" if b["tension_min_N"] is None else f"T ≥ {b['tension_min_N']:g} N")
+    parts.append(f"\\|β̇\\| ≤ {math.degrees(b['beta_rate_max_rad_s']):.4g}°/s")
+    return ", ".join(parts)
+
+
+def _ocp_power(run):
+    if run["power_W"] is None:
+        return f"does not complete ({run['failure']})"
+    text = f"{run['power_W']:.4g} W"
+    if not run["completed"]:
+        text += f" ({run['segments_completed']} of {run['segments']} sets, then {run['failure']})"
+    return text
+
+
+@block("ocp-results")
+def ocp_results_table():
+    """The optimum of each case of scripts/ocp_results.py against the scenario's schedule and the upper bound."""
+    doc = _ocp_results()
+    lines = ["| case | bounds | optimum | period | starts (converged, spread) | the scenario's schedule | optimum / "
+             "schedule | upper bound | optimum / bound |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for case in doc["cases"].values():
+        place, spread = case["placing"], case["spread"]
+        kind = place["objective"]
+        own = place["schedules"][0]
+        ratio = f"{place['ratio_to_schedule']:.3g}" if place["ratio_to_schedule"] else "–"
+        b = place["upper_bound"]
+        if b is not None:
+            bound = f"{b['electrical_W' if kind == 'electrical' else 'mechanical_W']:.4g} W at {b['length_m']:.4g} m"
+            fraction = f"{100 * b['fraction']:.3g} %"
+        else:
+            bound = f"{place['crosswind_bound_W']:.4g} W (ideal crosswind), Loyd {place['loyd_limit_W']:.4g} W"
+            fraction = f"{100 * place['optimum_W'] / place['crosswind_bound_W']:.3g} %"
+        rel = 100 * spread["relative"]
+        spread_text = "< 0.01 %" if rel < 0.01 else f"{rel:.2g} %"
+        lines.append(f"| `{case['case']['command']}` | {_ocp_bounds(case['bounds'])} | {case['average_power_W']:.4g} W "
+                     f"{kind} | {case['period_s']:.3g} s | {spread['converged']} of {len(case['starts'])}, "
+                     f"{spread_text} below the best | {_ocp_power(own)} | {ratio} | {bound} | {fraction} |")
+    return "\n".join(lines)
+
+
+@block("ocp-schedules")
+def ocp_schedules_table():
+    """Every schedule scripts/ocp_results.py ran beside each optimum: as given and under the optimum's bounds, what
+    it makes and which bounds it leaves."""
+    doc = _ocp_results()
+    lines = ["| case | schedule | power | × the optimum | held to | outside the optimum's bounds |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for key, case in doc["cases"].items():
+        p = case["average_power_W"]
+        for run in case["placing"]["schedules"]:
+            ratio = f"{run['power_W'] / p:.3g}" if run["power_W"] is not None else "–"
+            held = ", ".join(run["applied"]) or ("nothing more (its winch and tether hold them)" if run["bounded"]
+                                                 else "nothing: as given")
+            outside = "; ".join(run["outside"]) or "within them"
+            lines.append(f"| {key} | {run['label']} | {_ocp_power(run)} | {ratio} | "
+                         f"{held.replace('|', chr(92) + '|')} | {outside.replace('|', chr(92) + '|')} |")
+    return "\n".join(lines)
+
+
+@block("ocp-polar-deviation")
+def ocp_polar_deviation():
+    """How far the optimal control's smooth polar is from the simulator's linear Table B.1 (ocp.polars)."""
+    from ..ocp.polars import SmoothPolar
+    from ..ocp.settings import DEFAULT_ALPHA_MAX_DEG
+    from ..scenario import load_preset
+
+    wing = load_preset("rrs").build().system.wing
+    spline = SmoothPolar(wing.polar, math.radians(DEFAULT_ALPHA_MAX_DEG))
+    dev = spline.deviation(wing.aspect_ratio, wing.span_efficiency, wing.lift_factor)
+    return "\n".join([
+        "| over \\|α\\| ≤ " + f"{DEFAULT_ALPHA_MAX_DEG:g}° | largest \\|Δc_l\\| | largest \\|Δc_d\\| | peak C_L³/C_D², table | "
+        "peak C_L³/C_D², spline | ratio |",
+        "| --- | --- | --- | --- | --- | --- |",
+        f"| {spline.kind}, `{wing.polar.name}` | {dev.cl_max:.3g} at {dev.cl_at_deg:.4g}° | {dev.cd_max:.3g} at "
+        f"{dev.cd_at_deg:.4g}° | {dev.merit_linear:.5g} at {dev.merit_linear_at_deg:.4g}° | {dev.merit_smooth:.5g} at "
+        f"{dev.merit_smooth_at_deg:.4g}° | {dev.merit_ratio:.5f} |"])
