@@ -16,6 +16,13 @@ import sys
 
 
 def _digest(res):
+    """SHA-256 of the time series, column by column: numbers as their raw bytes, text columns as UTF-8 text.
+
+    (The bytes of the whole frame's ``to_numpy()`` are not a digest: a frame with a text column becomes an
+    object array, whose bytes are the addresses of its Python objects, different in every process.)
+    """
+    import numpy as np
+
     h = hashlib.sha256()
     ts = res.to_pandas()
     for name in ts.columns:  # column by column: an object column's bytes would be its pointers

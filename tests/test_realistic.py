@@ -254,7 +254,11 @@ def agree(sc, rel=1e-7):
         if x.outcome == "step_budget":  # cut after a number of steps: where is each engine's own, not the physics'
             break
         assert y.snaps == x.snaps
-        assert y.energy_J == pytest.approx(x.energy_J, rel=rel, abs=1e-6)
+        # a phase's net mechanical energy can be a small difference of the flows it is made of (a stalled reel-out
+        # behind a winch: -15 J net beside 257 J electrical and 47 J lost), and an integral's error scales with
+        # its flows: the net is compared at the size of the largest flow of the phase's books
+        flows = max(abs(x.energy_J), abs(x.electrical_energy_J or 0.0), abs(x.winch_loss_J or 0.0))
+        assert y.energy_J == pytest.approx(x.energy_J, rel=0, abs=rel * flows + 1e-6)
     return b
 
 
@@ -263,6 +267,7 @@ def test_engines_agree_on_the_realistic_presets(preset):
     agree(tw.load_preset(preset).with_updates({"sets": 1}))
 
 
+@pytest.mark.slow
 @settings(max_examples=10, deadline=None)
 @given(diameter=st.floats(0.0, 0.001), slack=st.booleans(), tau=st.floats(0.05, 0.5), rate=st.floats(30.0, 300.0),
        time_constant=st.floats(0.1, 0.5), added=st.booleans(), control=st.sampled_from(["speed", "generator"]),

@@ -12,7 +12,8 @@ import re
 import sys
 
 from ..errors import InputError
-from ..io import STDOUT, check_output_dir, check_output_file
+from ..io import STDOUT, check_output_dir, check_output_file, check_side_dir
+from .exit_codes import epilog
 from .common import EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_OK, load_with_overrides, output_name, report_stream
 
 MAX_INIT_BYTES = 256 * 2**20  # a solution file of a few thousand intervals is a few MB
@@ -34,6 +35,7 @@ def add_parser(sub):
 
     p = sub.add_parser(
         "optimal-control", help="periodic optimal control: the best average power under bounds (needs the ocp extra)",
+        epilog=epilog("optimal-control"),
         description="Find the periodic motion and controls that maximise the average power of a preset's or "
                     "scenario's system under bounds, by direct collocation (Radau, degree 3) and IPOPT from "
                     "several starts; place it against the scenario's own schedule (simulated) and Loyd's limit. "
@@ -74,7 +76,7 @@ def add_parser(sub):
                         "the wing's end), at every collocation point and interval start (default 0: a tether cannot "
                         "push; needs --reel-accel-max or a winch that bounds l''); 'free': no bound (the thesis's "
                         "tether may push)")
-    p.add_argument("--tension-max", type=float, default=math.inf, metavar="N",
+    p.add_argument("--tension-max", type=float, default=None, metavar="N",
                    help="tension upper bound [N] (default none)")
     p.add_argument("--beta-rate-max-deg-s", type=float, metavar="DEG_S",
                    help=f"|beta'| bound [deg/s] (default {DEFAULT_BETA_RATE_DEG_S:g}, or the actuator's rate limit "
@@ -82,7 +84,7 @@ def add_parser(sub):
     p.add_argument("--alpha-max-deg", type=float, default=DEFAULT_ALPHA_MAX_DEG, metavar="DEG",
                    help=f"|alpha| bound [deg], also the smooth polar's range (default {DEFAULT_ALPHA_MAX_DEG:g}: "
                         "Table B.1's last node before stall)")
-    p.add_argument("--theta-max-deg", type=float, default=math.inf, metavar="DEG", help="|theta| bound [deg] "
+    p.add_argument("--theta-max-deg", type=float, default=None, metavar="DEG", help="|theta| bound [deg] "
                                                                                         "(default none)")
     p.add_argument("--stroke-theta-deg", type=float, metavar="DEG",
                    help="--beta-control stroke: where beta flips [deg] (default: the schedule's stroke end)")
@@ -121,14 +123,19 @@ def settings_of(args):
     """``OcpSettings`` of the command's options, checked (``ocp.settings.check``) with the options' names."""
     from ..ocp.settings import OcpSettings, check
 
+    for flag in NUMERIC_OPTIONS:  # a bound left out is no bound; one given is a finite number
+        v = getattr(args, flag[2:].replace("-", "_"))
+        if v is not None and not math.isfinite(v):
+            raise InputError(f"{flag}: expected a finite number (leave the option out for no bound), got {v}")
+    no_bound = lambda v: math.inf if v is None else v  # noqa: E731
     s = OcpSettings(
         horizon=args.horizon, intervals=args.intervals, beta_control=args.beta_control, reel_control=args.reel_control,
         reel_speed_max_m_s=args.reel_speed_max, reel_accel_max_m_s2=args.reel_accel_max,
         length_min_m=args.length_min, length_max_m=args.length_max, tension_min_N=_tension_min(args.tension_min),
-        tension_max_N=args.tension_max,
+        tension_max_N=no_bound(args.tension_max),
         beta_rate_max_rad_s=_degrees("--beta-rate-max-deg-s", args.beta_rate_max_deg_s, 0.0),
         alpha_max_rad=_degrees("--alpha-max-deg", args.alpha_max_deg, 0.0, 180.0, high_open=True),
-        theta_max_rad=_degrees("--theta-max-deg", args.theta_max_deg, 0.0),
+        theta_max_rad=_degrees("--theta-max-deg", no_bound(args.theta_max_deg), 0.0),
         stroke_theta_rad=_degrees("--stroke-theta-deg", args.stroke_theta_deg, 0.0, 180.0, high_open=True),
         period_guess_s=args.period_guess, starts=args.starts, seed=args.seed, max_iterations=args.max_iterations,
         time_limit_s=args.time_limit)
@@ -137,6 +144,10 @@ def settings_of(args):
     except InputError as exc:
         raise InputError(flag_names(str(exc))) from None
 
+
+NUMERIC_OPTIONS = ("--reel-speed-max", "--reel-accel-max", "--length-min", "--length-max", "--tension-max",
+                   "--beta-rate-max-deg-s", "--alpha-max-deg", "--theta-max-deg", "--stroke-theta-deg",
+                   "--period-guess", "--time-limit")
 
 # the settings' names as the command's options spell them (messages of ocp.settings and ocp.bounds)
 FLAGS = {"intervals": "--intervals", "starts": "--starts", "seed": "--seed", "max_iterations": "--max-iterations",
@@ -163,7 +174,7 @@ def read_init(path):
     raw = read_user_bytes(path, f"--init {path}", MAX_INIT_BYTES)
     try:
         data = json.loads(raw.decode("utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError):
+    except (UnicodeDecodeError, ValueError, RecursionError):
         raise InputError(f"--init {path}: not JSON; expected the file that optimal-control --out wrote") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise InputError(f"--init {path}: not a solution of tetherwing optimal-control (expected \"format\": "
@@ -347,6 +358,5 @@ def _check_plots(directory, scenario):
 
     check_output_dir("--plots", directory)
     boom = scenario.system == "rigid-boom"
-    if Path(directory).is_dir():
-        for path in figure_paths(directory, boom).values():
-            check_output_file("--plots", path, regular_only=True)
+    check_side_dir("--plots", directory, directory, "folder",
+                   [Path(path).name for path in figure_paths(directory, boom).values()])

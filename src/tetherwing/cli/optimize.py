@@ -7,17 +7,21 @@ import warnings
 from ..engines import ENGINES
 from ..errors import InputError
 from ..optimize import METHODS, QUANTITIES, optimize, scenario_path
+from ..optimize.quantities import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
+from ..sweep.spec import vary_flag
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides
+from .exit_codes import epilog
 
 
 def add_parser(sub):
     p = sub.add_parser("optimize", help="optimise parameters (DE, CMA-ES, Nelder-Mead) under constraints",
+                       epilog=epilog("optimize"),
                        description="Maximise an objective of a preset or scenario over --vary bounds, under "
                                    "--constraint bounds; writes the optimum as a scenario file.")
     p.add_argument("scenario", metavar="PRESET|FILE")
     p.add_argument("--vary", action="append", default=[], metavar="KEY=LO:HI", help="a varied key and its bounds")
-    p.add_argument("--objective", default="average_power_W", choices=sorted(QUANTITIES),
-                   help="quantity to optimise (default average_power_W)")
+    p.add_argument("--objective", default=DEFAULT_OBJECTIVE, choices=sorted(QUANTITIES),
+                   help=f"quantity to optimise ({DEFAULT_OBJECTIVE_HELP})")
     p.add_argument("--minimize", action="store_true", help="minimise the objective instead")
     p.add_argument("--constraint", action="append", default=[], metavar="EXPR",
                    help="QUANTITY<=VALUE or QUANTITY>=VALUE, e.g. tension_min_N>=0 (repeatable)")
@@ -39,12 +43,13 @@ def _bounds(items):
     for text in items:
         key, sep, rng = text.partition("=")
         parts = rng.split(":")
-        if not sep or len(parts) != 2:
-            raise InputError(f"--vary {text!r}: expected KEY=LO:HI, e.g. --vary beta1_deg=50:80")
+        flag = vary_flag(key.strip())
+        if not sep or len(parts) != 2 or not key.strip():
+            raise InputError(f"{flag}: expected KEY=LO:HI, e.g. --vary beta1_deg=50:80")
         try:
             out[key.strip()] = (float(parts[0]), float(parts[1]))
         except ValueError:
-            raise InputError(f"--vary {text!r}: LO and HI must be numbers") from None
+            raise InputError(f"{flag}: LO and HI must be numbers") from None
     if not out:
         raise InputError("--vary: give at least one KEY=LO:HI")
     return out

@@ -7,16 +7,17 @@ from pathlib import Path
 
 from ..engines import ENGINES
 from ..errors import InputError
-from ..io import check_output_dir, check_timeseries_output, write_timeseries
+from ..io import check_output_dir, check_side_dir, check_timeseries_output, write_timeseries
 from ..results import METRICS
 from ..sampling import MAX_DT_S, MIN_DT_S, check_dt
 from ..simulation import run_scenario
 from .common import EXIT_INCOMPLETE, EXIT_OK, load_with_overrides, output_name, report_stream
 from .text_report import summary
+from .exit_codes import epilog
 
 
 def add_parser(sub):
-    p = sub.add_parser("run", help="simulate a preset or scenario file",
+    p = sub.add_parser("run", help="simulate a preset or scenario file", epilog=epilog("run"),
                        description="Simulate a preset or scenario file and print the verdict and average power.")
     p.add_argument("scenario", metavar="PRESET|FILE", help="preset name (see 'tetherwing presets') or YAML file")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -53,6 +54,8 @@ def main(args):
         check_timeseries_output(args.timeseries_flag, out)
     if args.plots is not None:
         check_output_dir("--plots", args.plots)
+        from ..plotting.figures import FIGURES, figure_name  # every figure a run may write there
+        check_side_dir("--plots", args.plots, args.plots, "folder", [figure_name(scenario.name, k) for k in FIGURES])
     dt = None
     if args.dt is not None:
         dt = check_dt(args.dt, "--dt")

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..io import atomic_save_figure
+from ..io import atomic_save_figure, make_dir
 
 # figure -> (optimum's signal, cycle's attribute, y label, unit factor, tethered wing only)
 FIGURES = {
@@ -44,7 +44,7 @@ def write_figures(result, period, directory):
     problem = result.problem
     cycle = problem.cycle
     paths = figure_paths(directory, problem.phys.boom)
-    Path(directory).mkdir(parents=True, exist_ok=True)
+    make_dir(directory)
     written = []
     for name, path in paths.items():
         key, attr, label, factor, _ = FIGURES[name]
@@ -67,7 +67,7 @@ def write_figures(result, period, directory):
         ax.set_title(f"{problem.scenario.name}: periodic optimum ({problem.settings.horizon} period, "
                      f"N = {problem.trans.N})", fontsize=9)
         fig.tight_layout()
-        atomic_save_figure(fig, path)
+        atomic_save_figure(fig, path, own_dir=True)
         written.append(path)
     return written
 

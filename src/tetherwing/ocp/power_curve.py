@@ -20,6 +20,7 @@ tether's drag at the optimum's mean tether length) is the realistic systems' thi
 from __future__ import annotations
 
 import json
+import os
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,7 +29,7 @@ from typing import Dict, List
 import numpy as np
 
 from ..errors import InputError
-from ..io import atomic_write_text
+from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 
 FORMAT = "tetherwing-ocp-power-curve/1"
 MAX_SPEEDS = 200
@@ -102,24 +103,35 @@ class OcpCurve:
 
 
 class _Checkpoint:
-    """One JSON line per finished speed ({"row", "solution"}), after an identity line; a cut last line is computed
-    again."""
+    """One JSON line per finished speed ({"row", "solution"}), after an identity line.
 
-    def __init__(self, path, identity, resume):
+    Read back like any file a user names (bounded, regular files only, never through a link, UTF-8) and validated
+    line by line (``checked_record``): a line that is not a point of this curve is one InputError naming the file
+    and the line. A last line without its newline was cut by an interruption: that speed is computed again.
+    """
+
+    def __init__(self, path, identity, resume, speeds=()):
         self.path = path
         self.done = {}
         if path is None:
             return
-        if path.exists() and resume:
-            lines = path.read_text(encoding="utf-8").splitlines()
-            if not lines or json.loads(lines[0]) != identity:
-                raise InputError(f"--resume: {path} was written for another power curve (scenario, speeds, method or "
-                                 "options differ); remove it or drop --resume")
-            for line in lines[1:]:
-                try:
-                    rec = json.loads(line)
-                except json.JSONDecodeError:
-                    break
+        if os.path.lexists(path) and resume:
+            what = f"--resume: {path}"
+            text = read_user_text(path, what, MAX_TABLE_BYTES, nofollow=True)
+            lines = text.splitlines()
+            if text and not text.endswith("\n"):
+                lines = lines[:-1]  # a line cut by an interruption: computed again
+            if not lines or _json(lines[0]) != identity:
+                raise InputError(f"{what} was written for another power curve (scenario, speeds, method or "
+                                 "options differ), or is not an optimal power-curve checkpoint; remove it or drop "
+                                 "--resume")
+            for n, line in enumerate(lines[1:], start=2):
+                rec = checked_record(_json(line), speeds)
+                if rec is None:
+                    raise InputError(f"{what}, line {n}: not a point of this optimal power curve (JSON with row: "
+                                     "wind_speed_m_s one of the curve's speeds, feasible, verdict, reason and the "
+                                     "reported numbers; solution: null or a solution with its full period); remove "
+                                     "the file to compute again")
                 self.done[rec["row"]["wind_speed_m_s"]] = rec
             atomic_write_text(path, "\n".join([json.dumps(identity)] + [json.dumps(r, allow_nan=False)
                                                                          for r in self.done.values()]) + "\n")
@@ -129,9 +141,56 @@ class _Checkpoint:
     def put(self, rec):
         self.done[rec["row"]["wind_speed_m_s"]] = rec
         if self.path is not None:
-            with open(self.path, "a", encoding="utf-8") as fh:
+            with open_append(self.path) as fh:
                 fh.write(json.dumps(rec, allow_nan=False) + "\n")
                 fh.flush()
+
+
+def _json(line):
+    try:
+        return json.loads(line)
+    except (ValueError, RecursionError):
+        return None
+
+
+def _is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def checked_record(rec, speeds):
+    """A checkpoint record ``{"row": ..., "solution": ...}`` of a curve at ``speeds``, or None.
+
+    The row holds ``wind_speed_m_s`` (one of ``speeds``), ``feasible`` (true/false), ``verdict``, ``reason`` and
+    ``best_start`` (text), ``iterations`` and ``starts_converged`` (integers), ``seconds`` and the ``NUMERIC``
+    quantities (numbers or null); the solution is null or has a full period that ``guess.cycle_of_solution``
+    accepts (it warm-starts the neighbours). Anything else is not a point.
+    """
+    from .guess import cycle_of_solution
+
+    if not isinstance(rec, dict) or set(rec) != {"row", "solution"}:
+        return None
+    row, solution = rec["row"], rec["solution"]
+    texts, counts = ("verdict", "reason", "best_start"), ("iterations", "starts_converged")
+    fields = {"wind_speed_m_s", "feasible", "seconds", *texts, *counts, *NUMERIC}
+    if not isinstance(row, dict) or set(row) - {"retried"} != fields or not _is_number(row["wind_speed_m_s"]):
+        return None
+    if not isinstance(row.get("retried", False), bool):
+        return None
+    if float(row["wind_speed_m_s"]) not in {float(v) for v in speeds} or not isinstance(row["feasible"], bool):
+        return None
+    if not all(isinstance(row[k], str) for k in texts) or not all(
+            isinstance(row[k], int) and not isinstance(row[k], bool) for k in counts):
+        return None
+    if not _is_number(row["seconds"]) or not all(row[k] is None or _is_number(row[k]) for k in NUMERIC):
+        return None
+    if solution is not None:
+        if not isinstance(solution, dict):
+            return None
+        try:
+            cycle_of_solution(solution, "checkpoint")
+        except InputError:
+            return None
+    return rec
 
 
 def _json_row(row):
@@ -218,7 +277,7 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
     v_ref = float(scenario.get("wind.speed_m_s"))
     identity = json.loads(json.dumps({"format": FORMAT, "scenario": scenario.data, "speeds": speeds,
                                       "settings": base.to_dict(), "scale_bounds": bool(scale_bounds)}, default=str))
-    points = _Checkpoint(Path(checkpoint) if checkpoint else None, identity, resume)
+    points = _Checkpoint(Path(checkpoint) if checkpoint else None, identity, resume, speeds)
     anchor = int(np.argmin([abs(v - v_ref) for v in speeds]))
     periods = {}  # speed -> full period of its optimum, for the neighbours' warm starts
     for speed, rec in points.done.items():

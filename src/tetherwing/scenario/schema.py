@@ -182,8 +182,8 @@ WIND = (
        derive=_wind_only(("turbulence",), _length_scale)),
     Field("lateral", "bool", "-", "Add the in-plane lateral component v (it turns the wind's direction).", False),
     _i("seed", "Seed of the turbulence's random phases (numpy PCG64).", 0, 0, SEED_MAX),
-    _f("duration_s", "s", "Length of the turbulence series (periodic: its last sample is its first, and the wind "
-       "stays there after it).", 600.0, 1.0, 1e5),
+    _f("duration_s", "s", "Length of the turbulence series (periodic: its last sample is its first); a run longer "
+       "than it gets the series repeated end to end, and its result's wind says so.", 600.0, 1.0, 1e5),
     _f("dt_s", "s", "Interval of the turbulence series, linear between samples; it divides duration_s.", 0.1, 1e-3,
        100.0),
 )
@@ -439,6 +439,25 @@ def sections_for(system, schedule_kind):
         if name in table:
             out[name] = table[name]
     return out
+
+
+def schema_names():
+    """Every name the schema defines: sections, keys (bare and dotted), systems, schedule kinds and choices.
+
+    Messages may show these as they are; any other text the user wrote is shown by its length only.
+    """
+    names = set(SECTION_ORDER) | set(SYSTEM_SECTIONS) | {f.key for f in TOP}
+    sections = dict(COMMON_SECTIONS)
+    for system, secs in SYSTEM_SECTIONS.items():
+        sections.update(secs)
+        for kind, fields in SCHEDULES[system].items():
+            names.add(kind)
+            sections[f"schedule:{kind}"] = fields
+    for sec, fields in sections.items():
+        sec = sec.partition(":")[0]
+        for f in fields:
+            names.update({f.key, f"{sec}.{f.key}", *(f.choices or ())})
+    return frozenset(names)
 
 
 def list_fields():
