@@ -147,3 +147,32 @@ def test_power_curve_ocp_without_casadi_is_one_line(capsys, monkeypatch):
     code = cli(["power-curve", "rrs", "--method", "ocp", "--wind", "9:11:3"])
     lines = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(lines) == 1 and 'pip install "tetherwing[ocp]"' in lines[0]
+
+
+@pytest.mark.parametrize("tamper", ["not json", '{"row": {}, "solution": null}', "[1, 2]",
+                                    "solution-of-text", "speed-not-in-curve"])
+def test_a_tampered_checkpoint_is_one_line_naming_the_file_and_line(curve, tmp_path, tamper):
+    """The checkpoint is read like a file the user names: a line that is not a point of this curve is refused."""
+    import json
+
+    from tetherwing.errors import InputError
+    from tetherwing.ocp.power_curve import ocp_power_curve
+
+    _, cp = curve
+    lines = cp.read_text().splitlines()
+    rec = json.loads(lines[1])
+    if tamper == "solution-of-text":
+        rec["solution"] = {"full_period": {"t_s": "x"}}
+        bad = json.dumps(rec)
+    elif tamper == "speed-not-in-curve":
+        rec["row"]["wind_speed_m_s"] = 10.5
+        bad = json.dumps(rec)
+    else:
+        bad = tamper
+    copy = tmp_path / "c.points.jsonl"
+    copy.write_text("\n".join([lines[0], bad] + lines[2:]) + "\n")
+    with pytest.raises(InputError) as exc:
+        ocp_power_curve(RRS, [10.0, 11.0], settings(), checkpoint=copy, resume=True)
+    assert "\n" not in str(exc.value) and str(copy) in str(exc.value) and "line 2" in str(exc.value)
+    copy.write_text("\n".join(lines) + "\n" + lines[1][:40])  # a line cut by an interruption: recomputed, no error
+    ocp_power_curve(RRS, [10.0, 11.0], settings(), checkpoint=copy, resume=True)
