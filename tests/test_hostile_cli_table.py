@@ -78,7 +78,8 @@ KINDS = {
                         "--length-min": NUM, "--length-max": NUM, "--tension-min": TEXT, "--tension-max": NUM,
                         "--beta-rate-max-deg-s": NUM, "--alpha-max-deg": NUM, "--theta-max-deg": NUM,
                         "--stroke-theta-deg": NUM, "--period-guess": NUM, "--starts": NUM, "--seed": NUM,
-                        "--max-iterations": NUM, "--time-limit": NUM, "--init": PATH, "--out": PATH, "--plots": PATH},
+                        "--max-iterations": NUM, "--time-limit": NUM, "--init": PATH, "--out": PATH, "--plots": PATH,
+                        "--replay": PATH},
 }
 HUGE = "x" * 100_000
 BAD_BYTES = "\udcff\udcfe"  # what undecodable bytes of a command line become in Python (surrogate escapes)

@@ -20,6 +20,7 @@ FIGS = [f"figs/optimal_control_{n}.png" for n in ("theta", "beta", "alpha", "ree
 
 TABLE = [
     ("optimal-control-out", OC + ["--out", "o.json"], [("o.json", "stream")]),
+    ("optimal-control-replay", OC + ["--replay", "r.yaml"], [("r.yaml", "file")]),
     ("optimal-control-plots", OC + ["--plots", "figs"], [("figs", "dir"), (FIGS[0], "file"), (FIGS[-1], "file")]),
     ("power-curve-ocp", CURVE + ["--out", "c.csv"],
      [("c.csv", "file"), ("c.csv.lock", "file"), ("c.points.jsonl", "file"), ("c.awesio.yaml", "file"),

@@ -101,6 +101,9 @@ def add_parser(sub):
     p.add_argument("--init", metavar="FILE", help="start first from a previous solution (the JSON of --out)")
     p.add_argument("--out", metavar="FILE.json", help="write the solution and every setting as JSON ('-': standard "
                                                       "output, the report then goes to standard error)")
+    p.add_argument("--replay", metavar="FILE.yaml", help="write the optimum's replay scenario (a file, not '-'; schedule kind replay: "
+                   "its controls piece by piece, each piece ending at its knot in theta; 'tetherwing run FILE' runs "
+                   "it); the report gives the replay's power and drift in any case")
     p.add_argument("--plots", metavar="DIR", help="write PNG figures of the optimum beside the schedule's cycle")
     p.add_argument("--quiet", action="store_true", help="no line per start while solving")
     p.set_defaults(func=main)
@@ -281,6 +284,11 @@ def main(args):
         check_output_file("--out", args.out, stdout_ok=True)
     if args.plots is not None:
         _check_plots(args.plots, scenario)
+    if args.replay is not None:
+        if scenario.system != "tethered-wing":
+            raise InputError("--replay: the replay schedule is for the tethered wing (the rigid boom's optimum is not "
+                             "replayed yet); leave it out")
+        check_output_file("--replay", args.replay, regular_only=True)
     init = read_init(args.init) if args.init is not None else None
     report = report_stream(args.out)
 
@@ -302,7 +310,7 @@ def main(args):
         result = solve_periodic(scenario, settings, init=init, progress=progress)
     except InputError as exc:
         raise InputError(flag_names(str(exc))) from None
-    from ..ocp.solution import full_period, notes, placing, to_json
+    from ..ocp.solution import full_period, notes, placing, to_data
 
     problem = result.problem
     trans = problem.trans
@@ -336,18 +344,53 @@ def main(args):
         print(f"spread over {n} converged start(s) of {len(result.starts)}: {spread}", file=report)
         for line in placing_lines(placing(result)):
             print(line, file=report)
+    data = to_data(result)
+    replay = None
+    if result.best is not None and scenario.system == "tethered-wing":
+        replay, data["replay"] = _replay(scenario, data, report)
     if args.out is not None:
         from ..io import atomic_write_text
 
-        atomic_write_text(args.out, to_json(result) + "\n")
+        atomic_write_text(args.out, json.dumps(data, indent=1, allow_nan=False) + "\n")
         if args.out != STDOUT:
             print(f"solution: {output_name(args.out)}", file=report)
+    if args.replay is not None:
+        from ..io import atomic_write_text
+
+        if replay is None:
+            print(f"replay: not written ({'no start converged' if result.best is None else data['replay']['failure']})",
+                  file=report)
+        else:
+            atomic_write_text(args.replay, replay.self_contained().to_yaml())
+            print(f"replay scenario: {output_name(args.replay)} (tetherwing run {output_name(args.replay)})",
+                  file=report)
     if args.plots is not None and result.best is not None:
         from ..ocp.figures import write_figures
 
         paths = write_figures(result, full_period(result), args.plots)
         print(f"figures: {len(paths)} PNG files in {args.plots}", file=report)
     return EXIT_OK if result.best is not None else EXIT_INCOMPLETE
+
+
+def _replay(scenario, data, report):
+    """The replay scenario of the optimum and its figures (``ocp.replay``), with their report line."""
+    from ..ocp.replay import replay_scenario, run_replay
+
+    try:
+        replay = replay_scenario(scenario, data)
+    except InputError as exc:  # a table the replay schedule refuses: said, the solve is kept
+        print(f"replay: not built: {exc}", file=report)
+        return None, {"failure": str(exc)}
+    fig = run_replay(replay, data)
+    head = (f"replay ({fig['pieces']} pieces a period in {fig['phases']} phases, each ending at its knot; the "
+            f"{fig['engine']} engine on the scenario's linear polar): ")
+    if fig["power_W"] is None:
+        print(head + f"did not complete its period ({fig['failure']})", file=report)
+    else:
+        print(head + f"{fig['power_W']:.6g} W over its period = {fig['ratio']:.4f} x the optimum; drift after one "
+              f"period: {fig['drift_time_s']:+.3g} s, theta' {fig['drift_theta_dot_rad_s']:+.3g} rad/s, length "
+              f"{fig['drift_length_m']:+.3g} m", file=report)
+    return replay, fig
 
 
 def _check_plots(directory, scenario):

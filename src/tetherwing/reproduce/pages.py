@@ -279,3 +279,27 @@ def ocp_polar_deviation():
         f"| {spline.kind}, `{wing.polar.name}` | {dev.cl_max:.3g} at {dev.cl_at_deg:.4g}° | {dev.cd_max:.3g} at "
         f"{dev.cd_at_deg:.4g}° | {dev.merit_linear:.5g} at {dev.merit_linear_at_deg:.4g}° | {dev.merit_smooth:.5g} at "
         f"{dev.merit_smooth_at_deg:.4g}° | {dev.merit_ratio:.5f} |"])
+
+
+@block("ocp-replay")
+def ocp_replay_table():
+    """Each stored optimum replayed by both engines on the scenario's linear polar (ocp.replay): its first period's
+    power against the optimum's, and its drift after that period."""
+    from ..ocp.replay import replay_scenario, run_replay
+    from ..scenario import load_preset
+
+    lines = ["| case | optimum | replay, compiled engine | replay, scipy engine | replay / optimum | pieces (phases) "
+             "a period | drift after one period: time, θ̇, length |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for key, case in _ocp_results()["cases"].items():
+        replay = replay_scenario(load_preset(case["scenario"]["name"]), case)
+        a, b = (run_replay(replay, case, engine=e) for e in ("compiled", "scipy"))
+        fmt = lambda f: (f"did not complete its period ({f['failure']})" if f["power_W"] is None  # noqa: E731
+                         else f"{f['power_W']:.5g} W")
+        ratio = "–" if a["ratio"] is None else f"{a['ratio']:.4f}" + (
+            "" if b["ratio"] is None else f" ({b['ratio']:.4f})")
+        drift = "–" if a["drift_time_s"] is None else (f"{a['drift_time_s']:+.3g} s, {a['drift_theta_dot_rad_s']:+.2g} "
+                                                      f"rad/s, {a['drift_length_m']:+.3g} m")
+        lines.append(f"| {key} | {case['average_power_W']:.5g} W | {fmt(a)} | {fmt(b)} | {ratio} | {a['pieces']} "
+                     f"({a['phases']}) | {drift} |")
+    return "\n".join(lines)

@@ -10,6 +10,7 @@ import numpy as np
 
 from ..control import (AlphaTrackingBridle, BridleGrid, FixedBridle, StrokePhase, TorqueMaxBridle, boom_cycles,
                        half_cycle, reeling_sets)
+from ..control.replay import ReplayTable, replay_schedule
 from ..engines import SolverOptions
 from ..io import BUILTIN_POLARS, builtin_polar, read_polar_csv
 from ..models import (BridleActuator, ExtremeDirectionChange, ExtremeOperatingGust, InitialState, RigidBoom,
@@ -113,6 +114,12 @@ def _phase_law(sch, k):
     return FixedBridle(rad(sch[f"beta{k}_deg"]))
 
 
+def replay_table(sch):
+    """The ``ReplayTable`` of a replay schedule section (SI, radians)."""
+    return ReplayTable(tuple(float(v) for v in sch["time_s"]), tuple(rad(float(v)) for v in sch["theta_deg"]),
+                       tuple(float(v) for v in sch["theta_dot_rad_s"]), tuple(rad(float(v)) for v in sch["beta_deg"]), tuple(float(v) for v in sch["reel_speed_m_s"]))
+
+
 WIND_HISTORIES = {  # wind.model -> history (None: steady); the scenario's keys are checked in checks.py
     "steady": lambda w, base: None,
     "steps": lambda w, base: _table_wind(w, hold=True),
@@ -169,7 +176,9 @@ def build(scenario, wind_repeats=1) -> Built:
         t = d["tether"]
         system = TetheredWing(wing, wind, t["min_length_m"], _tether(t), _winch(d["winch"]), actuator)
         initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], t["initial_length_m"])
-        if sch["kind"] == "half-cycle":
+        if sch["kind"] == "replay":
+            schedule = replay_schedule(replay_table(sch), sch["periods"], tmax)
+        elif sch["kind"] == "half-cycle":
             schedule = half_cycle(_phase_law(sch, 1), sch["reel_speed1_m_s"], sch["theta_dot_target_rad_s"],
                                   _phase_law(sch, 2), sch["reel_speed2_m_s"], sch["theta_dot_final_rad_s"], tmax)
         else:

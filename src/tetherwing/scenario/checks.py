@@ -24,6 +24,9 @@ def _phase_count(d):
         return sched["sets"] * (4 * sched["cycles_per_set"] + 1), "schedule.sets x (4 schedule.cycles_per_set + 1)"
     if sched["kind"] == "boom-cycle":
         return 1 + 3 * sched["cycles"], "1 + 3 schedule.cycles"
+    if sched["kind"] == "replay":
+        n = len(sched["beta_deg"] or ())
+        return sched["periods"] * n, "schedule.periods x the pieces of schedule.beta_deg"
     return 2, "2"
 
 
@@ -113,6 +116,8 @@ def _check_bridle(d):
             _law_keys({"bridle." + k: v for k, v in keys.items()}, b["law"],
                       ("bridle.beta_deg", "bridle.return_beta_deg"), ("bridle.alpha_deg", "bridle.return_alpha_deg"))
         return
+    if sched["kind"] == "replay":  # each piece holds its bridle angle: no law to choose
+        return
     n = 2 if sched["kind"] == "half-cycle" else 4
     section = {f"schedule.{k}": v for k, v in sched.items()}
     for k in (1, 2):  # the reel-in and reel-out strokes; 3 and 4 mirror them
@@ -120,6 +125,37 @@ def _check_bridle(d):
                   tuple(f"schedule.alpha{j}_deg" for j in range(k, n + 1, 2)))
     if n == 4 and sched["bridle_law"] == "fixed" and sched["alpha5_deg"] is not None:
         raise InputError("schedule.alpha5_deg is not read with the fixed law; set it to null (or change the law)")
+
+
+def _check_replay(sched):
+    """A replay table: every list given, n + 1 knots for n pieces, times from 0 increasing, a closed period that
+    starts and ends mid-stroke, and no piece that reaches its knot at once."""
+    import numpy as np
+
+    from ..control.replay import turning_knots
+
+    for key in ("time_s", "theta_deg", "theta_dot_rad_s", "beta_deg", "reel_speed_m_s"):
+        if sched[key] is None:
+            raise InputError(f"schedule.{key}: required for the replay schedule (a list of finite numbers)")
+    n = len(sched["beta_deg"])
+    for key, size in (("time_s", n + 1), ("theta_deg", n + 1), ("theta_dot_rad_s", n + 1), ("reel_speed_m_s", n)):
+        if len(sched[key]) != size:
+            raise InputError(f"schedule.{key} has {len(sched[key])} entries; expected {size} (schedule.beta_deg has "
+                             f"{n} pieces: n + 1 knots for time_s, theta_deg and theta_dot_rad_s, n for "
+                             "reel_speed_m_s)")
+    t, theta = np.asarray(sched["time_s"], dtype=float), np.asarray(sched["theta_deg"], dtype=float)
+    if n < 2 or t[0] != 0.0 or not np.all(np.diff(t) > 0.0):
+        raise InputError("schedule.time_s: expected at least 3 knot times from 0, increasing (0 first, the period "
+                         "last)")
+    if abs(theta[-1] - theta[0]) > ANGLE_GAP_DEG:
+        raise InputError(f"schedule.theta_deg: the last knot ({theta[-1]:g} deg) must be the first "
+                         f"({theta[0]:g} deg): the table is one closed period")
+    if np.any(np.abs(np.diff(theta)) < ANGLE_GAP_DEG):
+        raise InputError(f"schedule.theta_deg: two neighbouring knots closer than {ANGLE_GAP_DEG:g} deg; a piece "
+                         "would end where it starts")
+    if turning_knots(np.radians(theta))[-1]:
+        raise InputError("schedule.theta_deg: theta turns at the period's first knot; start the table mid-stroke "
+                         "(where theta' is not 0)")
 
 
 def check_consistency(d):
@@ -163,6 +199,9 @@ def check_consistency(d):
     if not tether["min_length_m"] < tether["initial_length_m"]:
         raise InputError(f"tether.min_length_m = {tether['min_length_m']:g} must be smaller than "
                          f"tether.initial_length_m = {tether['initial_length_m']:g}")
+    if kind == "replay":
+        _check_replay(sched)
+        return
     if kind == "half-cycle":
         if sched["theta_dot_target_rad_s"] == d["start"]["theta_dot_rad_s"]:
             raise InputError("schedule.theta_dot_target_rad_s equals start.theta_dot_rad_s: the reel-in phase "

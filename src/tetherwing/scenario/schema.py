@@ -418,6 +418,24 @@ HALF_SCHEDULE = (
     _f("theta_dot_final_rad_s", "rad s⁻¹", "The reel-out phase ends when theta' reaches this.", 0.0, -100.0, 100.0),
 )
 
+REPLAY_SCHEDULE = (
+    Field("kind", "choice", "-", "Schedule template.", REQUIRED, choices=("replay",)),
+    _i("periods", "Periods of the table replayed, one cycle each.", 3, 1, 100000),
+    _fs("time_s", "s", "Knot times from the period's start: 0 first, increasing, the period last (n + 1 knots). "
+        "The table's clock: not read by the run, which is indexed by theta; the replay's drift is measured "
+        "against it.", 0.0, 1e6, derived="required for the replay"),
+    _fs("theta_deg", "deg", "theta at every knot (n + 1; the last equals the first): piece k ends where theta "
+        "reaches knot k + 1 (or theta' its value, below).", -180.0, 180.0,
+        derived="required for the replay"),
+    _fs("theta_dot_rad_s", "rad s⁻¹", "theta' at every knot (n + 1; the last equals the first): near the stroke's "
+        "ends, where theta hardly moves, a piece ends where theta' reaches its knot's value instead (the rule: "
+        "docs/optimal-control.md, Replay).", -100.0, 100.0, derived="required for the replay"),
+    _fs("beta_deg", "deg", "Bridle angle command of each of the n pieces, held through it.", **ANGLE,
+        derived="required for the replay"),
+    _fs("reel_speed_m_s", "m s⁻¹", "Reel speed command of each piece (negative: reel in).", **REEL,
+        derived="required for the replay"),
+)
+
 COMMON_SECTIONS = {"wind": WIND, "wing": WING, "polar": POLAR, "actuator": ACTUATOR, "solver": SOLVER}
 SYSTEM_SECTIONS = {
     "rigid-boom": {"boom": BOOM, "start": BOOM_START, "bridle": BRIDLE},
@@ -425,7 +443,7 @@ SYSTEM_SECTIONS = {
 }
 SCHEDULES = {
     "rigid-boom": {"boom-cycle": BOOM_SCHEDULE},
-    "tethered-wing": {"set": SET_SCHEDULE, "half-cycle": HALF_SCHEDULE},
+    "tethered-wing": {"set": SET_SCHEDULE, "half-cycle": HALF_SCHEDULE, "replay": REPLAY_SCHEDULE},
 }
 SECTION_ORDER = ("wind", "wing", "polar", "boom", "tether", "winch", "actuator", "start", "bridle", "schedule",
                  "solver")
