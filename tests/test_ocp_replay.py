@@ -161,7 +161,7 @@ def test_a_table_that_turns_at_its_first_knot_is_refused():
     sched = dict(data["schedule"])
     th = [45.0 - abs(math.degrees(math.sin(math.pi * k / 8))) for k in range(17)]  # turns at knot 0 (the maximum)
     sched.update(time_s=[float(k) for k in range(17)], theta_deg=th, theta_dot_rad_s=[0.1] * 17,
-                 beta_deg=[0.0] * 16, reel_speed_m_s=[0.0] * 16)
+                 beta_deg=[0.0] * 16, reel_speed_m_s=[0.0] * 16, alpha_deg=None)
     data["schedule"] = sched
     with pytest.raises(InputError) as exc:
         tw.Scenario(data)
@@ -196,3 +196,24 @@ def test_replay_is_refused_for_the_boom_before_the_solve(tmp_path):
     code, out, err = _cli(["optimal-control", "boom-fixed", "--replay", tmp_path / "r.yaml"])
     lines = [ln for ln in err.splitlines() if not ln.startswith("tetherwing: compiling")]
     assert code == 2 and len(lines) == 1 and "--replay" in lines[0] and not (tmp_path / "r.yaml").exists()
+
+
+def test_the_tracking_mode_holds_each_pieces_alpha_and_stays_within_1_percent():
+    """schedule.bridle: alpha-tracking: each piece holds its tabulated alpha by beta = alpha + gamma; on the ideal
+    system (no actuator) the law is exact, so every phase flies its alpha, and the replay stays within 1 %."""
+    case = CASES["rrs-free"]
+    replay = replay_scenario(tw.load_preset("rrs"), case).with_updates({"schedule.bridle": "alpha-tracking"})
+    fig = run_replay(replay, case)
+    assert fig["completed"] and abs(fig["ratio"] - 1.0) < 0.01, fig
+    res = tw.run(replay, record=False)
+    schedule = replay.build().schedule
+    for rec, ph in zip(res.phases, schedule.phases):
+        assert rec.alpha_max_deg == pytest.approx(abs(math.degrees(ph.bridle.alpha_rad)), abs=1e-7)
+
+
+def test_the_tracking_mode_needs_its_alpha_table():
+    data = _replay_data()
+    data["schedule"] = dict(data["schedule"], bridle="alpha-tracking", alpha_deg=None)
+    with pytest.raises(InputError) as exc:
+        tw.Scenario(data)
+    assert "schedule.alpha_deg: required for schedule.bridle: alpha-tracking" in str(exc.value)

@@ -14,11 +14,11 @@ the table's own clock, against which the replay's drift is measured (``ocp.repla
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Tuple
+from typing import Optional, Tuple
 
 import numpy as np
 
-from .bridle import FixedBridle
+from .bridle import AlphaTrackingBridle, FixedBridle
 from .end_conditions import ThetaDotReaches, ThetaReaches
 from .phases import DEFAULT_MAX_DURATION_S, Phase
 from .schedules import Schedule, Segment, reel_label
@@ -40,6 +40,8 @@ class ReplayTable:
         Bridle angle command of each of the n pieces [rad].
     reel_speed_m_s : tuple of float
         Reel speed command of each piece [m s⁻¹].
+    alpha_rad : tuple of float, optional
+        The angle of attack of each piece [rad], for the tracking mode (``replay_schedule(..., tracking=True)``).
     """
 
     time_s: Tuple[float, ...]
@@ -47,6 +49,7 @@ class ReplayTable:
     theta_dot_rad_s: Tuple[float, ...]
     beta_rad: Tuple[float, ...]
     reel_speed_m_s: Tuple[float, ...]
+    alpha_rad: Optional[Tuple[float, ...]] = None
 
     @property
     def pieces(self):
@@ -112,8 +115,12 @@ def turning_knots(theta):
     return before * after < 0.0
 
 
-def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX_DURATION_S):
+def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX_DURATION_S, tracking=False):
     """The phases of ``periods`` periods of ``table``; each period is one ``cycle`` segment.
+
+    ``tracking``: each piece holds its angle of attack ``alpha_rad`` by the alpha-tracking law (beta = alpha +
+    gamma from the measured inflow angle: a feedback on beta that holds the optimum's alpha where a gust turns
+    the apparent wind) instead of its bridle angle (open loop).
 
     Piece k holds its controls until theta reaches knot k + 1, or theta' its value where that knot syncs on the
     rate (``sync_on_rate``; theta' = 0 at a turn). After a stretch synchronised on theta', a replay that runs a
@@ -140,13 +147,15 @@ def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX
         for a, b in ends:
             w = np.diff(t[a:b + 2])
             beta = float(np.dot(w, table.beta_rad[a:b + 1]) / w.sum())
+            law = FixedBridle(beta)
+            if tracking:
+                law = AlphaTrackingBridle(float(np.dot(w, table.alpha_rad[a:b + 1]) / w.sum()))
             speed = float(np.dot(w, table.reel_speed_m_s[a:b + 1]) / w.sum())
             if on_rate[b]:
                 end = ThetaDotReaches(0.0 if turns[b] else float(table.theta_dot_rad_s[b + 1]))
             else:
                 end = ThetaReaches(float(table.theta_rad[b + 1]))
             label = f"piece {a + 1}" if a == b else f"pieces {a + 1}-{b + 1}"
-            phases.append(Phase(f"{label} ({reel_label(speed)})", FixedBridle(beta), end, speed, max_duration_s,
-                                cycle=p))
+            phases.append(Phase(f"{label} ({reel_label(speed)})", law, end, speed, max_duration_s, cycle=p))
         segments.append(Segment("cycle", p, start, len(phases) - 1))
     return Schedule("replay", tuple(phases), tuple(segments))

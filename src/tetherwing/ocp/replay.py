@@ -65,7 +65,8 @@ def _period(data):
         raise InputError("replay: not a solution of tetherwing optimal-control with its trajectory and interval "
                          "controls") from None
     if tau.size != d + 1 or t.size != n * d + 1 or any(v.shape != t.shape for v in sig.values()) or \
-            any(v.shape != (n,) for v in controls.values()) or "theta_rad" not in sig or "beta_rad" not in sig:
+            any(v.shape != (n,) for v in controls.values()) or \
+            not {"theta_rad", "theta_dot_rad_s", "beta_rad", "alpha_rad", "reel_speed_m_s"} <= set(sig):
         raise InputError("replay: the solution's trajectory does not match its intervals and degree")
     if half:
         horizon = t[-1]
@@ -93,6 +94,7 @@ def replay_table(data, substeps=DEFAULT_SUBSTEPS, actuator_time_constant_s=0.0):
     t, sig, controls, n, d, tau = _period(data)
     h = t[d] - t[0]
     times, thetas, rates, betas, speeds = [0.0], [float(sig["theta_rad"][0])], [float(sig["theta_dot_rad_s"][0])], [], []
+    alphas = []
     for k in range(n):
         pts = slice(k * d, k * d + d + 1)
         w = sig["theta_dot_rad_s"][pts]
@@ -109,6 +111,7 @@ def replay_table(data, substeps=DEFAULT_SUBSTEPS, actuator_time_constant_s=0.0):
             mid = 0.5 * (start + s_end)
             lw = _lagrange(tau, [mid, s_end])
             beta = float(lw[0] @ sig["beta_rad"][pts])
+            alphas.append(float(lw[0] @ sig["alpha_rad"][pts]))
             if actuator_time_constant_s > 0.0:
                 dw = (_lagrange(tau, [mid + 1e-6])[0] - _lagrange(tau, [mid - 1e-6])[0]) / (2e-6 * h)
                 beta += actuator_time_constant_s * float(dw @ sig["beta_rad"][pts])
@@ -130,7 +133,8 @@ def replay_table(data, substeps=DEFAULT_SUBSTEPS, actuator_time_constant_s=0.0):
             start = s_end
     thetas[-1], rates[-1] = thetas[0], rates[0]  # closed: the period ends where it started (to the tolerance)
     return {"time_s": times, "theta_deg": [math.degrees(v) for v in thetas], "theta_dot_rad_s": rates,
-            "beta_deg": [math.degrees(v) for v in betas], "reel_speed_m_s": speeds}
+            "beta_deg": [math.degrees(v) for v in betas], "reel_speed_m_s": speeds,
+            "alpha_deg": [math.degrees(v) for v in alphas]}
 
 
 def replay_scenario(scenario, data, periods=DEFAULT_PERIODS, substeps=DEFAULT_SUBSTEPS):

@@ -117,7 +117,9 @@ def _phase_law(sch, k):
 def replay_table(sch):
     """The ``ReplayTable`` of a replay schedule section (SI, radians)."""
     return ReplayTable(tuple(float(v) for v in sch["time_s"]), tuple(rad(float(v)) for v in sch["theta_deg"]),
-                       tuple(float(v) for v in sch["theta_dot_rad_s"]), tuple(rad(float(v)) for v in sch["beta_deg"]), tuple(float(v) for v in sch["reel_speed_m_s"]))
+                       tuple(float(v) for v in sch["theta_dot_rad_s"]), tuple(rad(float(v)) for v in sch["beta_deg"]),
+                       tuple(float(v) for v in sch["reel_speed_m_s"]),
+                       None if sch["alpha_deg"] is None else tuple(rad(float(v)) for v in sch["alpha_deg"]))
 
 
 WIND_HISTORIES = {  # wind.model -> history (None: steady); the scenario's keys are checked in checks.py
@@ -177,7 +179,8 @@ def build(scenario, wind_repeats=1) -> Built:
         system = TetheredWing(wing, wind, t["min_length_m"], _tether(t), _winch(d["winch"]), actuator)
         initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], t["initial_length_m"])
         if sch["kind"] == "replay":
-            schedule = replay_schedule(replay_table(sch), sch["periods"], tmax)
+            schedule = replay_schedule(replay_table(sch), sch["periods"], tmax,
+                                       tracking=sch["bridle"] == "alpha-tracking")
         elif sch["kind"] == "half-cycle":
             schedule = half_cycle(_phase_law(sch, 1), sch["reel_speed1_m_s"], sch["theta_dot_target_rad_s"],
                                   _phase_law(sch, 2), sch["reel_speed2_m_s"], sch["theta_dot_final_rad_s"], tmax)

@@ -143,6 +143,12 @@ def _check_replay(sched):
             raise InputError(f"schedule.{key} has {len(sched[key])} entries; expected {size} (schedule.beta_deg has "
                              f"{n} pieces: n + 1 knots for time_s, theta_deg and theta_dot_rad_s, n for "
                              "reel_speed_m_s)")
+    if sched["alpha_deg"] is not None and len(sched["alpha_deg"]) != n:
+        raise InputError(f"schedule.alpha_deg has {len(sched['alpha_deg'])} entries; expected {n} (one per piece, as "
+                         "schedule.beta_deg)")
+    if sched["bridle"] == "alpha-tracking" and sched["alpha_deg"] is None:
+        raise InputError("schedule.alpha_deg: required for schedule.bridle: alpha-tracking (the angle of attack of "
+                         "each piece)")
     t, theta = np.asarray(sched["time_s"], dtype=float), np.asarray(sched["theta_deg"], dtype=float)
     if n < 2 or t[0] != 0.0 or not np.all(np.diff(t) > 0.0):
         raise InputError("schedule.time_s: expected at least 3 knot times from 0, increasing (0 first, the period "

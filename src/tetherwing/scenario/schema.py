@@ -434,6 +434,12 @@ REPLAY_SCHEDULE = (
         derived="required for the replay"),
     _fs("reel_speed_m_s", "m s⁻¹", "Reel speed command of each piece (negative: reel in).", **REEL,
         derived="required for the replay"),
+    Field("bridle", "choice", "-", "beta: each piece holds its bridle angle beta_deg (open loop); alpha-tracking: "
+          "each piece holds its angle of attack alpha_deg by the alpha-tracking law (beta = alpha + the measured "
+          "inflow angle: a feedback that holds the optimum's alpha in a gust).", "beta",
+          choices=("beta", "alpha-tracking")),
+    _fs("alpha_deg", "deg", "Angle of attack of each piece (n), held with bridle: alpha-tracking.", **ANGLE,
+        derived="required for bridle: alpha-tracking"),
 )
 
 COMMON_SECTIONS = {"wind": WIND, "wing": WING, "polar": POLAR, "actuator": ACTUATOR, "solver": SOLVER}
