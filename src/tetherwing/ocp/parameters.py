@@ -195,7 +195,8 @@ def physics_of(system):
         raise InputError("optimal-control: the symbolic model does not have " + ", ".join(missing)
                          + "; use a steady wind (wind.model: steady)")
     wing, wind = system.wing, system.wind
-    m_a = added_mass(float(wind.density_kg_m3), float(wing.chord_m), float(wing.span_m)) if wing.added_mass else 0.0
+    m_a = (added_mass(float(wind.density_kg_m3), float(wing.chord_m), float(wing.span_m)) if system.added_mass.on
+           else 0.0)
     common = dict(wind_speed_m_s=float(wind.speed_m_s), density_kg_m3=float(wind.density_kg_m3),
                   area_m2=float(wing.area_m2), aspect_ratio=float(wing.aspect_ratio),
                   span_efficiency=float(wing.span_efficiency), lift_factor=float(wing.lift_factor),

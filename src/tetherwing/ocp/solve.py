@@ -173,7 +173,7 @@ def ideal_system(system):
     """The scenario's wing in its wind on the thesis's system: every effect beyond the thesis off."""
     from ..models import RigidBoom, TetheredWing
 
-    wing = replace(system.wing, added_mass=False)
+    wing = system.wing  # a system built without effects has every one neutral (the added mass off too)
     if isinstance(system, RigidBoom):
         return RigidBoom(wing=wing, wind=system.wind, boom_length_m=system.boom_length_m,
                          boom_mass_kg=system.boom_mass_kg, generator_constant_N_m_s=system.generator_constant_N_m_s)

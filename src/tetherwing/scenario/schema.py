@@ -7,72 +7,17 @@ the generated parameter reference (docs/parameters.md) all read it.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Any, Callable, Optional, Tuple
 
+from ..components import EFFECTS
+from ..control.bridle import FALLBACK_LAW, laws_for
 from ..engines import DEFAULT_ENGINE, ENGINES
 from ..errors import SEED_MAX, InputError
 from ..wind import (REFERENCE_INTENSITY, edc_amplitude, eog_amplitude, extreme_speeds, kaimal_length_scales,
                     ntm_sigma, turbulence_scale_parameter, von_karman_length_scale)
 
-REQUIRED = object()
-MAX_LIST = 100_000  # entries of a list-valued key (a wind table)
+from .wind_models import WIND_MODELS
+from ..fields import ANGLE, MAX_LIST, REQUIRED, Field, _f, _fs, _i  # noqa: F401 (MAX_LIST, Field: the schema's names)
 
-
-@dataclass(frozen=True)
-class Field:
-    """One scenario key.
-
-    ``low``/``high`` bound numbers; ``open_low``/``open_high`` make the bound strict.
-    ``nullable`` keys accept null, meaning "derived": ``derived`` says from what, and
-    ``derive`` (a function of the whole scenario data) computes it (see ``resolved``).
-    """
-
-    key: str
-    type: str                 # float | int | bool | str | choice | floats (a list of numbers, each in the range)
-    unit: str
-    doc: str
-    default: Any = REQUIRED
-    low: Optional[float] = None
-    high: Optional[float] = None
-    open_low: bool = False
-    open_high: bool = False
-    choices: Tuple[str, ...] = ()
-    nullable: bool = False
-    derived: str = ""
-    derive: Optional[Callable[[dict], Any]] = None
-
-    def range_text(self):
-        if self.type == "choice":
-            return "one of " + ", ".join(self.choices)
-        if self.type == "bool":
-            return "true or false"
-        if self.type == "str":
-            return "text"
-        lo = "-inf" if self.low is None else f"{self.low:g}"
-        hi = "inf" if self.high is None else f"{self.high:g}"
-        left = "(" if (self.open_low or self.low is None) else "["
-        right = ")" if (self.open_high or self.high is None) else "]"
-        kind = "an integer" if self.type == "int" else "a finite number"
-        if self.type == "floats":
-            return f"a list of 1 to {MAX_LIST} finite numbers, each in {left}{lo}, {hi}{right}"
-        return f"{kind} in {left}{lo}, {hi}{right}"
-
-
-def _f(key, unit, doc, default=REQUIRED, low=None, high=None, open_low=False, open_high=False, nullable=False,
-       derived="", derive=None):
-    return Field(key, "float", unit, doc, default, low, high, open_low, open_high, (), nullable, derived, derive)
-
-
-def _fs(key, unit, doc, low=None, high=None, derived="", derive=None):
-    return Field(key, "floats", unit, doc, None, low, high, nullable=True, derived=derived, derive=derive)
-
-
-def _i(key, doc, default=REQUIRED, low=None, high=None, nullable=False, derived=""):
-    return Field(key, "int", "-", doc, default, low, high, nullable=nullable, derived=derived)
-
-
-ANGLE = dict(low=-360.0, high=360.0)
 REEL = dict(low=-1000.0, high=1000.0)
 
 REELING_FACTOR = dict(low=-100.0, high=100.0)  # the thesis retracts at -200 m/s in a 10 m/s wind: f = -20
@@ -106,7 +51,6 @@ TOP = (
     Field("notes", "str", "-", "Anything a user should know before trusting the numbers.", ""),
 )
 
-WIND_MODELS = ("steady", "steps", "ramps", "eog", "edc", "turbulence", "file")
 
 
 def _wind_only(model, value):
@@ -148,7 +92,7 @@ WIND = (
           "thesis); steps or ramps through times_s, speeds_m_s, directions_deg (held, or linear between); eog, edc "
           "(the IEC 61400-1 extreme operating gust and extreme direction change at speed_m_s); turbulence (a seeded "
           "IEC series at speed_m_s); file (a CSV time series t_s, speed_m_s, direction_deg, linear between rows). "
-          "docs/wind.md.", "steady", choices=WIND_MODELS),
+          "docs/wind.md.", "steady", choices=tuple(WIND_MODELS)),
     _fs("times_s", "s", "Times of the table (steps, ramps), increasing.", 0.0, 1e7,
         derived="required for steps and ramps"),
     _fs("speeds_m_s", "m s⁻¹", "Wind speed at each time (steps: from that time on).", 0.0, 200.0,
@@ -194,9 +138,6 @@ WING = (
     _f("chord_m", "m", "Chord c.", REQUIRED, 1e-3, 1e4),
     _f("span_efficiency", "-", "Span efficiency e of the induced drag c_l^2/(pi e AR) (Eq. 2.8).", 0.9,
        0.01, 1.0),
-    Field("added_mass", "bool", "-", "Add the potential-flow added mass of the wing normal to its chord, "
-          "rho pi c^2 b / 4 (Newman 1977), and its whole force -d/dt[m_a n (n.u)]: a few percent of the thesis's "
-          "wing's mass in air, many times it in water; needs the bridle actuator. Off in the thesis.", False),
 )
 
 POLAR = (
@@ -258,53 +199,72 @@ BOOM_SCHEDULE = (
     _i("cycles", "Complete cycles after the lead-in from the start angle to 0.", 4, 1, 100000),
 )
 
-BRIDLE = (
-    Field("law", "choice", "-", "fixed: beta on the deploy stroke, its mirror on the return; torque-max: the "
-          "quasi-static law of section 2.4; alpha-tracking: beta set from the measured inflow angle so that the "
-          "angle of attack is alpha_deg on the deploy stroke, return_alpha_deg on the return.", REQUIRED,
-          choices=("fixed", "torque-max", "alpha-tracking")),
-    _f("alpha_deg", "deg", "Deploy-stroke target angle of attack (alpha-tracking).", None, **ANGLE, nullable=True,
-       derived="required for alpha-tracking"),
-    _f("return_alpha_deg", "deg", "Return-stroke target angle of attack (alpha-tracking).", None, **ANGLE,
-       nullable=True, derived="-alpha_deg",
-       derive=lambda d: None if d["bridle"]["alpha_deg"] is None else -d["bridle"]["alpha_deg"]),
-    _f("beta_deg", "deg", "Deploy-stroke bridle angle (fixed law).", None, **ANGLE, nullable=True,
-       derived="required for the fixed law"),
-    _f("return_beta_deg", "deg", "Return-stroke bridle angle (fixed law).", None, **ANGLE, nullable=True,
-       derived="-beta_deg",
-       derive=lambda d: None if d["bridle"]["beta_deg"] is None else -d["bridle"]["beta_deg"]),
-    _f("table_theta_min_deg", "deg", "Torque-max table: smallest theta.", -90.0, -180.0, 180.0),
-    _f("table_theta_max_deg", "deg", "Torque-max table: largest theta.", 90.0, -180.0, 180.0),
-    _i("table_theta_points", "Torque-max table: theta nodes.", 181, 2, 100000),
-    _f("table_theta_dot_min_rad_s", "rad s⁻¹", "Torque-max table: smallest theta'.", -0.1, -1e3, 1e3),
-    _f("table_theta_dot_max_rad_s", "rad s⁻¹", "Torque-max table: largest theta'.", 0.1, -1e3, 1e3),
-    _i("table_theta_dot_points", "Torque-max table: theta' nodes.", 201, 2, 100000),
-    _f("table_arm_m", "m", "Torque-max table: arm length the quasi-static optimum is computed for.", None, 1e-3, 1e5,
-       nullable=True, derived="boom.length_m (the thesis's Figs. 2.9-2.11 fit a 5 m arm)",
-       derive=lambda d: d["boom"]["length_m"]),
-)
-
-def _mirror(key):
-    return lambda d: None if d["schedule"][key] is None else -d["schedule"][key]
+def _boom_law_fields():
+    """The boom's bridle section: the law, each law's deploy and return values (the return mirrors the deploy
+    stroke where not given) and each law's own keys (``control.BRIDLE_LAWS``)."""
+    laws = laws_for("rigid-boom")
+    out = [Field("law", "choice", "-", "The bridle law: " + "; ".join(f"{n}: {LAW_TEXT[n]}" for n in laws) + ".",
+                 REQUIRED, choices=tuple(laws))]
+    for name, law in laws.items():
+        for p in law.params:
+            deploy, back = p.key(), p.key(prefix="return_")
+            out.append(Field(deploy, "float", p.unit, f"Deploy-stroke {p.what} ({name}).", None, p.low, p.high,
+                             nullable=True, derived=f"required for the {name} law"))
+            out.append(Field(back, "float", p.unit, f"Return-stroke {p.what} ({name}).", None, p.low, p.high,
+                             nullable=True, derived=f"{p.mirror:g} x {deploy}".replace("-1 x ", "-"),
+                             derive=_scaled("bridle", deploy, p.mirror)))
+        out.extend(law.section_fields)
+    return tuple(out)
 
 
-BRIDLE_LAW = Field("bridle_law", "choice", "-", "fixed: each phase holds its beta; alpha-tracking: the wing "
-                   "measures its inflow angle gamma and sets beta = alpha_target + gamma, so that the angle of attack "
-                   "is the phase's target (through the actuator, with its lag and rate limit).", "fixed",
-                   choices=("fixed", "alpha-tracking"))
+def _scaled(section, key, factor):
+    return lambda d: None if d[section][key] is None else factor * d[section][key]
 
 
-def _alphas(n):
-    """Target angles of attack of phases 1..n (alpha-tracking); 3 and 4 mirror 1 and 2 like the bridle angles."""
+# what each law does, for the choice's description
+LAW_TEXT = {
+    "fixed": "beta held per stroke (or phase)",
+    "torque-max": "the quasi-static torque-maximising law of section 2.4 (its table keys)",
+    "alpha-tracking": "beta set from the measured inflow angle so that the angle of attack is the stroke's (or "
+                      "phase's) target, through the actuator with its lag and rate limit",
+}
+
+
+def _schedule_law_field():
+    laws = laws_for("tethered-wing")
+    return Field("bridle_law", "choice", "-", "The bridle law of every phase: " + "; ".join(
+        f"{n}: {LAW_TEXT[n]}" for n in laws) + ".", FALLBACK_LAW.name, choices=tuple(laws))
+
+
+def _phase_law_fields(k, mirror=None, retraction=False):
+    """Phase k's keys of every tethered-wing law (``control.BRIDLE_LAWS``): required for phases 1, 2 (under
+    their law), ``mirror`` times phase ``mirror``'s where not given; phase 5 (``retraction``) holds the fixed
+    law's angle (default 0) where its law's values are not given."""
     out = []
-    for k in range(1, n + 1):
-        if k <= 2:
-            out.append(_f(f"alpha{k}_deg", "deg", f"Phase {k} target angle of attack (alpha-tracking).", None, **ANGLE,
-                          nullable=True, derived="required for alpha-tracking"))
-        else:
-            out.append(_f(f"alpha{k}_deg", "deg", f"Phase {k} target angle of attack.", None, **ANGLE, nullable=True,
-                          derived=f"-alpha{k - 2}_deg", derive=_mirror(f"alpha{k - 2}_deg")))
+    for name, law in laws_for("tethered-wing").items():
+        for p in law.params:
+            key = p.key(k)
+            if retraction and law is FALLBACK_LAW:
+                out.append(Field(key, "float", p.unit, f"Phase {k} (retraction) {p.what} (the {name} law, and "
+                                 "every law whose phase-5 values are not given).", 0.0, p.low, p.high))
+            elif retraction:
+                fallback = FALLBACK_LAW.params[0].key(k)
+                out.append(Field(key, "float", p.unit, f"Phase {k} (retraction) {p.what} ({name}): the retraction "
+                                 "follows the law too.", None, p.low, p.high, nullable=True,
+                                 derived=f"{fallback} held fixed"))
+            elif mirror is None:
+                out.append(Field(key, "float", p.unit, f"Phase {k} {p.what} ({name}).", None, p.low, p.high,
+                                 nullable=True, derived=f"required for the {name} law"))
+            else:
+                of = p.key(mirror)
+                out.append(Field(key, "float", p.unit, f"Phase {k} {p.what} ({name}).", None, p.low, p.high,
+                                 nullable=True, derived=f"{p.mirror:g} x {of}".replace("-1 x ", "-"),
+                                 derive=_scaled("schedule", of, p.mirror)))
     return out
+
+
+BRIDLE_LAW = _schedule_law_field()
+BRIDLE = _boom_law_fields()
 
 
 # --- tethered wing ----------------------------------------------------------------------
@@ -312,56 +272,6 @@ TETHER = (
     _f("initial_length_m", "m", "Initial tether length l_0.", REQUIRED, 1e-3, 1e6),
     _f("min_length_m", "m", "The run fails (tether_length) if the tether gets this short; the model is singular "
        "at l = 0, and below 1e-6 m the integrator cannot resolve the approach.", 0.01, 1e-6, 1e6),
-    Field("slack", "bool", "-", "The tether cannot push: where its tension would fall below 0 it goes slack and the "
-          "wing flies free; it snaps taut (inelastically) where the wing reaches the tether length again. The "
-          "thesis lets the tether push (false).", False),
-    _f("diameter_m", "m", "Tether diameter d: its cross-flow drag (drag_model) and its mass rho_t pi d^2 / 4 per "
-       "metre. 0 in the thesis (no drag, no mass).", 0.0, 0.0, 0.1),
-    Field("drag_model", "choice", "-", "The tether's drag: distributed (the cross-flow drag of the straight line, "
-          "1/2 rho d C_D,t |v_perp| v_perp per metre across it, integrated along it exactly: a moment about the "
-          "ground station, no radial force) or lumped (the field's quarter rule: C_D,t d l / (4 S) added to the "
-          "wing's drag coefficient along its apparent wind, exact only in still air at constant length; kept for "
-          "comparison). docs/realistic.md.", "distributed", choices=("distributed", "lumped")),
-    _f("drag_coefficient", "-", "Cross-flow drag coefficient C_D,t of the tether (about 1 for a cylinder; 0.958 in "
-       "KiteModels.jl).", 1.0, 0.0, 3.0),
-    _f("density_kg_m3", "kg m⁻³", "Tether material density rho_t (Dyneema SK75: 970; 724 as a braided line in "
-       "KiteModels.jl).", 970.0, 0.0, 3000.0),
-)
-
-WINCH = (
-    _f("drum_radius_m", "m", "Drum radius r_d (0.1615 m: the TU Delft 20 kW ground station, Fechner et al. 2015).",
-       0.1615, 0.01, 5.0),
-    _f("inertia_kg_m2", "kg m²", "Inertia J of drum, gearbox and machine at the drum; the reel motion's mass is "
-       "J / r_d^2.", 0.0, 0.0, 1e4),
-    _f("max_torque_N_m", "N m", "Machine torque limit at the drum; the force limit at the tether is this / r_d.", None,
-       1e-3, 1e7, nullable=True, derived="no limit"),
-    _f("max_speed_m_s", "m s⁻¹", "Reel speed limit: commands beyond are held at it.", None, 1e-3, 1e3,
-       nullable=True, derived="no limit"),
-    _f("max_power_W", "W", "Machine power limit.", None, 1.0, 1e9, nullable=True, derived="no limit"),
-    _f("speed_time_constant_s", "s", "Speed control: l'' = (command - l') / this. 0: the reel speed is the phase's "
-       "command at once (the thesis); > 0 makes the reel speed a state that follows the drum's dynamics.", 0.0,
-       0.0, 100.0),
-    _f("max_acceleration_m_s2", "m s⁻²", "Speed control: |l''| limit (the ramp between two commands).", None, 1e-3,
-       1e4, nullable=True, derived="no limit"),
-    _f("generator_efficiency", "-", "Electrical over mechanical power while generating.", 1.0, 0.01, 1.0),
-    _f("motor_efficiency", "-", "Mechanical over electrical power while motoring.", 1.0, 0.01, 1.0),
-    _f("viscous_friction_N_s_m", "N s m⁻¹", "Drum friction per reel speed, at the tether.", 0.0, 0.0, 1e6),
-    _f("coulomb_friction_N", "N", "Drum dry friction at the tether (a smooth sign through 0.15 m/s).", 0.0, 0.0, 1e6),
-    Field("reel_out_control", "choice", "-", "Control of the reel-out phases: speed (the reel speed follows the "
-          "phase's command), generator (torque control tau = k_w omega, the tethered analogue of the boom's "
-          "k_gen; the reel speed follows from the dynamics), tension (torque control at a tension set-point). The "
-          "other phases are speed controlled.", "speed", choices=("speed", "generator", "tension")),
-    _f("generator_constant_N_m_s", "N m s", "k_w of the generator law tau = k_w omega (reel_out_control: generator).",
-       None, 0.0, 1e7, nullable=True, derived="required for the generator control"),
-    _f("tension_setpoint_N", "N", "Tension the machine holds on reel-out (reel_out_control: tension).", None, 0.0,
-       1e7, nullable=True, derived="required for the tension control"),
-)
-
-ACTUATOR = (
-    _f("time_constant_s", "s", "The bridle angle follows its law's command with this first-order lag; 0: at once "
-       "(the thesis).", 0.0, 0.0, 100.0),
-    _f("max_rate_deg_s", "deg s⁻¹", "The actuator's largest rate |d beta / dt| (needs a time constant > 0).", None,
-       1e-3, 1e6, nullable=True, derived="no limit"),
 )
 
 TETHER_START = (
@@ -380,17 +290,9 @@ SET_SCHEDULE = (
     _f("theta_end2_deg", "deg", "End of phase 4.", None, **ANGLE, nullable=True, derived="-theta_end_deg",
        derive=lambda d: -d["schedule"]["theta_end_deg"]),
     BRIDLE_LAW,
-    _f("beta1_deg", "deg", "Phase 1 bridle angle (fixed law; not read under alpha-tracking).", None, **ANGLE,
-       nullable=True, derived="required for the fixed law"),
-    _f("beta2_deg", "deg", "Phase 2 bridle angle.", None, **ANGLE, nullable=True, derived="required for the fixed law"),
-    _f("beta3_deg", "deg", "Phase 3 bridle angle.", None, **ANGLE, nullable=True, derived="-beta1_deg",
-       derive=_mirror("beta1_deg")),
-    _f("beta4_deg", "deg", "Phase 4 bridle angle.", None, **ANGLE, nullable=True, derived="-beta2_deg",
-       derive=_mirror("beta2_deg")),
-    *_alphas(4),
-    _f("beta5_deg", "deg", "Phase 5 (retraction) bridle angle (fixed; see alpha5_deg).", 0.0, **ANGLE),
-    _f("alpha5_deg", "deg", "Phase 5 (retraction) target angle of attack: with bridle_law alpha-tracking, the "
-       "retraction tracks it too.", None, **ANGLE, nullable=True, derived="beta5_deg held fixed"),
+    *(f for k in (1, 2) for f in _phase_law_fields(k)),
+    *(f for k in (3, 4) for f in _phase_law_fields(k, mirror=k - 2)),
+    *_phase_law_fields(5, retraction=True),
     *_reel_pair(1, "Phase 1 reel speed l' (negative: reel in; 0: constant length)."),
     *_reel_pair(2, "Phase 2 reel speed."),
     *_reel_pair(3, "Phase 3 reel speed.", mirror=1),
@@ -403,24 +305,18 @@ SET_SCHEDULE = (
 HALF_SCHEDULE = (
     Field("kind", "choice", "-", "Schedule template.", REQUIRED, choices=("half-cycle",)),
     BRIDLE_LAW,
-    _f("beta1_deg", "deg", "Reel-in phase bridle angle.", None, **ANGLE, nullable=True,
-       derived="required for the fixed law"),
-    _f("alpha1_deg", "deg", "Reel-in phase target angle of attack.", None, **ANGLE, nullable=True,
-       derived="required for alpha-tracking"),
+    *_phase_law_fields(1),
     *_reel_pair(1, "Reel-in phase reel speed (negative)."),
     _f("theta_dot_target_rad_s", "rad s⁻¹", "The reel-in phase ends when theta' reaches this.", REQUIRED,
        -100.0, 100.0),
-    _f("beta2_deg", "deg", "Reel-out phase bridle angle.", None, **ANGLE, nullable=True,
-       derived="required for the fixed law"),
-    _f("alpha2_deg", "deg", "Reel-out phase target angle of attack.", None, **ANGLE, nullable=True,
-       derived="required for alpha-tracking"),
+    *_phase_law_fields(2),
     *_reel_pair(2, "Reel-out phase reel speed (positive)."),
     _f("theta_dot_final_rad_s", "rad s⁻¹", "The reel-out phase ends when theta' reaches this.", 0.0, -100.0, 100.0),
 )
 
 REPLAY_SCHEDULE = (
     Field("kind", "choice", "-", "Schedule template.", REQUIRED, choices=("replay",)),
-    _i("periods", "Periods of the table replayed, one cycle each.", 3, 1, 100000),
+    _i("periods", "Periods of the table replayed, one cycle each.", 1, 1, 100000),
     _fs("time_s", "s", "Knot times from the period's start: 0 first, increasing, the period last (n + 1 knots). "
         "The table's clock: not read by the run, which is indexed by theta; the replay's drift is measured "
         "against it.", 0.0, 1e6, derived="required for the replay"),
@@ -442,17 +338,38 @@ REPLAY_SCHEDULE = (
         derived="required for bridle: alpha-tracking"),
 )
 
-COMMON_SECTIONS = {"wind": WIND, "wing": WING, "polar": POLAR, "actuator": ACTUATOR, "solver": SOLVER}
-SYSTEM_SECTIONS = {
+BASE_COMMON = {"wind": WIND, "wing": WING, "polar": POLAR, "solver": SOLVER}
+BASE_SYSTEM = {
     "rigid-boom": {"boom": BOOM, "start": BOOM_START, "bridle": BRIDLE},
-    "tethered-wing": {"tether": TETHER, "winch": WINCH, "start": TETHER_START},
+    "tethered-wing": {"tether": TETHER, "start": TETHER_START},
 }
+
+
+def _with_effects(sections, systems):
+    """``sections`` with the keys of every registered effect of ``systems`` appended to their section (a section of
+    their own where it has none), in the registry's order (``components.EFFECTS``)."""
+    out = {name: tuple(fields) for name, fields in sections.items()}
+    for effect in EFFECTS:
+        if all(effect.applies(s) for s in systems):
+            out[effect.section] = out.get(effect.section, ()) + tuple(effect.fields)
+    return out
+
+
+COMMON_SECTIONS = _with_effects(BASE_COMMON, tuple(BASE_SYSTEM))
+SYSTEM_SECTIONS = {system: {name: fields for name, fields in _with_effects(secs, (system,)).items()
+                            if name not in COMMON_SECTIONS or name in secs}
+                   for system, secs in BASE_SYSTEM.items()}
 SCHEDULES = {
     "rigid-boom": {"boom-cycle": BOOM_SCHEDULE},
     "tethered-wing": {"set": SET_SCHEDULE, "half-cycle": HALF_SCHEDULE, "replay": REPLAY_SCHEDULE},
 }
-SECTION_ORDER = ("wind", "wing", "polar", "boom", "tether", "winch", "actuator", "start", "bridle", "schedule",
-                 "solver")
+_ORDER = ("wind", "wing", "polar", "boom", "tether", "winch", "actuator", "start", "bridle", "schedule", "solver")
+# sections of effects that declare a new one stand before start, in the registry's order
+SECTION_ORDER = _ORDER[:_ORDER.index("start")] + tuple(
+    dict.fromkeys(e.section for e in EFFECTS if e.section not in _ORDER)) + _ORDER[_ORDER.index("start"):]
+
+
+COMMON_SECTIONS = {name: COMMON_SECTIONS[name] for name in SECTION_ORDER if name in COMMON_SECTIONS}
 
 
 def sections_for(system, schedule_kind):
