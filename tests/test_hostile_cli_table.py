@@ -43,6 +43,9 @@ BASE = {
     "analyze": ["analyze", "half-cycle", "--no-basin"],
     "animate": ["animate", "half-cycle", "--out", "a.gif", "--sets", "1", "--max-frames", "2", "--dpi", "30"],
     "schema": ["schema", "--out", "s.json"],
+    # without CasADi every case of optimal-control is its one line and exit 2; with it, test_ocp_hostile.py
+    "optimal-control": ["optimal-control", "rrs", "--reel-speed-max", "12", "--length-min", "50", "--length-max",
+                        "400", "--tension-min", "free", "--intervals", "10", "--starts", "1", "--quiet"],
 }
 NUM, TEXT, PATH, CHOICE = "num", "text", "path", "choice"
 KINDS = {
@@ -61,13 +64,22 @@ KINDS = {
     "power-curve": {"scenario": PATH, "--wind": TEXT, "--vary": TEXT, "--constraint": TEXT, "--objective": TEXT,
                     "--rated-power": NUM, "--weibull": TEXT, "--rayleigh": TEXT, "--wind-histogram": PATH,
                     "--budget": NUM, "--seed": NUM, "--workers": NUM, "--out": PATH, "--set": TEXT,
-                    "--engine": CHOICE},
+                    "--engine": CHOICE, "--method": CHOICE, "--intervals": NUM, "--starts": NUM,
+                    "--reel-speed-max": NUM, "--reel-accel-max": NUM, "--length-min": NUM, "--length-max": NUM,
+                    "--tension-min": TEXT, "--beta-rate-max-deg-s": NUM, "--alpha-max-deg": NUM},
     "robustness": {"scenario": PATH, "--turbulence-intensity": NUM, "--seeds": NUM, "--first-seed": NUM,
                    "--objective": CHOICE, "--workers": NUM, "--out": PATH, "--set": TEXT, "--engine": CHOICE},
     "analyze": {"scenario": PATH, "--set": TEXT, "--engine": CHOICE},
     "animate": {"scenario": PATH, "--out": PATH, "--speed": NUM, "--sets": NUM, "--fps": NUM, "--max-frames": NUM,
                 "--dpi": NUM, "--set": TEXT, "--engine": CHOICE},
     "schema": {"--out": PATH},
+    "optimal-control": {"scenario": PATH, "--set": TEXT, "--intervals": NUM, "--beta-control": CHOICE,
+                        "--reel-control": CHOICE, "--reel-speed-max": NUM, "--reel-accel-max": NUM,
+                        "--length-min": NUM, "--length-max": NUM, "--tension-min": TEXT, "--tension-max": NUM,
+                        "--beta-rate-max-deg-s": NUM, "--alpha-max-deg": NUM, "--theta-max-deg": NUM,
+                        "--stroke-theta-deg": NUM, "--period-guess": NUM, "--starts": NUM, "--seed": NUM,
+                        "--max-iterations": NUM, "--time-limit": NUM, "--init": PATH, "--out": PATH, "--plots": PATH,
+                        "--replay": PATH},
 }
 HUGE = "x" * 100_000
 BAD_BYTES = "\udcff\udcfe"  # what undecodable bytes of a command line become in Python (surrogate escapes)
@@ -185,7 +197,9 @@ def defect(case, code, out, err):
 
 
 FAST = [c for c in CASES if c[3] in NEVER_VALID[c[2]]]
-SLOW = [c for c in CASES if c[3] not in NEVER_VALID[c[2]]]
+# optimal-control's edge values that it accepts start solves (minutes in all): test_ocp_hostile.py runs its FAST
+# cases with CasADi; here, without it, each is the command's one line
+SLOW = [c for c in CASES if c[3] not in NEVER_VALID[c[2]] and c[0] != "optimal-control"]
 
 
 def test_every_option_is_classified():

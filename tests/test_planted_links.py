@@ -176,7 +176,8 @@ def test_the_table_covers_every_writing_command():
     writing = {name for name, p in sub.choices.items()
                if any(set(act.option_strings) & {"--out", "--csv", "--plot", "--plots", "--timeseries"}
                       for act in p._actions)}
-    assert writing == {c[1][0] for c in TABLE}
+    from test_ocp_planted_links import TABLE as OCP_TABLE  # the commands that need the ocp extra
+    assert writing == {c[1][0] for c in TABLE} | {c[1][0] for c in OCP_TABLE}
 
 
 def test_a_device_or_fifo_the_user_names_is_still_written_in_place(tmp_path, monkeypatch):

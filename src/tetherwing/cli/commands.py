@@ -15,6 +15,8 @@ COMMANDS = {  # name: (module of tetherwing.cli, one-line help)
     "bench": ("bench", "time both engines at matched accuracy and print the figures"),
     "reproduce": ("reproduce", "write the reproduction report (Markdown, HTML, figures, data)"),
     "optimize": ("optimize", "optimise parameters (DE, CMA-ES, Nelder-Mead) under constraints"),
+    "optimal-control": ("optimal_control", "periodic optimal control: the best average power under bounds (needs the ocp "
+                        "extra)"),
     "power-curve": ("power_curve", "power curve over wind speed (re-optimised per speed) and annual energy"),
     "robustness": ("robustness", "average power over seeded IEC turbulence, against the steady wind"),
     "analyze": ("analyze", "periodic orbit by Newton shooting, Floquet multipliers, stability, basin"),

@@ -35,6 +35,8 @@ EXIT_CODES = {
     "reproduce": "0 done (an item that does not reproduce the thesis says so in the report)",
     "optimize": ("0 a feasible optimum; 1 no evaluation completed and met every constraint (the best infeasible "
                  "point is printed, and written as OUT.infeasible.yaml with --out)"),
+    "optimal-control": ("0 a start converged (the report places the optimum); 1 no start converged (the verdict "
+                        "names IPOPT's failure: infeasible, max_iterations, ...)"),
     "power-curve": ("0 every speed has a feasible operation; 1 some speed has none (its row gives the reason, and "
                     "one stderr line lists those speeds)"),
     "robustness": "0 done, whatever the seeds' verdicts (the completed, stalled and slack fractions say them)",

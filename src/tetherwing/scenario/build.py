@@ -9,6 +9,7 @@ from pathlib import Path
 
 from ..control import BRIDLE_LAWS, StrokePhase, boom_cycles, half_cycle, reeling_sets
 from ..control.bridle import FALLBACK_LAW
+from ..control.replay import ReplayTable, replay_schedule
 from ..engines import SolverOptions
 from ..io import BUILTIN_POLARS, builtin_polar, read_polar_csv
 from ..components import effects_for
@@ -63,6 +64,14 @@ def _phase_law(sch, k):
     return law.from_values(values)
 
 
+def replay_table(sch):
+    """The ``ReplayTable`` of a replay schedule section (SI, radians)."""
+    return ReplayTable(tuple(float(v) for v in sch["time_s"]), tuple(rad(float(v)) for v in sch["theta_deg"]),
+                       tuple(float(v) for v in sch["theta_dot_rad_s"]), tuple(rad(float(v)) for v in sch["beta_deg"]),
+                       tuple(float(v) for v in sch["reel_speed_m_s"]),
+                       None if sch["alpha_deg"] is None else tuple(rad(float(v)) for v in sch["alpha_deg"]))
+
+
 def _boom_laws(br):
     """The boom's deploy and return laws (``control.BRIDLE_LAWS``)."""
     law = BRIDLE_LAWS[br["law"]]
@@ -100,7 +109,10 @@ def build(scenario, wind_repeats=1) -> Built:
         t = d["tether"]
         system = TetheredWing(wing, wind, t["min_length_m"], _effects(d))
         initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], t["initial_length_m"])
-        if sch["kind"] == "half-cycle":
+        if sch["kind"] == "replay":
+            schedule = replay_schedule(replay_table(sch), sch["periods"], tmax,
+                                       tracking=sch["bridle"] == "alpha-tracking")
+        elif sch["kind"] == "half-cycle":
             schedule = half_cycle(_phase_law(sch, 1), sch["reel_speed1_m_s"], sch["theta_dot_target_rad_s"],
                                   _phase_law(sch, 2), sch["reel_speed2_m_s"], sch["theta_dot_final_rad_s"], tmax)
         else:
