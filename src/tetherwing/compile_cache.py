@@ -4,7 +4,8 @@ numba keys a cached function on its own source file: a cached engine function wo
 machine code of a physics function that has since been edited in another file, and give the
 old numbers without a word. The functions of the compiled core (the files of ``CORE_DIRS``)
 are stamped instead with one digest of every source file of the core, so that an edit anywhere
-in it recompiles all of it. Installed at package import, before any function is decorated.
+in it recompiles all of it. Installed when this module is imported (``physics.jit`` imports it before it
+decorates anything, and every compiled function is decorated through ``physics.jit``).
 Where numba lacks the hook this uses (its list of locator classes), numba's own behaviour stays.
 """
 
@@ -81,3 +82,6 @@ def install():
     if not any(getattr(c, "tetherwing_core", False) for c in classes):
         classes[:0] = [_core_locator(b) for b in bases]
     return True
+
+
+install()  # importing the module installs the locators (idempotent)
