@@ -189,6 +189,10 @@ class Result:
         The scenario it was run from (``run_scenario``), for the metadata of its time series.
     sample_dt_s : float or None
         The fixed output interval of the time series [s], None for the solver's own instants.
+    alpha_tracking : dict or None
+        How closely the phases under the alpha-tracking law hold their angle of attack, over the recorded
+        samples (``control.tracking.tracking_error``: largest and RMS error [deg], the longest settling time
+        within 1 deg [s], the fraction of the time within it); None without such phases or a time series.
     """
 
     name: str
@@ -213,6 +217,7 @@ class Result:
     scenario: Optional[object] = None
     sample_dt_s: Optional[float] = None
     upper_bound: Optional[UpperBound] = None
+    alpha_tracking: Optional[Dict[str, float]] = None
 
     # -- headline numbers ----------------------------------------------------
     @property
@@ -343,6 +348,7 @@ class Result:
             "tension": None if self.tension is None else self.tension.to_dict(),
             "slack": self.slack,
             "winch": self.winch,
+            "alpha_tracking": self.alpha_tracking,
             "effects": self.effects,
             "solver": self.solver,
         }

@@ -8,14 +8,14 @@ import math
 import numpy as np
 
 from .components import EFFECTS
+from .control.tracking import tracking_error
 from .engines import SolverOptions, build_plan, get_engine
 from .engines.signals import aux_at_samples
 from .errors import InputError, shown
 from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SPEED, A_SPEED, A_TENSION, AUX_NAMES,
-                             OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME,
-                             S_WIND_SEEN,
-                             S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH,
-                             Y_THETA, Y_THETA_DOT)
+                             LAW_ALPHA, OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_ELECTRICAL, S_LIMIT_TIME,
+                             S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, S_WIND_SEEN,
+                             STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .results import METRICS, Failure, PhaseRecord, Result, SegmentRecord, TensionSummary, UpperBound
 from .sampling import DENSE_POINTS, check_dt, resample
 
@@ -198,6 +198,11 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
             out = resample(out, sample_dt, plan.run.dense_points)
         result.timeseries = timeseries(plan, out, schedule)
         result.sample_dt_s = sample_dt
+        targets = {i: float(plan.phases.law_params[i][0]) for i in range(len(phases))
+                   if int(plan.phases.law[i]) == LAW_ALPHA}
+        if targets:
+            ts = result.timeseries
+            result.alpha_tracking = tracking_error(ts["t_s"], ts["phase"], np.radians(ts["alpha_deg"]), targets)
     return result
 
 

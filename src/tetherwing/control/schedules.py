@@ -5,7 +5,7 @@
 - half cycle (chapter 3): reel in until theta' reaches its target, then reel out
   until theta' = 0;
 - CLRS / RRS (chapter 4): a set is ``cycles_per_set`` cycles of four phases, then
-  the retraction phase back to the initial tether length.
+  the retraction phase back to the initial tether length (or by length balance, or after a duration).
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import Tuple
 
 from .bridle import as_law
-from .end_conditions import LengthReaches, ThetaDotReaches, ThetaReaches
+from .end_conditions import DurationElapses, LengthReaches, ThetaDotReaches, ThetaReaches
 from .phases import DEFAULT_MAX_DURATION_S, Phase
 
 
@@ -96,8 +96,33 @@ class StrokePhase:
     end_theta_rad: float
 
 
+def retraction(bridle, speed_m_s, length_m, end="length", duration_s=None, max_duration_s=DEFAULT_MAX_DURATION_S,
+               set_index=0, reel_out_speed_m_s=None):
+    """Phase 5 of a set as ``end`` says (the scenario's ``schedule.retraction_end``; docs/control.md).
+
+    - ``length``: reel at ``speed_m_s`` until the tether is ``length_m`` long (A.4.1); a tether already
+      past it is ``unreachable``;
+    - ``balance``: back at ``length_m`` from either side: a reel-in phase at -|speed| and a reel-out phase at
+      ``reel_out_speed_m_s`` (the set's own reel-out speed; |speed| where None), each ending at the length
+      and at once where the tether is already past it (so exactly one of them reels, unless the tether is
+      there already);
+    - ``duration``: reel at ``speed_m_s`` for ``duration_s`` [s].
+    """
+    law = as_law(bridle)
+    name = "phase 5 (retraction)"
+    if end == "length":
+        return (Phase(name, law, LengthReaches(length_m), speed_m_s, max_duration_s, set=set_index),)
+    if end == "duration":
+        return (Phase(name, law, DurationElapses(duration_s), speed_m_s, max_duration_s, set=set_index),)
+    if end == "balance":
+        out = abs(speed_m_s) if reel_out_speed_m_s is None else reel_out_speed_m_s
+        return tuple(Phase(f"phase 5 (retraction, {reel_label(s)})", law, LengthReaches(length_m, or_passed=True), s,
+                           max_duration_s, set=set_index) for s in (-abs(speed_m_s), out))
+    raise ValueError(f"retraction end: expected one of length, balance, duration (got {end!r})")
+
+
 def reeling_sets(strokes, retraction_beta_rad, retraction_speed_m_s, retraction_length_m, cycles_per_set, sets,
-                 max_duration_s=DEFAULT_MAX_DURATION_S):
+                 max_duration_s=DEFAULT_MAX_DURATION_S, retraction_end="length", retraction_duration_s=None):
     """Chapter 4 (A.4.1): each set is ``cycles_per_set`` x phases 1-4, then the retraction phase 5.
 
     Parameters
@@ -105,10 +130,15 @@ def reeling_sets(strokes, retraction_beta_rad, retraction_speed_m_s, retraction_
     strokes : sequence of 4 StrokePhase
         Phases 1-4 of a cycle.
     retraction_beta_rad, retraction_speed_m_s, retraction_length_m : float
-        Phase 5: bridle angle [rad], reel speed [m s⁻¹] and the length it ends at [m].
+        Phase 5: bridle angle [rad] (or law), reel speed [m s⁻¹] and the length it ends at [m].
+    retraction_end : {"length", "balance", "duration"}
+        How phase 5 ends (``retraction``); ``retraction_duration_s`` [s] for ``duration``. By ``balance`` a
+        tether the set left short is reeled out at phase 2's reel speed (where it reels out, else at
+        |``retraction_speed_m_s``|): the set's own reel-out, not the retraction's fast reel-in reversed.
     """
     phases = []
     segments = []
+    reel_out = strokes[1].reel_speed_m_s if strokes[1].reel_speed_m_s > 0 else None
     for s in range(1, sets + 1):
         first = len(phases)
         for c in range(1, cycles_per_set + 1):
@@ -116,7 +146,7 @@ def reeling_sets(strokes, retraction_beta_rad, retraction_speed_m_s, retraction_
                 phases.append(Phase(f"phase {k} ({reel_label(sp.reel_speed_m_s)})", as_law(sp.beta_rad),
                                     ThetaReaches(sp.end_theta_rad), sp.reel_speed_m_s, max_duration_s,
                                     cycle=c, set=s))
-        phases.append(Phase("phase 5 (retraction)", as_law(retraction_beta_rad),
-                            LengthReaches(retraction_length_m), retraction_speed_m_s, max_duration_s, set=s))
+        phases += retraction(retraction_beta_rad, retraction_speed_m_s, retraction_length_m, retraction_end,
+                             retraction_duration_s, max_duration_s, s, reel_out)
         segments.append(Segment("set", s, first, len(phases) - 1))
     return Schedule("set", tuple(phases), tuple(segments))

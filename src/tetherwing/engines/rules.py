@@ -4,7 +4,8 @@
 - the stall detectors: *reversed* (theta' turned against the stroke of a theta
   phase) and *at rest* (|theta'| and |theta''| below their thresholds);
 - the tether floor (l reaching ``min_length``);
-- the checks at the start of a phase (already there, unreachable, at rest);
+- the checks at the start of a phase (already there, unreachable or passed, at rest);
+- the time limit, which is the end itself of a phase that ends after a duration;
 - the thesis metric's sampling grid and the trapezoidal rule.
 """
 
@@ -16,7 +17,8 @@ import numpy as np
 from ..physics import angle_of_attack_at, fold_angle
 from ..physics.polar import segment_of
 from ..physics.jit import allocating, kernel
-from ..physics.layout import (END_LENGTH, END_THETA, END_THETA_DOT, OUTCOME_AT_REST,
+from ..physics.layout import (END_DURATION, END_LENGTH, END_LENGTH_OR_PASSED, END_THETA, END_THETA_DOT,
+                              OUTCOME_AT_REST, OUTCOME_TIME_LIMIT,
                               OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN, OUTCOME_REVERSED,
                               OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, SYSTEM_TETHER, Y_LENGTH, Y_THETA,
                               Y_THETA_DOT)
@@ -41,6 +43,8 @@ def end_residual(end_kind, end_value, theta, theta_dot, length):
         return theta - end_value
     if end_kind == END_THETA_DOT:
         return theta_dot - end_value
+    if end_kind == END_DURATION:
+        return 1.0  # never crosses: the phase ends on its time limit (``time_limit``)
     return length - end_value
 
 
@@ -52,8 +56,33 @@ def rest_residual(theta_dot, theta_ddot, rest_theta_dot, rest_theta_ddot):
 
 @kernel
 def watches_rest(end_kind):
-    """Length phases end at a known time whatever the wing does, so only theta and theta' phases stall."""
-    return end_kind != END_LENGTH
+    """Length and duration phases end at a known time whatever the wing does, so only theta and theta' phases
+    stall."""
+    return end_kind == END_THETA or end_kind == END_THETA_DOT
+
+
+@kernel
+def is_length(end_kind):
+    """The phase ends on the tether's length (``END_LENGTH`` or ``END_LENGTH_OR_PASSED``)."""
+    return end_kind == END_LENGTH or end_kind == END_LENGTH_OR_PASSED
+
+
+@kernel
+def time_limit(t_start, end_kind, end_value, max_duration):
+    """The time [s] at which a phase that starts at ``t_start`` stops: its time limit, or the end of its duration
+    where it ends after one (whichever comes first)."""
+    if end_kind == END_DURATION:
+        return t_start + min(end_value, max_duration)
+    return t_start + max_duration
+
+
+@kernel
+def limit_outcome(end_kind, end_value, max_duration):
+    """The outcome of a phase that reached its stop time (``time_limit``): completed where that is the end of its
+    duration, else ``time_limit``."""
+    if end_kind == END_DURATION and end_value <= max_duration:
+        return OUTCOME_COMPLETED
+    return OUTCOME_TIME_LIMIT
 
 
 @kernel
@@ -82,9 +111,11 @@ def start_check(system, end_kind, end_value, reel_speed, theta, theta_dot, lengt
     sign = 0.0
     if end_kind == END_THETA:
         sign = 1.0 if end_value > theta else -1.0
-    if end_kind == END_LENGTH:
+    if is_length(end_kind):
         if reel_speed == 0.0 or (reel_speed > 0.0) != (end_value > length):
-            return OUTCOME_UNREACHABLE, sign
+            # moving away from its length: unreachable, or nothing to reel where a passed length ends the phase
+            return (OUTCOME_COMPLETED if end_kind == END_LENGTH_OR_PASSED and reel_speed != 0.0
+                    else OUTCOME_UNREACHABLE), sign
     if system == SYSTEM_TETHER and length <= min_length:
         return OUTCOME_TETHER_LENGTH, sign
     if watches_rest(end_kind) and rest_residual(theta_dot, theta_ddot, rest_theta_dot, rest_theta_ddot) <= 0.0:

@@ -19,14 +19,14 @@ import numpy as np
 from ..physics import angle_of_attack_tuples, controlled_states, has_modes, mode_residual, rhs_tuples
 from ..physics.wind import next_knot
 from ..physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
-                              OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET, OUTCOME_TIME_LIMIT, SYSTEM_TETHER, Y_ENERGY,
+                              OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET, SYSTEM_TETHER, Y_ENERGY,
                               Y_THETA_DOT)
 from .base import Engine
 from .output import EngineOutput
 from .policy import (EV_DIP, EV_LOCATE, EV_NONE, EV_ON_NODE, N_RES, R_EDGE, R_MODE, after_edge, apply_mode,
                      begin_phase, classify, cross_knot, hit_outcome, is_bounce, phase_rules, unsplit_end)
-from .rules import (EDGE_TOL, current_segment, edges_of, end_residual_at, floor_residual, rest_residual_at,
-                    reversal_residual, rule_before_edge, thesis_grid, trapezoid)
+from .rules import (EDGE_TOL, current_segment, edges_of, end_residual_at, floor_residual, limit_outcome,
+                    rest_residual_at, reversal_residual, rule_before_edge, thesis_grid, time_limit, trapezoid)
 
 # the rules are tiny compiled functions; from Python their own source runs faster than a compiled call
 _end, _reversal, _rest, _floor, _tie, _mode = (f.py_func for f in (end_residual_at, reversal_residual,
@@ -251,7 +251,7 @@ class ScipyEngine(Engine):
         watch, split, seg = phase_rules(t0, y0, plan.model, model.spec, kind, target, sign, run)
         active = (True, watch.reversal, watch.rest, watch.floor)  # the rules in slot order, whether each is watched
         watch_tension = plan.system == SYSTEM_TETHER
-        t_limit = t0 + float(phases.max_duration[i])
+        t_limit = time_limit(t0, kind, target, float(phases.max_duration[i]))
         flags = {"non_finite": False}
         dense = _Dense(t0)
         t, y = t0, y0
@@ -418,7 +418,7 @@ class ScipyEngine(Engine):
                     break
                 if t >= t_stop:
                     if t >= t_limit:
-                        verdict = OUTCOME_TIME_LIMIT
+                        verdict = limit_outcome(kind, target, float(phases.max_duration[i]))
                     break  # (on a knot of the wind, the loop's head moves on to its next row)
             n_rhs += solver.nfev
         y1 = y.copy()

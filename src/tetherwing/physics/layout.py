@@ -53,7 +53,8 @@ P_SHEAR = 37              # SHEAR_NONE, SHEAR_POWER or SHEAR_LOG (physics.shear)
 P_SHEAR_EXPONENT = 38     # power law: V(z) = V_ref (z / z_ref)^this [-]
 P_SHEAR_ROUGHNESS = 39    # log law: V(z) = V_ref ln(z / z_0) / ln(z_ref / z_0), z_0 [m]
 P_SHEAR_HEIGHT = 40       # z_ref, where the wind's speed is V_ref (wind.speed_m_s and its history) [m]
-N_PARAMS = 41
+P_BRIDLE_LEAD = 41        # bridle actuator's lead compensator: time constant tau_c [s] (0: none; physics.actuator)
+N_PARAMS = 42
 
 # --- the wind's profile over height (physics.shear)
 SHEAR_NONE = 0
@@ -92,9 +93,10 @@ S_SNAPS = 9           # times the tether snapped taut
 S_SNAP_LOSS = 10      # kinetic energy the snaps destroyed [J]
 S_LINE_LOSS = 11      # kinetic energy of the tether's line lost where it went slack [J] (a slack tether with mass)
 S_WIND_SEEN = 12      # the integral of the wind speed at the wing, V(z(t), t) [m] (with shear: its mean is Loyd's)
+S_LEAD = 13           # the lead compensator's state x [rad]: the law's command filtered by tau_c (physics.actuator)
 OPTIONAL_STATES = ("reel_speed_m_s", "electrical_energy_J", "winch_loss_J", "winch_limit_time_s",
                    "beta_actuator_rad", "radius_m", "radius_rate_m_s", "slack", "slack_time_s", "snaps",
-                   "snap_loss_J", "line_loss_J", "wind_seen_m")
+                   "snap_loss_J", "line_loss_J", "wind_seen_m", "beta_lead_rad")
 N_OPTIONAL = len(OPTIONAL_STATES)
 # bookkeeping states: times and counts (integrals of indicators) and flags changed only at events. They follow
 # the states the step control sees, stand after them in y, and are left out of the error estimate (as CVODES's
@@ -158,6 +160,8 @@ N_WIND_COLUMNS = 6
 END_THETA = 0
 END_THETA_DOT = 1
 END_LENGTH = 2
+END_LENGTH_OR_PASSED = 3  # the length, or ends at once where the tether is already past it (nothing to reel)
+END_DURATION = 4          # after a duration: the time limit is the end (end_value, capped by the phase's limit)
 
 # --- phase outcomes: code -> (outcome name, failure reason, stall detail)
 OUTCOME_NOT_RUN = -1

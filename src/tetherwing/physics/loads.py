@@ -10,7 +10,7 @@ inertia (``added_mass.fluid_force``; the added mass has no weight).
 
 import math
 
-from .actuator import bridle_rate
+from .actuator import actuated_rate
 from .added_mass import chord_normal, fluid_force
 from .aerodynamics import aerodynamic_force, flow
 from .gravity import weight_in_wind_frame
@@ -72,7 +72,7 @@ def wing_loads(t, y, model, phase, piece):
     f_theta = c * fy - s * fx
     m_a = p[P_ADDED_MASS]
     n_r, n_theta = chord_normal(beta)
-    beta_rate = bridle_rate(beta_command, beta, p) if slots[S_BETA] >= 0 else 0.0
+    beta_rate = actuated_rate(beta_command, beta, y, slots, p) if slots[S_BETA] >= 0 else 0.0
     if m_a != 0.0:
         # the added-mass force beyond the added inertia: the chord turning at theta' - beta', the fluid accelerating
         dv, dphi = free_stream_rate(t, model, phase)

@@ -9,13 +9,14 @@ F, the boom's own as the moment M_b = -m_b g (l_b / 2) cos theta, ``gravity``):
 
 import math
 
+from .actuator import lead_rate
 from .aerodynamics import wing_force
 from .boom import boom_angular_acceleration, generator_power, torque_of_force
 from .gravity import boom_weight_moment
 from .jit import inlined
 from .laws import bridle_command
 from .layout import (P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH, P_DENSITY, P_GENERATOR_CONSTANT,
-                     P_GRAVITY, P_INERTIA, P_LIFT_FACTOR, P_SLACK, P_SPAN_EFFICIENCY, P_WING_MASS, S_BETA,
+                     P_GRAVITY, P_INERTIA, P_LIFT_FACTOR, P_SLACK, P_SPAN_EFFICIENCY, P_WING_MASS, S_BETA, S_LEAD,
                      S_WIND_SEEN, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .loads import wing_loads
 from .outputs import write_outputs
@@ -80,6 +81,8 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
     m_a = p[P_ADDED_MASS]
     boom_weight = boom_weight_moment(y[Y_THETA], p) if p[P_GRAVITY] != 0.0 else 0.0
     boom_motion(theta_dot, f_theta, r, m_a, n_r, n_theta, beta_rate, p, slots, dydt, boom_weight)
+    if slots[S_LEAD] >= 0:
+        dydt[slots[S_LEAD]] = lead_rate(beta_command, y, slots, p)
     if slots[S_WIND_SEEN] >= 0:
         dydt[slots[S_WIND_SEEN]] = wind
     # the wing's radial pull on the boom tip: its radial balance with a = (-r theta'^2, r theta'')

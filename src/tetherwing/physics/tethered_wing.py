@@ -28,15 +28,16 @@ first and the drum's are solved together for theta'' and l''. While slack, the w
 
 import math
 
+from .actuator import lead_rate
 from .aerodynamics import wing_force
 from .jit import inlined
 from .laws import bridle_command
 from .gravity import line_weight_along, line_weight_moment
 from .layout import (CONTROL_SPEED, P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_DRUM_MASS, P_GRAVITY,
                      P_LIFT_FACTOR, P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_LINE_DENSITY,
-                     P_WINCH_SPEED_LIMIT, P_WING_MASS, S_ELECTRICAL, S_LIMIT_TIME, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE,
-                     S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_BETA, S_WINCH_LOSS, S_WIND_SEEN,
-                     Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+                     P_WINCH_SPEED_LIMIT, P_WING_MASS, S_BETA, S_ELECTRICAL, S_LEAD, S_LIMIT_TIME, S_LINE_LOSS,
+                     S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_WINCH_LOSS,
+                     S_WIND_SEEN, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .loads import wing_loads
 from .outputs import write_outputs
 from .tether import drum_power, tether_angular_acceleration, tether_tension
@@ -256,6 +257,8 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         dydt[slots[S_LIMIT_TIME]] = 1.0 if limited else 0.0
     if slots[S_BETA] >= 0:
         dydt[slots[S_BETA]] = beta_rate
+    if slots[S_LEAD] >= 0:
+        dydt[slots[S_LEAD]] = lead_rate(beta_command, y, slots, p)
     if slots[S_SLACK] >= 0:
         dydt[slots[S_RADIUS]] = r_dot
         dydt[slots[S_RADIUS_RATE]] = r_ddot

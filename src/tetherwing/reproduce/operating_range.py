@@ -419,6 +419,7 @@ def _turbulence_text(rows):
     if reasons == {"unreachable"}:
         text += (" Every α-tracking failure is `unreachable`: the retraction of a set (which reels in to the initial "
                  "length) would start from a tether already shorter than that length, its three cycles having reeled "
-                 "in more than out. The schedule's end condition, not the law, is what fails; a retraction defined by "
-                 "duration or by a reel-out/reel-in balance would be the fix (not built).")
+                 "in more than out. The schedule's end condition, not the law, is what fails: a retraction by length "
+                 "balance (`schedule.retraction_end: balance`, docs/control.md) reels such a set back out, and its "
+                 "seeds are measured there.")
     return text

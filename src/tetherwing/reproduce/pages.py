@@ -208,6 +208,17 @@ def operating_range_section():
     return markdown(artifact("operating_range.json"))
 
 
+@block("control-robustness")
+def control_robustness_section():
+    """alpha-tracking behind an actuator and in turbulence, from ``scripts/control_robustness.py``'s artifact."""
+    from .control_robustness import section
+
+    data = artifact("control_robustness.json")
+    return (f"Measured with `{data['command']}` ({data['date']}; compiled engine, preset tolerances); the script "
+            "writes `tetherwing/data/control_robustness.json`, which these tables are generated from, and "
+            "`tests/test_control_robustness.py` runs a sample of its rows again.\n\n" + section(data))
+
+
 def _id_ranges(ids):
     """The report's item ids as the README names them: tables, figures by chapter, other items."""
     tables = [i[len("table-"):] for i in ids if i.startswith("table-")]

@@ -120,5 +120,6 @@ def build(scenario, wind_repeats=1) -> Built:
                        for k, end in enumerate(("theta_switch_deg", "theta_end_deg", "theta_switch2_deg",
                                                 "theta_end2_deg"), start=1)]
             schedule = reeling_sets(strokes, _phase_law(sch, 5), sch["reel_speed5_m_s"], sch["retraction_length_m"],
-                                    sch["cycles_per_set"], sch["sets"], tmax)
+                                    sch["cycles_per_set"], sch["sets"], tmax, retraction_end=sch["retraction_end"],
+                                    retraction_duration_s=sch["retraction_duration_s"])
     return Built(system, schedule, initial, solver, s["engine"])

@@ -177,6 +177,18 @@ def check_consistency(d):
     if full["reel_speed5_m_s"] == 0.0:
         raise InputError("schedule.reel_speed5_m_s: the retraction phase needs a non-zero reel speed to reach "
                          "its length (a finite number in [-1000, 0) or (0, 1000] [m s⁻¹])")
+    how = sched["retraction_end"]
+    if how == "duration":
+        if sched["retraction_duration_s"] is None:
+            raise InputError("schedule.retraction_duration_s: required for retraction_end: duration (a finite "
+                             "number in [1e-06, 1e+06] [s])")
+        if sched["retraction_length_m"] is not None:
+            raise InputError("schedule.retraction_length_m is read by retraction_end: length or balance only; set "
+                             "the end or remove the key")
+        return
+    if sched["retraction_duration_s"] is not None:
+        raise InputError("schedule.retraction_duration_s is read by retraction_end: duration only; set the end "
+                         "(schedule.retraction_end: duration) or remove the key")
     target = full["retraction_length_m"]
     if target <= tether["min_length_m"]:
         raise InputError(f"schedule.retraction_length_m = {target:g} must exceed tether.min_length_m = "

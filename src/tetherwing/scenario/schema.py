@@ -260,6 +260,7 @@ BRIDLE = _boom_law_fields()
 
 
 # --- tethered wing ----------------------------------------------------------------------
+RETRACTION_ENDS = ("length", "balance", "duration")
 TETHER = (
     _f("initial_length_m", "m", "Initial tether length l_0.", REQUIRED, 1e-3, 1e6),
     _f("min_length_m", "m", "The run fails (tether_length) if the tether gets this short; the model is singular "
@@ -290,8 +291,17 @@ SET_SCHEDULE = (
     *_reel_pair(3, "Phase 3 reel speed.", mirror=1),
     *_reel_pair(4, "Phase 4 reel speed.", mirror=2),
     *_reel_pair(5, "Phase 5 (retraction) reel speed."),
-    _f("retraction_length_m", "m", "Phase 5 ends at this tether length.", None, 1e-3, 1e6,
-       nullable=True, derived="tether.initial_length_m", derive=lambda d: d["tether"]["initial_length_m"]),
+    _f("retraction_length_m", "m", "Phase 5 ends at this tether length (retraction_end: length or balance).", None,
+       1e-3, 1e6, nullable=True, derived="tether.initial_length_m", derive=lambda d: d["tether"]["initial_length_m"]),
+    Field("retraction_end", "choice", "-", "How phase 5 (the retraction) ends. length: at retraction_length_m, "
+          "reeling at reel_speed5 (the thesis; a tether already past that length is unreachable); balance: back at "
+          "retraction_length_m from either side, reeled in at |reel_speed5| where the set left the tether longer "
+          "and out at phase 2's reel speed where it left it shorter (|reel_speed5| where phase 2 does not reel "
+          "out): what the set reeled out is reeled in, so a set that reeled in more than out is never "
+          "unreachable; duration: after retraction_duration_s at reel_speed5, wherever the tether then is. "
+          "docs/control.md.", "length", choices=RETRACTION_ENDS),
+    _f("retraction_duration_s", "s", "Duration of phase 5 (retraction_end: duration).", None, 1e-6, 1e6,
+       nullable=True, derived="required for retraction_end: duration"),
 )
 
 HALF_SCHEDULE = (

@@ -14,13 +14,13 @@ from ...physics import PhaseSpec, controlled_states, has_modes, rhs_at
 from ...physics.jit import allocating, kernel
 from ...physics.wind import next_knot, wind_row
 from ...physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
-                               OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET, OUTCOME_TIME_LIMIT, SYSTEM_TETHER, Y_ENERGY)
+                               OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET, SYSTEM_TETHER, Y_ENERGY)
 from ..dop853_tableau import ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
 from ..output import (F_ALPHA_MAX, F_ENERGY, F_ENERGY_THESIS, F_NEGATIVE_S, F_T_END, F_T_START, F_TENSION_MAX,
                       F_TENSION_MIN, I_OUTCOME, I_RHS, I_STEPS, PHASE_FLOATS, PHASE_INTS)
 from ..policy import (N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REV, R_TENSION, after_edge, apply_mode, begin_phase,
                       cross_knot, hit_outcome, is_bounce, phase_rules, rule_outcome, unsplit_end)
-from ..rules import current_segment, rule_before_edge
+from ..rules import current_segment, limit_outcome, rule_before_edge, time_limit
 from .dop853 import dense_eval, dense_setup, finite, initial_step, step
 from .events import EPS, alpha_rate, alpha_rate_from, first_event, locate, residuals
 from .measures import tension_range, thesis_samples
@@ -126,7 +126,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
     modes = has_modes(model)
     residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
     watch_tension = model.kind == SYSTEM_TETHER
-    t_limit = t + max_duration
+    t_limit = time_limit(t, end_kind, end_value, max_duration)
     # thesis metric: trapezoid on linspace(t_start, thesis_t_final, thesis_samples) before the end, then the end
     th_n = opts.thesis_samples
     grid_h = (opts.thesis_t_final - t_start) / (th_n - 1) if (t_start < opts.thesis_t_final and th_n >= 2) else np.inf
@@ -343,7 +343,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
             rate0 = alpha_rate(t, y, f, h, model, phase, work)
         elif t >= t_limit:
-            verdict = OUTCOME_TIME_LIMIT
+            verdict = limit_outcome(end_kind, end_value, max_duration)
     rhs_at(t, y, model, phase, pc, work.ftmp, work.aux)
     thesis += 0.5 * (t - th_prev_t) * (work.aux[A_POWER] + th_prev_p)
     out_f[i, F_ENERGY_THESIS] = thesis

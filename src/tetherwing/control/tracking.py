@@ -1,0 +1,77 @@
+"""How closely a law that holds an angle of attack holds it: the tracking error over a run's samples.
+
+The alpha-tracking law commands beta = alpha* + gamma; behind an actuator (lag, rate limit) the
+angle of attack departs from alpha*, most at a phase's start, where alpha* or the reel speed steps.
+Measured on the recorded samples of each phase under the law (the solver's steps and their dense
+points), as ``Result.alpha_tracking``. docs/control.md, "Behind the actuator".
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+TOLERANCE_DEG = 1.0  # the error a phase is settled within
+
+
+def tracking_error(t, phase, alpha_rad, targets, tolerance_deg=TOLERANCE_DEG):
+    """The angle-of-attack tracking error over the phases that hold a target.
+
+    Parameters
+    ----------
+    t : ndarray
+        Sample times [s].
+    phase : ndarray of int
+        Phase index of each sample.
+    alpha_rad : ndarray
+        Angle of attack at each sample [rad].
+    targets : dict
+        {phase index: target angle of attack [rad]} of the phases under an alpha-tracking law.
+    tolerance_deg : float
+        The error a phase counts as settled within [deg].
+
+    Returns
+    -------
+    dict or None
+        ``error_max_deg``: the largest |alpha - alpha*| [deg]; ``error_rms_deg``: its root mean square over
+        time [deg]; ``settle_max_s``: the longest time from a phase's start after which its error stays
+        within the tolerance [s] (the phase's duration where it ends outside it); ``within_fraction``: the
+        fraction of the time within it [-]; ``unsettled_phases``: phases that end outside it; ``phases``, and
+        ``tolerance_deg``. None where no sample lies in such a phase.
+    """
+    err_max = 0.0
+    sq = 0.0
+    inside = 0.0
+    total = 0.0
+    settle = 0.0
+    unsettled = 0
+    counted = 0
+    tol = math.radians(tolerance_deg)
+    for i, target in targets.items():
+        sel = phase == i
+        if not np.any(sel):
+            continue
+        ts = t[sel]
+        e = np.abs((alpha_rad[sel] - target + math.pi) % (2.0 * math.pi) - math.pi)
+        counted += 1
+        err_max = max(err_max, float(e.max()))
+        if ts.size > 1:
+            dt = np.diff(ts)
+            sq += float(np.sum(0.5 * (e[1:] ** 2 + e[:-1] ** 2) * dt))
+            inside += float(np.sum(dt[(e[1:] <= tol) & (e[:-1] <= tol)]))
+            total += float(ts[-1] - ts[0])
+        out = np.nonzero(e > tol)[0]
+        if out.size:
+            last = out[-1]
+            if last == e.size - 1:
+                unsettled += 1
+                settle = max(settle, float(ts[-1] - ts[0]))
+            else:
+                settle = max(settle, float(ts[last + 1] - ts[0]))
+    if counted == 0:
+        return None
+    return {"tolerance_deg": float(tolerance_deg), "phases": counted, "error_max_deg": math.degrees(err_max),
+            "error_rms_deg": math.degrees(math.sqrt(sq / total)) if total > 0 else math.degrees(err_max),
+            "settle_max_s": settle, "within_fraction": inside / total if total > 0 else float(err_max <= tol),
+            "unsettled_phases": unsettled}

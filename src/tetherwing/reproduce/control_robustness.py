@@ -1,0 +1,94 @@
+"""The alpha-tracking controller behind an actuator and in turbulence, measured (docs/control.md).
+
+``compute`` runs the two parts that ``scripts/control_robustness.py`` stores in
+``tetherwing/data/control_robustness.json``; ``tracking_row`` and ``seed_row`` are the single runs a
+test repeats; ``section`` writes the page's tables from the artifact.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+
+from ..scenario import load_preset
+
+# the RRS holding alpha 10/8 deg (the README's tracking case), mirrored on the return stroke
+ALPHA = {"schedule.bridle_law": "alpha-tracking", "schedule.alpha1_deg": 10.0, "schedule.alpha2_deg": 8.0}
+ACTUATOR = {"actuator.time_constant_s": 0.1, "actuator.max_rate_deg_s": 90.0}
+TRACKING_CASES = (
+    ("no actuator (the law exact)", {}),
+    ("0.1 s, 90 deg/s actuator", ACTUATOR),
+    ("0.1 s, 90 deg/s actuator, lead 0.01 s", {**ACTUATOR, "actuator.lead_time_constant_s": 0.01}),
+)
+# one set: behind the actuator the cycles reel in more than out, so the set ends by length balance
+TRACKING_BASE = {**ALPHA, "sets": 1, "schedule.retraction_end": "balance"}
+ENDS = ("length", "balance")
+INTENSITIES = (0.05, 0.1)
+
+
+def tracking_row(updates):
+    """One steady run of the tracking case with ``updates``: completion, power, the tracking error."""
+    from ..simulation import run_scenario
+    res = run_scenario(load_preset("rrs").with_updates({**TRACKING_BASE, **updates}))
+    tr = res.alpha_tracking or {}
+    return {"completed": res.completed, "failure": None if res.failure is None else res.failure.reason,
+            "average_power_W": res.average_power_W, "steps": res.solver["steps"],
+            **{k: tr.get(k) for k in ("error_max_deg", "error_rms_deg", "settle_max_s", "within_fraction",
+                                      "unsettled_phases", "phases")}}
+
+
+def turbulent_scenario(end):
+    return load_preset("rrs").with_updates({**ALPHA, "schedule.retraction_end": end})
+
+
+def seed_row(end, intensity, seed):
+    """One turbulent run (completed, average power [W] or None, failure reason or None)."""
+    from ..simulation import run_scenario
+    sc = turbulent_scenario(end).with_updates({"wind.model": "turbulence", "wind.turbulence_intensity": intensity,
+                                               "wind.seed": seed})
+    res = run_scenario(sc, record=False)
+    return {"completed": res.completed, "average_power_W": res.average_power_W if res.completed else None,
+            "failure": None if res.failure is None else res.failure.reason}
+
+
+def compute(seeds=200, workers=2, log=print):
+    from ..analysis.robustness import robustness
+    out = {"tracking": [], "turbulence": [], "seeds": seeds}
+    for label, updates in TRACKING_CASES:
+        row = tracking_row(updates)
+        log(f"tracking {label}: {row}")
+        out["tracking"].append({"case": label, "updates": updates, **row})
+    for end in ENDS:
+        for intensity in INTENSITIES:
+            r = robustness(turbulent_scenario(end), turbulence_intensity=intensity, seeds=seeds, workers=workers)
+            f = r.frame
+            reasons = Counter(x for x in f["failure_reason"].fillna("").astype(str) if x)
+            power = [None if not c or not math.isfinite(p) else float(p)
+                     for c, p in zip(f["completed"].astype(bool), f[r.objective].astype(float))]
+            row = {"retraction_end": end, "turbulence_intensity": intensity, "steady_W": r.steady_power_W,
+                   **r.summary, "failures": dict(sorted(reasons.items())), "seed_power_W": power}
+            log(f"turbulence {end} I={intensity}: {r.summary} {dict(reasons)}")
+            out["turbulence"].append(row)
+    return out
+
+
+def _w(x):
+    return "–" if x is None else f"{x:.4g} W"
+
+
+def section(data):
+    """The page's text: the tracking table and the turbulence table, from the artifact."""
+    lines = ["| `rrs`, α-tracking 10°/8°, 1 set | completed | power | largest error | RMS error | settled within 1° "
+             "after | time within 1° | steps |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in data["tracking"]:
+        lines.append(f"| {r['case']} | {'yes' if r['completed'] else r['failure']} | {_w(r['average_power_W'])} | "
+                     f"{r['error_max_deg']:.3g}° | {r['error_rms_deg']:.3g}° | {r['settle_max_s']:.3g} s | "
+                     f"{100 * r['within_fraction']:.3g} % | {r['steps']} |")
+    lines += ["", f"| `rrs`, α-tracking 10°/8° | retraction end | I | seeds | completed | mean | std | p5 | p95 | "
+              "failures |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in data["turbulence"]:
+        fails = ", ".join(f"{n} {k}" for k, n in r["failures"].items()) or "none"
+        lines.append(f"| steady {_w(r['steady_W'])} | {r['retraction_end']} | {r['turbulence_intensity']:g} | "
+                     f"{r['seeds']} | {100 * r['completed_fraction']:.3g} % | {_w(r['mean_W'])} | {_w(r['std_W'])} | "
+                     f"{_w(r['p5_W'])} | {_w(r['p95_W'])} | {fails} |")
+    return "\n".join(lines)
