@@ -3,7 +3,9 @@ what this code computes: every tracking row run again, and a sample of the turbu
 
 import pytest
 
-from tetherwing.reproduce.control_robustness import ENDS, TRACKING_CASES, seed_row, tracking_row
+from tetherwing.reproduce.control_robustness import (ENDS, TRACKING_CASES, replay_scenario_of, seed_row,
+                                                     tracking_row)
+from tetherwing.simulation import run_scenario
 from tetherwing.reproduce.pages import artifact
 
 DATA = artifact("control_robustness.json")
@@ -44,3 +46,16 @@ def test_the_balance_completes_where_the_thesis_end_is_unreachable():
         assert set(rows[("length", i)]["failures"]) <= {"unreachable"}
         assert rows[("balance", i)]["completed_fraction"] > rows[("length", i)]["completed_fraction"]
         assert "unreachable" not in rows[("balance", i)]["failures"]
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_a_sample_of_the_replayed_optimum_in_turbulence(seed):
+    row = next(r for r in DATA["replay"] if r["case"] == "rrs-free" and r["bridle"] == "beta"
+               and r["turbulence_intensity"] == 0.05)
+    sc = replay_scenario_of("rrs-free", "beta").with_updates({"wind.model": "turbulence",
+                                                               "wind.turbulence_intensity": 0.05, "wind.seed": seed})
+    res = run_scenario(sc, record=False)
+    stored = row["seed_power_W"][seed]
+    assert res.completed == (stored is not None)
+    if stored is not None:
+        assert res.average_power("electrical") == pytest.approx(stored, rel=1e-9)

@@ -118,6 +118,13 @@ def test_a_lead_without_an_actuator_is_one_line():
     assert "\n" not in str(err.value)
 
 
+def test_a_lead_too_short_to_integrate_is_one_line():
+    with pytest.raises(InputError) as err:
+        tw.run(tw.load_preset("rrs").with_updates({"actuator.time_constant_s": 0.1,
+                                                   "actuator.lead_time_constant_s": 1e-9}))
+    assert str(err.value) == "actuator.lead_time_constant_s: 0 (no compensator) or in [0.0001, 100] [s]"
+
+
 def test_the_boom_behind_a_lead():
     sc = tw.load_preset("boom-fixed").with_updates({"actuator.time_constant_s": 0.1,
                                                     "actuator.lead_time_constant_s": 0.02})

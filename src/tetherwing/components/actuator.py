@@ -88,7 +88,12 @@ class ActuatorEffect(Effect):
         _check_lead(a.time_constant_s, a.lead_time_constant_s)
 
 
+LEAD_MIN_S = 1e-4  # below it the compensator's state is so stiff that a phase spends its step budget on it
+
+
 def _check_lead(time_constant_s, lead_time_constant_s):
+    if lead_time_constant_s != 0.0 and not LEAD_MIN_S <= lead_time_constant_s <= 100.0:
+        raise InputError(f"actuator.lead_time_constant_s: 0 (no compensator) or in [{LEAD_MIN_S:g}, 100] [s]")
     if lead_time_constant_s != 0.0 and time_constant_s == 0.0:
         raise InputError("actuator.lead_time_constant_s needs actuator.time_constant_s > 0 (a compensator predicts "
                          "over the actuator's lag; without one beta is the law's command at once)")

@@ -24,6 +24,9 @@ TRACKING_CASES = (
 TRACKING_BASE = {**ALPHA, "sets": 1, "schedule.retraction_end": "balance"}
 ENDS = ("length", "balance")
 INTENSITIES = (0.05, 0.1)
+# the stored optima of the ideal RRS (ocp_results.json) replayed open loop (beta) and tracking their alpha
+REPLAYS = ("rrs-free", "rrs-slack")
+REPLAY_MODES = ("beta", "alpha-tracking")
 
 
 def tracking_row(updates):
@@ -51,9 +54,27 @@ def seed_row(end, intensity, seed):
             "failure": None if res.failure is None else res.failure.reason}
 
 
+def replay_scenario_of(case, mode):
+    """The replay of a stored optimum (``ocp_results.json``'s ``case``) in bridle mode ``mode``."""
+    from ..ocp.replay import replay_scenario
+    from .pages import artifact
+    data = artifact("ocp_results.json")["cases"][case]
+    return replay_scenario(load_preset(data["scenario"]["name"]), data).with_updates({"schedule.bridle": mode})
+
+
+def _summary(r):
+    f = r.frame
+    reasons = Counter(x for x in f["failure_reason"].fillna("").astype(str) if x)
+    power = [None if not c or not math.isfinite(p) else float(p)
+             for c, p in zip(f["completed"].astype(bool), f[r.objective].astype(float))]
+    summary = {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in r.summary.items()}
+    return {"steady_W": r.steady_power_W, **summary, "failures": dict(sorted(reasons.items())),
+            "seed_power_W": power}
+
+
 def compute(seeds=200, workers=2, log=print):
     from ..analysis.robustness import robustness
-    out = {"tracking": [], "turbulence": [], "seeds": seeds}
+    out = {"tracking": [], "turbulence": [], "replay": [], "seeds": seeds}
     for label, updates in TRACKING_CASES:
         row = tracking_row(updates)
         log(f"tracking {label}: {row}")
@@ -61,14 +82,17 @@ def compute(seeds=200, workers=2, log=print):
     for end in ENDS:
         for intensity in INTENSITIES:
             r = robustness(turbulent_scenario(end), turbulence_intensity=intensity, seeds=seeds, workers=workers)
-            f = r.frame
-            reasons = Counter(x for x in f["failure_reason"].fillna("").astype(str) if x)
-            power = [None if not c or not math.isfinite(p) else float(p)
-                     for c, p in zip(f["completed"].astype(bool), f[r.objective].astype(float))]
-            row = {"retraction_end": end, "turbulence_intensity": intensity, "steady_W": r.steady_power_W,
-                   **r.summary, "failures": dict(sorted(reasons.items())), "seed_power_W": power}
-            log(f"turbulence {end} I={intensity}: {r.summary} {dict(reasons)}")
+            row = {"retraction_end": end, "turbulence_intensity": intensity, **_summary(r)}
+            log(f"turbulence {end} I={intensity}: {r.summary} {row['failures']}")
             out["turbulence"].append(row)
+    for case in REPLAYS:
+        for mode in REPLAY_MODES:
+            for intensity in INTENSITIES:
+                r = robustness(replay_scenario_of(case, mode), turbulence_intensity=intensity, seeds=seeds,
+                               workers=workers)
+                row = {"case": case, "bridle": mode, "turbulence_intensity": intensity, **_summary(r)}
+                log(f"replay {case} {mode} I={intensity}: {r.summary} {row['failures']}")
+                out["replay"].append(row)
     return out
 
 
@@ -91,4 +115,12 @@ def section(data):
         lines.append(f"| steady {_w(r['steady_W'])} | {r['retraction_end']} | {r['turbulence_intensity']:g} | "
                      f"{r['seeds']} | {100 * r['completed_fraction']:.3g} % | {_w(r['mean_W'])} | {_w(r['std_W'])} | "
                      f"{_w(r['p5_W'])} | {_w(r['p95_W'])} | {fails} |")
+    if data.get("replay"):
+        lines += ["", "| replayed optimum (`optimal-control --replay`) | bridle | I | seeds | completed | mean | "
+                  "steady | failures |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for r in data["replay"]:
+            fails = ", ".join(f"{n} {k}" for k, n in r["failures"].items()) or "none"
+            lines.append(f"| {r['case']} | {r['bridle']} | {r['turbulence_intensity']:g} | {r['seeds']} | "
+                         f"{100 * r['completed_fraction']:.3g} % | {_w(r['mean_W'])} | {_w(r['steady_W'])} | "
+                         f"{fails} |")
     return "\n".join(lines)
