@@ -6,6 +6,15 @@ from hypothesis import settings
 
 import tetherwing as tw
 
+def pytest_sessionstart(session):
+    """Under pytest-xdist, the workers share out the compilation of the engine's paths (tests/warm_cache.py)."""
+    worker = os.environ.get("PYTEST_XDIST_WORKER", "")
+    if worker.startswith("gw"):
+        from warm_cache import warm
+
+        warm(int(worker[2:]))
+
+
 # reproducible property tests: the same examples on every run, no timing-based failures
 settings.register_profile("tetherwing", deadline=None, derandomize=True, database=None)
 settings.load_profile("tetherwing")
