@@ -68,7 +68,14 @@ def test_bench_quick(capsys):
     assert main(["bench", "--quick", "--json"]) == 0
     out = capsys.readouterr().out
     figures = json.loads(out[out.index("{"):])
-    assert figures
+    # the quick bench times both engines on its cases at a tolerance that meets its accuracy, the warm start
+    # and a sweep, and places the compiled engine against scipy
+    timed = {(t["case"], t["engine"]) for t in figures["timings"]}
+    assert {("rrs", "compiled"), ("rrs", "scipy")} <= timed
+    for t in figures["timings"]:
+        assert t["error"] <= figures["accuracy"] and t["wall_s"] > 0 and t["rhs_evaluations"] > 0
+    assert figures["ratios"]["rrs"]["matched"] > 1.0  # the compiled engine beats scipy at matched accuracy
+    assert figures["startup"] and figures["sweep"]
 
 
 def test_run_consumes_energy_says_so(capsys):
