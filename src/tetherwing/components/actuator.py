@@ -55,7 +55,7 @@ class ActuatorEffect(Effect):
     _f("lead_time_constant_s", "s", "A lead compensator between the law and the actuator: its state x follows the "
        "law's command u with this time constant tau_c, and the actuator is sent x + tau_beta x' (x predicted over "
        "the actuator's lag), so that beta lags the law by tau_c instead of tau_beta (needs a time constant > 0); "
-       "0: none, the command goes to the actuator as it is. docs/control.md.", 0.0, 0.0, 100.0),
+       "0: none, the command goes to the actuator as it is; else at least 1e-4 s. docs/control.md.", 0.0, 0.0, 100.0),
     )
 
     def build(self, d, a):
