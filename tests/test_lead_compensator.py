@@ -132,3 +132,16 @@ def test_the_boom_behind_a_lead():
     assert res.completed, res.failure
     ts = res.to_pandas()
     assert np.max(np.abs(fold(ts.beta_actuator_rad - ts.beta_lead_rad))) < 1e-6
+
+
+def test_the_run_report_says_how_closely_alpha_is_held(capsys):
+    from tetherwing.cli.main import main
+    args = ["run", "rrs"] + [a for k, v in ALPHA.items() for a in ("--set", f"{k}={v}")]
+    assert main(args + ["--set", "actuator.lead_time_constant_s=0.01"]) == 0
+    line = next(x for x in capsys.readouterr().out.splitlines() if x.startswith("alpha tracking"))
+    res, _ = series({**ALPHA, "actuator.lead_time_constant_s": 0.01})
+    a = res.alpha_tracking
+    assert f"largest error {a['error_max_deg']:.3g} deg" in line
+    assert f"settled within 1 deg after at most {a['settle_max_s']:.3g} s" in line
+    assert main(["run", "rrs"]) == 0  # a fixed law has no such line
+    assert "alpha tracking" not in capsys.readouterr().out

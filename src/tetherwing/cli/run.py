@@ -65,7 +65,8 @@ def main(args):
             raise InputError("--dt: samples the time series of --timeseries FILE or the figures of --plots DIR; "
                              "give one of them")
     report = report_stream(out)  # standard output carries the CSV alone
-    record = bool(args.plots or out)
+    # a law that holds alpha is recorded too: its tracking error is measured on the samples (Result.alpha_tracking)
+    record = bool(args.plots or out) or _tracks_alpha(scenario)
     result = run_scenario(scenario, metric=args.metric, record=record, sample_dt=dt)
     if args.json:
         print(result.to_json(indent=2), file=report)
@@ -82,3 +83,11 @@ def main(args):
         if not args.json:
             print(f"figures: {len(paths)} PNG files in {args.plots}", file=report)
     return EXIT_OK if result.completed else EXIT_INCOMPLETE
+
+
+def _tracks_alpha(scenario):
+    """Whether a phase of the scenario holds its angle of attack (the alpha-tracking law, or a replay tracking it)."""
+    d = scenario.data
+    return (d.get("schedule", {}).get("bridle_law") == "alpha-tracking"
+            or d.get("schedule", {}).get("bridle") == "alpha-tracking"
+            or d.get("bridle", {}).get("law") == "alpha-tracking")

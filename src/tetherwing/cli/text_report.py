@@ -113,6 +113,13 @@ def summary(result, scenario=None, max_phase_rows=13):
         w = result.winch
         lines.append(f"winch: {w['loss_J']:.6g} J lost to friction and conversion; at a limit for {w['limit_s']:.4g} s "
                      f"(largest demand {w['demand_max']:.3g} of the limit)")
+    if result.alpha_tracking is not None:
+        a = result.alpha_tracking
+        tol = f"{a['tolerance_deg']:g} deg"
+        lines.append(f"alpha tracking ({a['phases']} phases): largest error {a['error_max_deg']:.3g} deg, RMS "
+                     f"{a['error_rms_deg']:.3g} deg; within {tol} {100 * a['within_fraction']:.3g} % of the time, "
+                     f"settled within {tol} after at most {a['settle_max_s']:.3g} s"
+                     + (f" ({a['unsettled_phases']} phases end outside it)" if a["unsettled_phases"] else ""))
     on = [name.replace("_", " ") for name, flag in result.effects.items() if flag]
     if on:
         lines.append("effects beyond the thesis: " + ", ".join(on))
