@@ -100,27 +100,33 @@ def _w(x):
     return "–" if x is None else f"{x:.4g} W"
 
 
+def _failures(row):
+    return ", ".join(f"{n} {k}" for k, n in row["failures"].items()) or "none"
+
+
+def _header(*columns):
+    return ["| " + " | ".join(columns) + " |", "|" + " --- |" * len(columns)]
+
+
 def section(data):
     """The page's text: the tracking table and the turbulence table, from the artifact."""
-    lines = ["| `rrs`, α-tracking 10°/8°, 1 set | completed | power | largest error | RMS error | settled within 1° "
-             "after | time within 1° | steps |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    lines = _header("`rrs`, α-tracking 10°/8°, 1 set", "completed", "power", "largest error", "RMS error",
+                    "settled within 1° after", "time within 1°", "steps")
     for r in data["tracking"]:
         lines.append(f"| {r['case']} | {'yes' if r['completed'] else r['failure']} | {_w(r['average_power_W'])} | "
                      f"{r['error_max_deg']:.3g}° | {r['error_rms_deg']:.3g}° | {r['settle_max_s']:.3g} s | "
                      f"{100 * r['within_fraction']:.3g} % | {r['steps']} |")
-    lines += ["", f"| `rrs`, α-tracking 10°/8° | retraction end | I | seeds | completed | mean | std | p5 | p95 | "
-              "failures |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    lines += ["", *_header("`rrs`, α-tracking 10°/8°", "retraction end", "I", "seeds", "completed", "mean", "std",
+                           "p5", "p95", "failures")]
     for r in data["turbulence"]:
-        fails = ", ".join(f"{n} {k}" for k, n in r["failures"].items()) or "none"
         lines.append(f"| steady {_w(r['steady_W'])} | {r['retraction_end']} | {r['turbulence_intensity']:g} | "
                      f"{r['seeds']} | {100 * r['completed_fraction']:.3g} % | {_w(r['mean_W'])} | {_w(r['std_W'])} | "
-                     f"{_w(r['p5_W'])} | {_w(r['p95_W'])} | {fails} |")
+                     f"{_w(r['p5_W'])} | {_w(r['p95_W'])} | {_failures(r)} |")
     if data.get("replay"):
-        lines += ["", "| replayed optimum (`optimal-control --replay`) | bridle | I | seeds | completed | mean | "
-                  "steady | failures |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        lines += ["", *_header("replayed optimum (`optimal-control --replay`)", "bridle", "I", "seeds", "completed",
+                               "mean", "steady", "failures")]
         for r in data["replay"]:
-            fails = ", ".join(f"{n} {k}" for k, n in r["failures"].items()) or "none"
             lines.append(f"| {r['case']} | {r['bridle']} | {r['turbulence_intensity']:g} | {r['seeds']} | "
                          f"{100 * r['completed_fraction']:.3g} % | {_w(r['mean_W'])} | {_w(r['steady_W'])} | "
-                         f"{fails} |")
+                         f"{_failures(r)} |")
     return "\n".join(lines)
