@@ -9,14 +9,12 @@ tests/test_control_robustness.py runs a sample of its rows again.
 
 from __future__ import annotations
 
-import argparse
-import json
 import sys
 import time
 from datetime import date
 from pathlib import Path
 
-from tetherwing.io import atomic_write_text
+from tetherwing.reproduce import artifacts
 from tetherwing.reproduce.control_robustness import compute
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -24,21 +22,14 @@ ARTIFACT = ROOT / "src" / "tetherwing" / "data" / "control_robustness.json"
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--seeds", type=int, default=200, help="turbulent seeds per row (default 200)")
-    ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--out", type=Path, default=ARTIFACT)
-    a = ap.parse_args(argv)
-    if not (1 <= a.seeds <= 100000 and 1 <= a.workers <= 64):
-        print("control_robustness: --seeds in [1, 100000], --workers in [1, 64]", file=sys.stderr)
+    a = artifacts.parser(__doc__, ARTIFACT).parse_args(argv)
+    if artifacts.out_of_range("control_robustness", {"--seeds": (a.seeds, 1, 100000), "--workers": (a.workers, 1, 64)}):
         return 2
     t0 = time.perf_counter()
-    data = compute(a.seeds, a.workers, log=lambda m: print(m, file=sys.stderr, flush=True))
+    data = compute(a.seeds, a.workers, log=artifacts.log)
     data["command"] = f"python scripts/control_robustness.py --seeds {a.seeds} --workers {a.workers}"
     data["date"] = date.today().isoformat()
-    data["elapsed_s"] = round(time.perf_counter() - t0, 1)
-    atomic_write_text(a.out, json.dumps(data, indent=1, allow_nan=False) + "\n")
-    print(f"wrote {a.out} ({data['elapsed_s']:.0f} s)")
+    artifacts.write(a.out, data, t0)
     return 0
 
 

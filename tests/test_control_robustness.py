@@ -48,14 +48,42 @@ def test_the_balance_completes_where_the_thesis_end_is_unreachable():
         assert "unreachable" not in rows[("balance", i)]["failures"]
 
 
+@pytest.mark.parametrize("mode, periods", [("beta", 1), ("tracking", 10)])
 @pytest.mark.parametrize("seed", [0, 1])
-def test_a_sample_of_the_replayed_optimum_in_turbulence(seed):
-    row = next(r for r in DATA["replay"] if r["case"] == "rrs-free" and r["bridle"] == "beta"
+def test_a_sample_of_the_replayed_optimum_in_turbulence(mode, periods, seed):
+    row = next(r for r in DATA["replay"] if r["case"] == "rrs-free" and r["mode"] == mode and r["periods"] == periods
                and r["turbulence_intensity"] == 0.05)
-    sc = replay_scenario_of("rrs-free", "beta").with_updates({"wind.model": "turbulence",
-                                                               "wind.turbulence_intensity": 0.05, "wind.seed": seed})
+    sc = replay_scenario_of("rrs-free", mode, periods).with_updates(
+        {"wind.model": "turbulence", "wind.turbulence_intensity": 0.05, "wind.seed": seed})
     res = run_scenario(sc, record=False)
     stored = row["seed_power_W"][seed]
     assert res.completed == (stored is not None)
     if stored is not None:
         assert res.average_power("electrical") == pytest.approx(stored, rel=1e-9)
+
+
+def test_the_tracking_mode_completes_where_the_knots_replay_fails():
+    """The stored rows: over 200 seeds at both intensities, the tracking mode completes at least 95 % of the seeds
+    over ten periods, for both optima, where the replays that wait for their knots complete at most 10 % of one."""
+    rows = {(r["case"], r["mode"], r["periods"], r["turbulence_intensity"]): r for r in DATA["replay"]}
+    for case in ("rrs-free", "rrs-slack"):
+        for i in (0.05, 0.1):
+            assert rows[(case, "tracking", 10, i)]["completed_fraction"] >= 0.95
+            assert rows[(case, "tracking", 1, i)]["completed_fraction"] >= 0.95
+            for mode in ("beta", "alpha-tracking"):
+                assert rows[(case, mode, 1, i)]["completed_fraction"] <= 0.10
+
+
+def test_the_measurement_scripts_refuse_their_ranges_in_one_line_and_write_atomically(tmp_path, capsys):
+    import json
+    import time
+
+    from tetherwing.reproduce import artifacts
+    assert artifacts.out_of_range("s", {"--seeds": (0, 1, 10), "--workers": (2, 1, 64)})
+    err = capsys.readouterr().err
+    assert err == "s: --seeds in [1, 10]\n"
+    assert not artifacts.out_of_range("s", {"--seeds": (1, 1, 10)})
+    out = tmp_path / "a.json"
+    artifacts.write(out, {"x": 1}, time.perf_counter())
+    data = json.loads(out.read_text(encoding="utf-8"))
+    assert data["x"] == 1 and data["elapsed_s"] >= 0.0

@@ -161,7 +161,7 @@ def test_a_table_that_turns_at_its_first_knot_is_refused():
     sched = dict(data["schedule"])
     th = [45.0 - abs(math.degrees(math.sin(math.pi * k / 8))) for k in range(17)]  # turns at knot 0 (the maximum)
     sched.update(time_s=[float(k) for k in range(17)], theta_deg=th, theta_dot_rad_s=[0.1] * 17,
-                 beta_deg=[0.0] * 16, reel_speed_m_s=[0.0] * 16, alpha_deg=None)
+                 beta_deg=[0.0] * 16, reel_speed_m_s=[0.0] * 16, alpha_deg=None, length_m=None)
     data["schedule"] = sched
     with pytest.raises(InputError) as exc:
         tw.Scenario(data)
@@ -191,11 +191,24 @@ def test_optimal_control_writes_the_replay_that_run_runs(tmp_path):
     assert code == 0 and f"{fig['power_W']:.4g} W" in out, (out, err)
 
 
-def test_replay_is_refused_for_the_boom_before_the_solve(tmp_path):
+@pytest.mark.parametrize("mode", ["open-loop", "tracking"])
+def test_the_booms_optimum_is_replayed_within_1_percent_on_both_engines(tmp_path, mode):
+    """The rigid boom's replay: a table without a reel, started on the optimum's state; the written scenario runs."""
     require_ocp()
-    code, out, err = _cli(["optimal-control", "boom-fixed", "--replay", tmp_path / "r.yaml"])
-    lines = [ln for ln in err.splitlines() if not ln.startswith("tetherwing: compiling")]
-    assert code == 2 and len(lines) == 1 and "--replay" in lines[0] and not (tmp_path / "r.yaml").exists()
+    code, out, err = _cli(["optimal-control", "boom-fixed", "--starts", "1", "--quiet", "--out", tmp_path / "o.json",
+                           "--replay", tmp_path / "r.yaml", "--replay-mode", mode])
+    assert code == 0, err
+    data = json.loads((tmp_path / "o.json").read_text())
+    replay = tw.load_scenario(str(tmp_path / "r.yaml"))
+    assert replay.system == "rigid-boom" and replay.schedule_kind == "replay"
+    assert replay.get("schedule.resync") == ("knots" if mode == "open-loop" else "strokes")
+    figs = [run_replay(replay, data, engine=e) for e in ("compiled", "scipy")]
+    for fig in figs:
+        assert fig["completed"] and abs(fig["ratio"] - 1.0) < 0.01, fig
+    assert figs[0]["power_W"] == pytest.approx(figs[1]["power_W"], rel=1e-8)
+    assert data["replay"]["power_W"] == figs[0]["power_W"]
+    code, out, err = _cli(["run", tmp_path / "r.yaml"])
+    assert code == 0 and f"{figs[0]['power_W']:.4g} W" in out, (out, err)
 
 
 def test_the_tracking_mode_holds_each_pieces_alpha_and_stays_within_1_percent():

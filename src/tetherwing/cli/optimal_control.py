@@ -17,6 +17,8 @@ from .commands import command_help
 from .exit_codes import epilog
 from .common import EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_OK, load_with_overrides, output_name, report_stream
 
+REPLAY_MODES = ("open-loop", "tracking")  # --replay-mode: as written (ocp.replay), or ocp.replay.TRACKING_MODE
+
 MAX_INIT_BYTES = 256 * 2**20  # a solution file of a few thousand intervals is a few MB
 
 
@@ -105,6 +107,11 @@ def add_parser(sub):
     p.add_argument("--replay", metavar="FILE.yaml", help="write the optimum's replay scenario (a file, not '-'; schedule kind replay: "
                    "its controls piece by piece, each piece ending at its knot in theta; 'tetherwing run FILE' runs "
                    "it); the report gives the replay's power and drift in any case")
+    p.add_argument("--replay-mode", choices=REPLAY_MODES, default="open-loop",
+                   help="open-loop (default): each piece holds its bridle angle and reel speed and ends at its knot; "
+                        "tracking: each piece ends at its knot or where the stroke turns, its reel speed holds the "
+                        "optimum's length, and without a bridle actuator it holds its alpha (docs/optimal-control.md, "
+                        "Replay)")
     p.add_argument("--plots", metavar="DIR", help="write PNG figures of the optimum beside the schedule's cycle")
     p.add_argument("--quiet", action="store_true", help="no line per start while solving")
     p.set_defaults(func=main)
@@ -286,9 +293,6 @@ def main(args):
     if args.plots is not None:
         _check_plots(args.plots, scenario)
     if args.replay is not None:
-        if scenario.system != "tethered-wing":
-            raise InputError("--replay: the replay schedule is for the tethered wing (the rigid boom's optimum is not "
-                             "replayed yet); leave it out")
         check_output_file("--replay", args.replay, regular_only=True)
     init = read_init(args.init) if args.init is not None else None
     report = report_stream(args.out)
@@ -347,8 +351,8 @@ def main(args):
             print(line, file=report)
     data = to_data(result)
     replay = None
-    if result.best is not None and scenario.system == "tethered-wing":
-        replay, data["replay"] = _replay(scenario, data, report)
+    if result.best is not None:
+        replay, data["replay"] = _replay(scenario, data, report, args.replay_mode)
     if args.out is not None:
         from ..io import atomic_write_text
 
@@ -373,17 +377,20 @@ def main(args):
     return EXIT_OK if result.best is not None else EXIT_INCOMPLETE
 
 
-def _replay(scenario, data, report):
-    """The replay scenario of the optimum and its figures (``ocp.replay``), with their report line."""
-    from ..ocp.replay import replay_scenario, run_replay
+def _replay(scenario, data, report, mode):
+    """The replay scenario of the optimum in ``mode`` and its figures (``ocp.replay``), with their report line."""
+    from ..ocp.replay import replay_scenario, run_replay, tracking_mode
 
     try:
         replay = replay_scenario(scenario, data)
+        if mode == "tracking":
+            replay = replay.with_updates(tracking_mode(replay))
     except InputError as exc:  # a table the replay schedule refuses: said, the solve is kept
         print(f"replay: not built: {exc}", file=report)
         return None, {"failure": str(exc)}
     fig = run_replay(replay, data)
-    head = (f"replay ({fig['pieces']} pieces a period in {fig['phases']} phases, each ending at its knot; the "
+    ends = "at its knot" if mode == "open-loop" else "at its knot or where the stroke turns, holding the length"
+    head = (f"replay ({fig['pieces']} pieces a period in {fig['phases']} phases, each ending {ends}; the "
             f"{fig['engine']} engine on the scenario's linear polar): ")
     if fig["power_W"] is None:
         print(head + f"did not complete its period ({fig['failure']})", file=report)

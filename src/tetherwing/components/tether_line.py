@@ -15,6 +15,7 @@ from ..fields import Field, _f
 from ..physics.layout import (P_SLACK, P_TETHER_DIAMETER, P_TETHER_DRAG, P_TETHER_DRAG_MODEL, P_TETHER_LINE_DENSITY,
                               S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE, S_SLACK, S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS,
                               TETHER_DRAG_DISTRIBUTED, TETHER_DRAG_LUMPED, Y_LENGTH)
+from ..physics.reel import reel_command
 from ..physics.winch import commanded_speed
 from .base import Effect
 
@@ -106,7 +107,7 @@ class TetherLineEffect(Effect):
         slots = model.slots
         if slots[S_RADIUS] >= 0:  # the wing at the tether's end, moving out with the drum
             y0[slots[S_RADIUS]] = y0[Y_LENGTH]
-            y0[slots[S_RADIUS_RATE]] = commanded_speed.py_func(phase.reel_speed, model.params)
+            y0[slots[S_RADIUS_RATE]] = commanded_speed.py_func(reel_command.py_func(y0, phase), model.params)
 
     def report(self, obj):
         return {"slack": bool(obj.slack), "tether_drag": bool(obj.diameter_m > 0 and obj.drag_coefficient > 0),

@@ -16,6 +16,7 @@ from ..physics.layout import (CONTROL_GENERATOR, CONTROL_SPEED, CONTROL_TENSION,
                               P_WINCH_ACCEL_LIMIT, P_WINCH_FORCE_LIMIT, P_WINCH_GENERATOR_GAIN, P_WINCH_POWER_LIMIT,
                               P_WINCH_SPEED_LIMIT, P_WINCH_TENSION_SETPOINT, P_WINCH_TIME_CONSTANT, S_ELECTRICAL,
                               S_LIMIT_TIME, S_REEL_SPEED, S_WINCH_LOSS)
+from ..physics.reel import reel_command
 from ..physics.winch import commanded_speed
 from .base import Effect
 
@@ -197,7 +198,7 @@ class WinchEffect(Effect):
 
     def initial(self, w, y0, model, phase):
         if model.slots[S_REEL_SPEED] >= 0:  # the drum at the first phase's command
-            y0[model.slots[S_REEL_SPEED]] = commanded_speed.py_func(phase.reel_speed, model.params)
+            y0[model.slots[S_REEL_SPEED]] = commanded_speed.py_func(reel_command.py_func(y0, phase), model.params)
 
     def check(self, d, wind):
         check_winch(d["winch"])

@@ -1,11 +1,15 @@
-"""How a phase ends: theta crossing a value, theta' reaching a value, the tether reaching a length, or a duration."""
+"""How a phase ends: theta crossing a value, theta' reaching a value, the tether reaching a length, a duration, or
+theta reaching a value on a stroke unless the stroke turns first."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 
-from ..physics.layout import END_DURATION, END_LENGTH, END_LENGTH_OR_PASSED, END_THETA, END_THETA_DOT
+from typing import Optional
+
+from ..physics.layout import (END_DURATION, END_LENGTH, END_LENGTH_OR_PASSED, END_STROKE_DOWN, END_STROKE_UP,
+                              END_THETA, END_THETA_DOT, STROKE_TURN)
 
 
 @dataclass(frozen=True)
@@ -77,5 +81,38 @@ class DurationElapses:
         return f"after {self.duration_s:.6g} s"
 
 
+@dataclass(frozen=True)
+class StrokeReaches:
+    """The phase ends where theta reaches ``theta_rad`` [rad] on a stroke in ``direction`` (+1: towards larger
+    theta, -1: smaller), or where the stroke turns (theta' = 0) before it; ``theta_rad`` None: only where it turns.
+
+    Unlike ``ThetaReaches``, a stroke that turns short of the value ends the phase instead of failing it
+    (``reversed``), and a phase whose stroke is over at its start (turned already, or past the value: a wing
+    that runs ahead) ends at once: the phases of a stroke that turned early are passed over, and the next
+    stroke's start at its turn (``engines.rules.stroke_over``).
+    """
+
+    theta_rad: Optional[float]
+    direction: int
+
+    def __post_init__(self):
+        if self.direction not in (1, -1):
+            raise ValueError("StrokeReaches.direction: expected +1 or -1")
+
+    @property
+    def kind(self):
+        return END_STROKE_UP if self.direction > 0 else END_STROKE_DOWN
+
+    @property
+    def value(self):
+        return self.direction * STROKE_TURN if self.theta_rad is None else self.theta_rad
+
+    def describe(self):
+        way = "up" if self.direction > 0 else "down"
+        if self.theta_rad is None:
+            return f"the turn of the stroke {way}"
+        return f"theta = {math.degrees(self.theta_rad):.6g} deg on the stroke {way}, or its turn"
+
+
 END_CONDITIONS = {"theta": ThetaReaches, "theta_dot": ThetaDotReaches, "length": LengthReaches,
-                  "duration": DurationElapses}
+                  "duration": DurationElapses, "stroke": StrokeReaches}

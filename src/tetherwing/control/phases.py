@@ -12,6 +12,32 @@ DEFAULT_MAX_DURATION_S = 2000.0  # the time horizon of every ode45 call in Appen
 
 
 @dataclass(frozen=True)
+class LengthFeedback:
+    """A feedback of the tether length on a phase's reel speed: l'_cmd = v + k (l_ref(theta) - l) (``physics.reel``).
+
+    Parameters
+    ----------
+    gain_per_s : float
+        k [s⁻¹], > 0.
+    theta_a_rad, theta_b_rad : float
+        The piece's ends in theta [rad] (different).
+    length_a_m, length_b_m : float
+        The reference length at them [m]; linear in theta between them, held beyond.
+    """
+
+    gain_per_s: float
+    theta_a_rad: float
+    theta_b_rad: float
+    length_a_m: float
+    length_b_m: float
+
+    def params(self):
+        """``PhaseSpec.reel``: (k, theta_a, theta_b, l_a, l_b)."""
+        return (float(self.gain_per_s), float(self.theta_a_rad), float(self.theta_b_rad), float(self.length_a_m),
+                float(self.length_b_m))
+
+
+@dataclass(frozen=True)
 class Phase:
     """One phase of a schedule.
 
@@ -29,6 +55,8 @@ class Phase:
         The phase fails with ``time_limit`` after this long [s].
     cycle, set : int or None
         1-based cycle and set numbers, for reports.
+    reel_feedback : LengthFeedback, optional
+        A length feedback added to the reel speed (the replay's tracking mode); None: the speed as prescribed.
     """
 
     name: str
@@ -38,3 +66,4 @@ class Phase:
     max_duration_s: float = DEFAULT_MAX_DURATION_S
     cycle: Optional[int] = None
     set: Optional[int] = None
+    reel_feedback: Optional[LengthFeedback] = None

@@ -19,8 +19,8 @@ from typing import Optional, Tuple
 import numpy as np
 
 from .bridle import AlphaTrackingBridle, FixedBridle
-from .end_conditions import ThetaDotReaches, ThetaReaches
-from .phases import DEFAULT_MAX_DURATION_S, Phase
+from .end_conditions import StrokeReaches, ThetaDotReaches, ThetaReaches
+from .phases import DEFAULT_MAX_DURATION_S, LengthFeedback, Phase
 from .schedules import Schedule, Segment, reel_label
 
 
@@ -42,6 +42,9 @@ class ReplayTable:
         Reel speed command of each piece [m s⁻¹].
     alpha_rad : tuple of float, optional
         The angle of attack of each piece [rad], for the tracking mode (``replay_schedule(..., tracking=True)``).
+    length_m : tuple of float, optional
+        The tether length at every knot [m], the reference of a length feedback (``replay_schedule(...,
+        length_gain_per_s=k)``).
     """
 
     time_s: Tuple[float, ...]
@@ -50,6 +53,7 @@ class ReplayTable:
     beta_rad: Tuple[float, ...]
     reel_speed_m_s: Tuple[float, ...]
     alpha_rad: Optional[Tuple[float, ...]] = None
+    length_m: Optional[Tuple[float, ...]] = None
 
     @property
     def pieces(self):
@@ -115,8 +119,24 @@ def turning_knots(theta):
     return before * after < 0.0
 
 
-def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX_DURATION_S, tracking=False):
+RESYNC = ("knots", "strokes")  # how a replay's pieces end (replay_schedule)
+
+
+def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX_DURATION_S, tracking=False,
+                    resync="knots", length_gain_per_s=0.0):
     """The phases of ``periods`` periods of ``table``; each period is one ``cycle`` segment.
+
+    ``resync`` says how a piece ends. ``knots`` (below): at its knot in theta, or in theta' near the stroke's
+    ends; a wing that a gust makes miss a knot fails there. ``strokes``: at its knot in theta on the table's
+    stroke, or where the stroke turns, whichever comes first (``StrokeReaches``); the piece before a turning knot
+    ends where the stroke turns. A stroke that turns early passes over its remaining pieces, and one that runs
+    ahead over the knots it has passed; the next stroke starts at the turn: the only events a replay must meet
+    are the turns, which an oscillating wing always reaches.
+
+    ``length_gain_per_s`` k > 0: each piece's reel speed gets a feedback of the tether length on the table's,
+    l'_cmd = v_k + k (l_ref(theta) - l), l_ref linear in theta between the piece's end knots' ``length_m``
+    (``LengthFeedback``, ``physics.reel``): a stroke that a gust lengthens or shortens does not carry its length
+    error into the next period. 0: the table's reel speeds as they are.
 
     ``tracking``: each piece holds its angle of attack ``alpha_rad`` by the alpha-tracking law (beta = alpha +
     gamma from the measured inflow angle: a feedback on beta that holds the optimum's alpha where a gust turns
@@ -128,12 +148,18 @@ def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX
     ``EXIT_PIECES`` theta knots after such a stretch are not ends, their pieces are merged into the piece that
     ends at the next one (each control its mean over them, weighted by the table's durations).
     """
+    if resync not in RESYNC:
+        raise ValueError(f"resync: expected one of {', '.join(RESYNC)}")
+    strokes = resync == "strokes"
     on_rate, turns = table.rate_knots(), table.turns()
+    if strokes:
+        on_rate = np.zeros_like(on_rate)
     t = np.asarray(table.time_s, dtype=float)
+    th = np.asarray(table.theta_rad, dtype=float)
     ends = []  # (last piece index, first piece index) of each phase
     first, since_rate = 0, EXIT_PIECES
     for k in range(table.pieces):
-        if on_rate[k]:
+        if strokes or on_rate[k]:
             since_rate = 0
         else:
             since_rate += 1
@@ -151,11 +177,18 @@ def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX
             if tracking:
                 law = AlphaTrackingBridle(float(np.dot(w, table.alpha_rad[a:b + 1]) / w.sum()))
             speed = float(np.dot(w, table.reel_speed_m_s[a:b + 1]) / w.sum())
-            if on_rate[b]:
+            if strokes:
+                direction = 1 if th[b + 1] > th[b] else -1
+                end = StrokeReaches(None if turns[b] else float(th[b + 1]), direction)
+            elif on_rate[b]:
                 end = ThetaDotReaches(0.0 if turns[b] else float(table.theta_dot_rad_s[b + 1]))
             else:
                 end = ThetaReaches(float(table.theta_rad[b + 1]))
+            feedback = None
+            if length_gain_per_s > 0.0:
+                feedback = LengthFeedback(length_gain_per_s, th[a], th[b + 1], table.length_m[a], table.length_m[b + 1])
             label = f"piece {a + 1}" if a == b else f"pieces {a + 1}-{b + 1}"
-            phases.append(Phase(f"{label} ({reel_label(speed)})", law, end, speed, max_duration_s, cycle=p))
+            phases.append(Phase(f"{label} ({reel_label(speed)})", law, end, speed, max_duration_s, cycle=p,
+                                reel_feedback=feedback))
         segments.append(Segment("cycle", p, start, len(phases) - 1))
     return Schedule("replay", tuple(phases), tuple(segments))

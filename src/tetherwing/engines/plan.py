@@ -15,7 +15,7 @@ import numpy as np
 
 from ..components import effect
 from ..physics import Model, PhaseSpec, model_record
-from ..physics.layout import (AUX_NAMES, N_LAW_PARAMS, N_OPTIONAL, OPTIONAL_STATES, P_MIN_LENGTH, S_RADIUS,
+from ..physics.layout import (AUX_NAMES, N_LAW_PARAMS, N_REEL_PARAMS, N_OPTIONAL, OPTIONAL_STATES, P_MIN_LENGTH, S_RADIUS,
                               STATE_NAMES, SYSTEM_BOOM, QUADRATURES,
                               SYSTEM_TETHER, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from ..physics.wind import wind_row
@@ -28,6 +28,7 @@ PhaseTable = namedtuple("PhaseTable", (
     "law_params",    # float64[n, N_LAW_PARAMS]: each law's parameters
     "split",         # bool[n]: the law lets the phase be integrated piece by piece (BridleLaw.splits)
     "reel_speed",    # float64[n]: prescribed l' [m s-1]
+    "reel",          # float64[n, N_REEL_PARAMS]: each phase's length feedback (physics.reel; zeros: none)
     "end_kind",      # int64[n]: END_* codes
     "end_value",     # float64[n]: end targets [rad, rad s-1 or m]
     "max_duration",  # float64[n]: time limits [s]
@@ -114,7 +115,8 @@ class Plan:
     def phase(self, i, t=0.0) -> PhaseSpec:
         """The record the right-hand side reads for phase ``i`` at time ``t`` [s] (the wind's row in force)."""
         ph = self.phases
-        return PhaseSpec(int(ph.law[i]), ph.law_params[i], float(ph.reel_speed[i]), self.wind_row(t), bool(ph.split[i]))
+        return PhaseSpec(int(ph.law[i]), ph.law_params[i], float(ph.reel_speed[i]), self.wind_row(t), bool(ph.split[i]),
+                         ph.reel[i])
 
     def wind_row(self, t):
         """Row of the model's wind table in force at time ``t`` [s]; -1 for a steady wind (``physics.wind``)."""
@@ -153,6 +155,8 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
         law_params=law_params,
         split=np.array([ph.bridle.splits(system) for ph in phases], dtype=np.bool_),
         reel_speed=np.array([ph.reel_speed_m_s for ph in phases], dtype=float),
+        reel=np.array([ph.reel_feedback.params() if ph.reel_feedback is not None else (0.0,) * N_REEL_PARAMS
+                       for ph in phases], dtype=float).reshape(len(phases), N_REEL_PARAMS),
         end_kind=np.array([ph.end.kind for ph in phases], dtype=np.int64),
         end_value=np.array([ph.end.value for ph in phases], dtype=float),
         max_duration=np.array([ph.max_duration_s for ph in phases], dtype=float),
@@ -162,7 +166,7 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     y0[Y_THETA_DOT] = initial.theta_dot_rad_s
     y0[Y_LENGTH] = initial.length_m
     first = PhaseSpec(int(table.law[0]), table.law_params[0], float(table.reel_speed[0]), _wind_row(model, 0.0),
-                      bool(table.split[0]))
+                      bool(table.split[0]), table.reel[0])
     # optional states start where the thesis's model would be: each effect sets its own (the reel speed and the
     # bridle angle as commanded, the wing at the tether's end)
     for name, obj in system.effects.items():

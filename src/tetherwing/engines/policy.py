@@ -26,10 +26,10 @@ Each engine keeps only what is its own: its steps, its dense output, locating a 
 from ..physics import PhaseSpec, mode_outcome, mode_residual, rhs_at, settle_after, settle_mode, switch_mode
 from ..physics.jit import allocating, kernel
 from ..physics.laws import known_law
-from ..physics.layout import (N_MODE_EVENTS, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOME_REVERSED,
+from ..physics.layout import (N_MODE_EVENTS, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NOT_RUN,
                               OUTCOME_TETHER_LENGTH, OUTCOME_UNKNOWN_LAW, P_MIN_LENGTH, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .rules import (EDGE_TOL, current_segment, detector_crossed, end_crossed, enters, hidden_dip, next_segment,
-                    splits, start_check, watch_for)
+                    reversal_outcome, splits, start_check, watch_for)
 
 # residual slots: end condition, reversal, rest, tether floor, the two edges of the polar piece, the model's mode
 # events (physics.modes); the tension is watched apart (for its sign changes), in R_TENSION
@@ -49,26 +49,26 @@ BOUNCE = 1e-12       # a piece shorter than this (relative to t, at least 1 s) i
 
 
 @kernel
-def rule_outcome(slot):
-    """The verdict of a rule's residual slot (R_END .. R_FLOOR)."""
+def rule_outcome(slot, end_kind):
+    """The verdict of a rule's residual slot (R_END .. R_FLOOR) in a phase that ends by ``end_kind``."""
     if slot == R_END:
         return OUTCOME_COMPLETED
     if slot == R_REV:
-        return OUTCOME_REVERSED
+        return reversal_outcome(end_kind)  # a stroke phase ends where its stroke turns
     if slot == R_REST:
         return OUTCOME_AT_REST
     return OUTCOME_TETHER_LENGTH
 
 
 @kernel
-def hit_outcome(hit):
+def hit_outcome(hit, end_kind):
     """The verdict the event in slot ``hit`` ends the phase with: a rule's (R_END .. R_FLOOR), a mode event's that
     ends the run (``physics.modes.mode_outcome``: the ground); ``OUTCOME_NOT_RUN`` where the phase goes on (no
     event, a piece edge, a mode event with a reset)."""
     if hit < 0:
         return OUTCOME_NOT_RUN
     if hit < R_EDGE:
-        return rule_outcome(hit)
+        return rule_outcome(hit, end_kind)
     if hit >= R_MODE:
         return mode_outcome(hit - R_MODE)
     return OUTCOME_NOT_RUN
@@ -174,7 +174,9 @@ def begin_phase(t, y, model, phase, end_kind, end_value, opts, dydt, aux):
 @kernel
 def phase_rules(t, y, model, phase, end_kind, end_value, sign, opts):
     """(the rules that apply, whether the phase is integrated piece by piece, the first piece's segment or -1)."""
-    watch = watch_for(model.kind, end_kind, end_value, phase.reel_speed, sign, opts.rest_theta_dot,
+    # a length feedback may reel in whatever the phase's own speed: the floor is watched
+    reeling = -1.0 if phase.reel[0] != 0.0 else phase.reel_speed
+    watch = watch_for(model.kind, end_kind, end_value, reeling, sign, opts.rest_theta_dot,
                       opts.rest_theta_ddot, model.params[P_MIN_LENGTH])
     split = splits(phase, opts.split_kinks)
     return watch, split, current_segment(t, y, model, phase) if split else -1
@@ -201,6 +203,6 @@ def cross_knot(t, y, model, phase, dydt, aux):
     """At a knot of the wind at t: the phase record with the wind's next row (from here on), and whether the mode
     changed (a step of the wind makes alpha and the tension jump: a taut tether may go slack; y changed in place).
     dy/dt and the outputs at (t, y) in ``dydt``, ``aux``."""
-    phase = PhaseSpec(phase.law, phase.law_params, phase.reel_speed, phase.wind + 1, phase.split)
+    phase = PhaseSpec(phase.law, phase.law_params, phase.reel_speed, phase.wind + 1, phase.split, phase.reel)
     rhs_at(t, y, model, phase, -1, dydt, aux)
     return phase, settle_mode(t, y, model, phase, aux)

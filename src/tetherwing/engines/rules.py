@@ -3,6 +3,9 @@
 - the end condition residual (theta, theta' or l minus its target);
 - the stall detectors: *reversed* (theta' turned against the stroke of a theta
   phase) and *at rest* (|theta'| and |theta''| below their thresholds);
+- the stroke phases (``END_STROKE_UP``, ``END_STROKE_DOWN``): theta reaches its value on the stroke, or the
+  stroke turns, which ends them instead of failing them; one whose stroke is over at its start (turned, or
+  past its value) ends at once;
 - the tether floor (l reaching ``min_length``);
 - the checks at the start of a phase (already there, unreachable or passed, at rest);
 - the time limit, which is the end itself of a phase that ends after a duration;
@@ -17,7 +20,8 @@ import numpy as np
 from ..physics import angle_of_attack_at, fold_angle
 from ..physics.polar import segment_of
 from ..physics.jit import allocating, kernel
-from ..physics.layout import (END_DURATION, END_LENGTH, END_LENGTH_OR_PASSED, END_THETA, END_THETA_DOT,
+from ..physics.layout import (END_DURATION, END_LENGTH, END_LENGTH_OR_PASSED, END_STROKE_DOWN, END_STROKE_UP,
+                              END_THETA, END_THETA_DOT,
                               OUTCOME_AT_REST, OUTCOME_TIME_LIMIT,
                               OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN, OUTCOME_REVERSED,
                               OUTCOME_TETHER_LENGTH, OUTCOME_UNREACHABLE, SYSTEM_TETHER, Y_LENGTH, Y_THETA,
@@ -37,9 +41,42 @@ Watch = namedtuple("Watch", (
 
 
 @kernel
+def is_stroke(end_kind):
+    """The phase ends where theta reaches its value on a stroke, or where the stroke turns."""
+    return end_kind == END_STROKE_UP or end_kind == END_STROKE_DOWN
+
+
+@kernel
+def stroke_sign(end_kind):
+    """+1 for a stroke towards larger theta, -1 towards smaller (stroke phases only)."""
+    return 1.0 if end_kind == END_STROKE_UP else -1.0
+
+
+TURN_TOL = 1e-9  # rad s-1: |theta'| below this at a phase's start is a turn located (its sign is theta'')
+
+
+@kernel
+def stroke_over(end_kind, end_value, theta, theta_dot, theta_ddot):
+    """Whether a stroke phase has nothing left at its start: the wing is past its value, or no longer moves with
+    the stroke (theta' against it; at a turn just located, theta' ~ 0, theta'' against it)."""
+    s = stroke_sign(end_kind)
+    if s * (end_value - theta) <= 0.0:
+        return True
+    if abs(theta_dot) <= TURN_TOL:
+        return s * theta_ddot <= 0.0
+    return s * theta_dot < 0.0
+
+
+@kernel
+def reversal_outcome(end_kind):
+    """The verdict where theta' turns against the stroke: the stroke phase's end, any other phase's stall."""
+    return OUTCOME_COMPLETED if is_stroke(end_kind) else OUTCOME_REVERSED
+
+
+@kernel
 def end_residual(end_kind, end_value, theta, theta_dot, length):
     """Signed distance to the end condition; the phase ends where it crosses zero."""
-    if end_kind == END_THETA:
+    if end_kind == END_THETA or is_stroke(end_kind):
         return theta - end_value
     if end_kind == END_THETA_DOT:
         return theta_dot - end_value
@@ -58,7 +95,7 @@ def rest_residual(theta_dot, theta_ddot, rest_theta_dot, rest_theta_ddot):
 def watches_rest(end_kind):
     """Length and duration phases end at a known time whatever the wing does, so only theta and theta' phases
     stall."""
-    return end_kind == END_THETA or end_kind == END_THETA_DOT
+    return end_kind == END_THETA or end_kind == END_THETA_DOT or is_stroke(end_kind)
 
 
 @kernel
@@ -111,6 +148,10 @@ def start_check(system, end_kind, end_value, reel_speed, theta, theta_dot, lengt
     sign = 0.0
     if end_kind == END_THETA:
         sign = 1.0 if end_value > theta else -1.0
+    if is_stroke(end_kind):
+        sign = stroke_sign(end_kind)
+        if stroke_over(end_kind, end_value, theta, theta_dot, theta_ddot):
+            return OUTCOME_COMPLETED, sign
     if is_length(end_kind):
         if reel_speed == 0.0 or (reel_speed > 0.0) != (end_value > length):
             # moving away from its length: unreachable, or nothing to reel where a passed length ends the phase
@@ -126,7 +167,7 @@ def start_check(system, end_kind, end_value, reel_speed, theta, theta_dot, lengt
 @kernel
 def watch_for(system, end_kind, end_value, reel_speed, sign, rest_theta_dot, rest_theta_ddot, min_length):
     """The rules that apply to a phase (see ``Watch``)."""
-    return Watch(end_kind, end_value, sign, end_kind == END_THETA, watches_rest(end_kind),
+    return Watch(end_kind, end_value, sign, end_kind == END_THETA or is_stroke(end_kind), watches_rest(end_kind),
                  watches_length(system, reel_speed), rest_theta_dot, rest_theta_ddot, min_length)
 
 
@@ -177,7 +218,7 @@ def rule_before_edge(watch, end0, end1, rev0, rev1, floor0, floor1):
     if end_crossed(end0, end1):
         return OUTCOME_COMPLETED
     if watch.reversal and detector_crossed(rev0, rev1):
-        return OUTCOME_REVERSED
+        return reversal_outcome(watch.end_kind)
     if watch.floor and detector_crossed(floor0, floor1):
         return OUTCOME_TETHER_LENGTH
     return OUTCOME_NOT_RUN

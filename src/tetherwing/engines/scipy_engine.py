@@ -377,7 +377,7 @@ class ScipyEngine(Engine):
                     tension0 = tension1
                 dense.add(t_cut, sol)
                 if 0 <= hit < R_EDGE:
-                    verdict = hit_outcome(hit)
+                    verdict = hit_outcome(hit, watch.end_kind)
                     t, y = t_cut, y_cut
                     break
                 if hit >= R_EDGE:
@@ -389,8 +389,8 @@ class ScipyEngine(Engine):
                     if tie != OUTCOME_NOT_RUN:
                         verdict = tie
                         break
-                if hit_outcome(hit) != OUTCOME_NOT_RUN:  # a mode event that ends the run (the ground)
-                    verdict = hit_outcome(hit)
+                if hit_outcome(hit, watch.end_kind) != OUTCOME_NOT_RUN:  # a mode event that ends the run (the ground)
+                    verdict = hit_outcome(hit, watch.end_kind)
                     break
                 if hit >= R_MODE:
                     # a mode event (the tether going slack or snapping taut): reset the state and restart there

@@ -16,6 +16,6 @@ def aux_at_samples(model, phases, t, y, phase_index, n_aux):
     for k in range(n):
         i = phase_index[k]
         row = wind_row(t[k], model.wind_table, model.wind_knots)
-        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row, phases.split[i])
+        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row, phases.split[i], phases.reel[i])
         rhs_at(t[k], y[k], model, phase, np.int64(-1), dydt, out[k])
     return out

@@ -35,6 +35,29 @@ from ..errors import InputError
 
 DEFAULT_SUBSTEPS = 4   # pieces per collocation interval
 DEFAULT_PERIODS = 1    # periods a replay scenario runs (an open-loop replay drifts: docs/optimal-control.md)
+# the replay's tracking mode on the ideal system (docs/optimal-control.md, "Replay"): each piece holds its alpha by
+# the alpha-tracking law, ends on its stroke (at its knot, or where the stroke turns), and its reel speed holds the
+# tether on the optimum's length with a time constant of 1 s (``tracking_mode``: behind an actuator and a winch)
+TRACKING_MODE = {"schedule.bridle": "alpha-tracking", "schedule.resync": "strokes", "schedule.length_gain_per_s": 1.0}
+WINCH_LENGTH_GAIN_PER_S = 0.1  # the length feedback behind a winch's speed loop (measured: docs/optimal-control.md)
+
+
+def tracking_mode(scenario):
+    """The tracking mode's settings for a replay of ``scenario``: ``TRACKING_MODE``, except that behind a bridle
+    actuator each piece holds its bridle angle (the table's, which leads the actuator's lag; an alpha law lags
+    it), and behind a winch that follows its command with dynamics the length feedback is ten times slower. The
+    rigid boom has no reel: no length feedback."""
+    effects = scenario.build().system.effects
+    out = dict(TRACKING_MODE)
+    if scenario.system == "rigid-boom":
+        out.pop("schedule.length_gain_per_s")
+    if "actuator" in effects and not effects["actuator"].neutral:
+        out["schedule.bridle"] = "beta"
+    if "winch" in effects and not effects["winch"].neutral:
+        out["schedule.length_gain_per_s"] = WINCH_LENGTH_GAIN_PER_S
+    return out
+
+
 MIRRORED = {"theta_rad": -1.0, "theta_dot_rad_s": -1.0, "beta_rad": -1.0, "beta_rate_rad_s": -1.0,
             "beta_start_rad": -1.0, "alpha_rad": -1.0}  # signs in the half period's mirror; every other signal +1
 
@@ -66,7 +89,7 @@ def _period(data):
                          "controls") from None
     if tau.size != d + 1 or t.size != n * d + 1 or any(v.shape != t.shape for v in sig.values()) or \
             any(v.shape != (n,) for v in controls.values()) or \
-            not {"theta_rad", "theta_dot_rad_s", "beta_rad", "alpha_rad", "reel_speed_m_s"} <= set(sig):
+            not {"theta_rad", "theta_dot_rad_s", "beta_rad", "alpha_rad", "reel_speed_m_s", "length_m"} <= set(sig):
         raise InputError("replay: the solution's trajectory does not match its intervals and degree")
     if half:
         horizon = t[-1]
@@ -78,7 +101,8 @@ def _period(data):
 
 
 def replay_table(data, substeps=DEFAULT_SUBSTEPS, actuator_time_constant_s=0.0):
-    """The replay schedule's table of a solution: {"time_s", "theta_deg", "beta_deg", "reel_speed_m_s"} (lists).
+    """The replay schedule's table of a solution: {"time_s", "theta_deg", "theta_dot_rad_s", "beta_deg",
+    "reel_speed_m_s", "alpha_deg", "length_m"} (lists).
 
     Parameters
     ----------
@@ -94,6 +118,7 @@ def replay_table(data, substeps=DEFAULT_SUBSTEPS, actuator_time_constant_s=0.0):
     t, sig, controls, n, d, tau = _period(data)
     h = t[d] - t[0]
     times, thetas, rates, betas, speeds = [0.0], [float(sig["theta_rad"][0])], [float(sig["theta_dot_rad_s"][0])], [], []
+    lengths = [float(sig["length_m"][0])]
     alphas = []
     for k in range(n):
         pts = slice(k * d, k * d + d + 1)
@@ -123,6 +148,7 @@ def replay_table(data, substeps=DEFAULT_SUBSTEPS, actuator_time_constant_s=0.0):
                 speed = float(lw[0] @ sig["reel_speed_m_s"][pts])
             theta_end = float(lw[1] @ sig["theta_rad"][pts]) if s_end < 1.0 else float(sig["theta_rad"][k * d + d])
             rate_end = float(lw[1] @ w) if s_end < 1.0 else float(w[-1])
+            lengths.append(float(lw[1] @ sig["length_m"][pts]) if s_end < 1.0 else float(sig["length_m"][k * d + d]))
             if s_end in turns:
                 rate_end = 0.0
             times.append(float(t[k * d] + s_end * h) if s_end < 1.0 else float(t[k * d + d]))
@@ -131,23 +157,25 @@ def replay_table(data, substeps=DEFAULT_SUBSTEPS, actuator_time_constant_s=0.0):
             betas.append(beta)
             speeds.append(speed)
             start = s_end
-    thetas[-1], rates[-1] = thetas[0], rates[0]  # closed: the period ends where it started (to the tolerance)
+    thetas[-1], rates[-1], lengths[-1] = thetas[0], rates[0], lengths[0]  # closed: the period ends where it started (to the tolerance)
     return {"time_s": times, "theta_deg": [math.degrees(v) for v in thetas], "theta_dot_rad_s": rates,
             "beta_deg": [math.degrees(v) for v in betas], "reel_speed_m_s": speeds,
-            "alpha_deg": [math.degrees(v) for v in alphas]}
+            "alpha_deg": [math.degrees(v) for v in alphas], "length_m": lengths}
 
 
 def replay_scenario(scenario, data, periods=DEFAULT_PERIODS, substeps=DEFAULT_SUBSTEPS):
     """The scenario with its schedule replaced by the replay of ``data``, started on the optimum's state.
 
     The winch reels out under its speed loop (the optimum's), the start is the optimum's state at its
-    period's start (theta, theta', tether length); every other section is the scenario's.
+    period's start (theta, theta', tether length); every other section is the scenario's. The rigid boom's
+    replay has no reel: its table has no reel speeds and lengths.
     """
-    if scenario.system != "tethered-wing":
-        raise InputError("replay: the replay schedule is for the tethered wing (the rigid boom's optimum is not "
-                         "replayed yet)")
+    boom = scenario.system == "rigid-boom"
     tau_b = float(scenario.get("actuator.time_constant_s"))
     table = replay_table(data, substeps, tau_b)
+    if boom:
+        for key in ("reel_speed_m_s", "length_m"):
+            table.pop(key)
     tr = data["trajectory"]
     raw = copy.deepcopy(scenario.data)
     raw["schedule"] = {"kind": "replay", "periods": int(periods), **table}
@@ -160,8 +188,10 @@ def replay_scenario(scenario, data, periods=DEFAULT_PERIODS, substeps=DEFAULT_SU
     updates = {
         "start.theta_deg": math.degrees(float(tr["theta_rad"][0])),
         "start.theta_dot_rad_s": float(tr["theta_dot_rad_s"][0]),
-        "tether.initial_length_m": float(tr["length_m"][0]),
     }
+    if boom:
+        return type(scenario)(raw, base_dir=scenario.base_dir, origin=scenario.origin).with_updates(updates)
+    updates["tether.initial_length_m"] = float(tr["length_m"][0])
     if scenario.get("winch.reel_out_control") != "speed":
         updates["winch.reel_out_control"] = "speed"
     return type(scenario)(raw, base_dir=scenario.base_dir, origin=scenario.origin).with_updates(updates)

@@ -45,4 +45,5 @@ PhaseSpec = namedtuple("PhaseSpec", (
     "wind",        # row of model.wind_table in force (int; -1: the steady V_inf of the parameters)
     "split",       # bool: its law lets alpha move smoothly through the polar's kinks, so the phase may be integrated
                    # piece by piece (the law's ``splits``; the engines' ``rules.splits``)
+    "reel",        # float64[N_REEL_PARAMS]: the length feedback on the reel speed (physics.reel.reel_command)
 ))

@@ -20,6 +20,7 @@ from .layout import P_BOOM_LENGTH, P_DENSITY, P_AREA, P_ASPECT_RATIO, P_EFFECTS,
 from .loads import general_kinematics
 from .shear import wind_at_wing
 from .tether import drum_power, tether_angular_acceleration, tether_tension
+from .reel import reel_command
 from .wind import free_stream
 
 
@@ -132,7 +133,7 @@ def angle_of_attack_at(t, y, model, phase):
         wind, direction = wind_at_wing(t, y[Y_THETA], r, model, phase)
     else:
         beta = bridle_command(t, y, model, phase)
-        r, r_dot = wing_radius(model.kind, y[Y_LENGTH], phase.reel_speed, model.params)
+        r, r_dot = wing_radius(model.kind, y[Y_LENGTH], reel_command(y, phase), model.params)
         wind, direction = free_stream(t, model, phase)
     return flow(y[Y_THETA] - direction, y[Y_THETA_DOT], r, r_dot, beta, wind)[2]
 

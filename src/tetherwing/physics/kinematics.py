@@ -2,6 +2,7 @@
 
 from .jit import inlined
 from .layout import P_BOOM_LENGTH, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, SYSTEM_BOOM, Y_LENGTH
+from .reel import reel_command
 from .winch import commanded_speed
 
 
@@ -18,7 +19,7 @@ def wing_motion(y, model, phase):
     slots = model.slots
     if model.kind == SYSTEM_BOOM:
         return 0.0, False, p[P_BOOM_LENGTH], 0.0
-    l_dot = y[slots[S_REEL_SPEED]] if slots[S_REEL_SPEED] >= 0 else commanded_speed(phase.reel_speed, p)
+    l_dot = y[slots[S_REEL_SPEED]] if slots[S_REEL_SPEED] >= 0 else commanded_speed(reel_command(y, phase), p)
     if slots[S_SLACK] >= 0 and y[slots[S_SLACK]] > 0.5:
         return l_dot, True, y[slots[S_RADIUS]], y[slots[S_RADIUS_RATE]]
     return l_dot, False, y[Y_LENGTH], l_dot

@@ -140,6 +140,9 @@ LAW_FIXED = 0
 LAW_TABLE = 1
 LAW_ALPHA = 2     # angle-of-attack tracking: beta = alpha_target + gamma (the inflow angle)
 LAW_THETA_LINEAR = 3  # beta scheduled on the tether (boom) angle: beta = beta_0 + k theta
+N_REEL_PARAMS = 5  # a phase's length feedback on its reel speed (physics.reel.reel_command): gain [s-1] (0: none),
+#                    theta_a, theta_b [rad], l_a, l_b [m]: the reference length, linear in theta from (theta_a, l_a) to
+#                    (theta_b, l_b) and held beyond them
 N_LAW_PARAMS = 2  # parameters a law may take per phase (physics.laws); more need only a larger number here
 
 # --- the free stream (physics.wind): uniform in the plane, piecewise in time. model.wind_knots holds the
@@ -162,6 +165,9 @@ END_THETA_DOT = 1
 END_LENGTH = 2
 END_LENGTH_OR_PASSED = 3  # the length, or ends at once where the tether is already past it (nothing to reel)
 END_DURATION = 4          # after a duration: the time limit is the end (end_value, capped by the phase's limit)
+END_STROKE_UP = 5         # theta reaches the value on a stroke towards larger theta, or the stroke turns (theta' = 0)
+END_STROKE_DOWN = 6       # the same on a stroke towards smaller theta; either ends at once where the stroke is over
+STROKE_TURN = 1e6         # |end value| [rad] of a stroke phase that ends only where the stroke turns (never reached)
 
 # --- phase outcomes: code -> (outcome name, failure reason, stall detail)
 OUTCOME_NOT_RUN = -1

@@ -42,6 +42,7 @@ from .loads import wing_loads
 from .outputs import write_outputs
 from .tether import drum_power, tether_angular_acceleration, tether_tension
 from .shear import line_drag_moment
+from .reel import reel_command
 from .wind import free_stream
 from .winch import (electrical_power, force_limit, friction_force, speed_control_acceleration,
                     speed_limit_acceleration, torque_control_force)
@@ -52,7 +53,7 @@ def thesis_rhs(t, y, model, phase, piece, dydt, aux):
     """dy/dt and the auxiliary outputs of the thesis's tethered wing (A.3.2): the reel speed is the phase's."""
     p = model.params
     beta = bridle_command(t, y, model, phase)
-    r_dot = phase.reel_speed
+    r_dot = reel_command(y, phase)
     theta_dot = y[Y_THETA_DOT]
     wind, direction = free_stream(t, model, phase)
     # the forces in the wind's frame (physics.wind); theta - 0.0 is theta: a steady wind changes no bit
@@ -143,12 +144,12 @@ def reel_control(phase, p):
 
 
 @inlined
-def _drum_without_load(control, phase, l_dot, p, drum_mass, friction):
+def _drum_without_load(control, command, l_dot, p, drum_mass, friction):
     """Machine force [N], l'' [m s⁻²] and whether a limit acts, for a drum whose tether carries no load from the
     wing (slack); ``drum_mass``: the drum's with the slack line's it hauls [kg]."""
     limited = False
     if control == CONTROL_SPEED:
-        a = speed_control_acceleration(phase.reel_speed, l_dot, p)
+        a = speed_control_acceleration(command, l_dot, p)
         force = -drum_mass * a - friction
     else:
         force = torque_control_force(control, l_dot, p)
@@ -181,14 +182,15 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
     friction = friction_force(l_dot, p)
     dynamic = slots[S_REEL_SPEED] >= 0
     control = reel_control(phase, p)
-    limited = abs(phase.reel_speed) > p[P_WINCH_SPEED_LIMIT]
-    demand = abs(phase.reel_speed) / p[P_WINCH_SPEED_LIMIT]
+    command = reel_command(y, phase)
+    limited = abs(command) > p[P_WINCH_SPEED_LIMIT]
+    demand = abs(command) / p[P_WINCH_SPEED_LIMIT]
     if slack:
         r_ddot, theta_ddot = free_motion(r, r_dot, theta_dot, f_r, f_theta, m, m_a, n_r, n_theta)
         # the slack line is still hauled along its length with the drum (physics.modes): its inertia loads the drum
         line = mu * length
         if dynamic:
-            machine, l_ddot, hit = _drum_without_load(control, phase, l_dot, p, drum_mass + line, friction)
+            machine, l_ddot, hit = _drum_without_load(control, command, l_dot, p, drum_mass + line, friction)
             limited = limited or hit
         else:
             machine, l_ddot = -friction, 0.0
@@ -205,7 +207,7 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
             w_line = line_weight_along(mu, g, length, y[Y_THETA])
         if dynamic:
             if control == CONTROL_SPEED:
-                l_ddot = speed_control_acceleration(phase.reel_speed, l_dot, p)
+                l_ddot = speed_control_acceleration(command, l_dot, p)
                 theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r,
                                                                    f_theta, m, m_a, n_r, n_theta, mu, l_ddot, f_extra,
                                                                    w_line)

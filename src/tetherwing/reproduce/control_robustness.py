@@ -24,9 +24,12 @@ TRACKING_CASES = (
 TRACKING_BASE = {**ALPHA, "sets": 1, "schedule.retraction_end": "balance"}
 ENDS = ("length", "balance")
 INTENSITIES = (0.05, 0.1)
-# the stored optima of the ideal RRS (ocp_results.json) replayed open loop (beta) and tracking their alpha
+# the stored optima of the ideal RRS (ocp_results.json) replayed: open loop (beta), holding each piece's alpha,
+# and in the tracking mode (ocp.replay.TRACKING_MODE: alpha held, pieces ending on their stroke, the length fed
+# back on the reel speed) over one period and over ten
 REPLAYS = ("rrs-free", "rrs-slack")
-REPLAY_MODES = ("beta", "alpha-tracking")
+REPLAY_MODES = ("beta", "alpha-tracking", "tracking")
+REPLAY_RUNS = (("beta", 1), ("alpha-tracking", 1), ("tracking", 1), ("tracking", 10))
 
 
 def tracking_row(updates):
@@ -54,12 +57,15 @@ def seed_row(end, intensity, seed):
             "failure": None if res.failure is None else res.failure.reason}
 
 
-def replay_scenario_of(case, mode):
-    """The replay of a stored optimum (``ocp_results.json``'s ``case``) in bridle mode ``mode``."""
-    from ..ocp.replay import replay_scenario
+def replay_scenario_of(case, mode, periods=1):
+    """The replay of a stored optimum (``ocp_results.json``'s ``case``) in ``mode`` (``REPLAY_MODES``: the bridle
+    as written, or the tracking mode) over ``periods`` periods."""
+    from ..ocp.replay import replay_scenario, tracking_mode
     from .pages import artifact
     data = artifact("ocp_results.json")["cases"][case]
-    return replay_scenario(load_preset(data["scenario"]["name"]), data).with_updates({"schedule.bridle": mode})
+    replay = replay_scenario(load_preset(data["scenario"]["name"]), data)
+    updates = tracking_mode(replay) if mode == "tracking" else {"schedule.bridle": mode}
+    return replay.with_updates({**updates, "schedule.periods": periods})
 
 
 def _summary(r):
@@ -86,12 +92,13 @@ def compute(seeds=200, workers=2, log=print):
             log(f"turbulence {end} I={intensity}: {r.summary} {row['failures']}")
             out["turbulence"].append(row)
     for case in REPLAYS:
-        for mode in REPLAY_MODES:
+        for mode, periods in REPLAY_RUNS:
             for intensity in INTENSITIES:
-                r = robustness(replay_scenario_of(case, mode), turbulence_intensity=intensity, seeds=seeds,
+                r = robustness(replay_scenario_of(case, mode, periods), turbulence_intensity=intensity, seeds=seeds,
                                workers=workers)
-                row = {"case": case, "bridle": mode, "turbulence_intensity": intensity, **_summary(r)}
-                log(f"replay {case} {mode} I={intensity}: {r.summary} {row['failures']}")
+                row = {"case": case, "mode": mode, "periods": periods, "turbulence_intensity": intensity,
+                       **_summary(r)}
+                log(f"replay {case} {mode} x{periods} I={intensity}: {r.summary} {row['failures']}")
                 out["replay"].append(row)
     return out
 
@@ -123,10 +130,10 @@ def section(data):
                      f"{r['seeds']} | {100 * r['completed_fraction']:.3g} % | {_w(r['mean_W'])} | {_w(r['std_W'])} | "
                      f"{_w(r['p5_W'])} | {_w(r['p95_W'])} | {_failures(r)} |")
     if data.get("replay"):
-        lines += ["", *_header("replayed optimum (`optimal-control --replay`)", "bridle", "I", "seeds", "completed",
-                               "mean", "steady", "failures")]
+        lines += ["", *_header("replayed optimum (`optimal-control --replay`)", "mode", "periods", "I", "seeds",
+                               "completed", "mean", "steady", "failures")]
         for r in data["replay"]:
-            lines.append(f"| {r['case']} | {r['bridle']} | {r['turbulence_intensity']:g} | {r['seeds']} | "
+            lines.append(f"| {r['case']} | {r['mode']} | {r['periods']} | {r['turbulence_intensity']:g} | {r['seeds']} | "
                          f"{100 * r['completed_fraction']:.3g} % | {_w(r['mean_W'])} | {_w(r['steady_W'])} | "
                          f"{_failures(r)} |")
     return "\n".join(lines)

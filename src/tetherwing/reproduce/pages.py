@@ -630,16 +630,41 @@ def ocp_polar_deviation():
         f"{dev.merit_smooth_at_deg:.4g}° | {dev.merit_ratio:.5f} |"])
 
 
+GAIN_CASES = ("rrs-realistic", "rrs-realistic-tuned-lengths")  # replays behind a winch's speed loop
+GAINS_PER_S = (0.1, 0.3, 0.5, 1.0)
+
+
+@block("replay-length-gain")
+def replay_length_gain():
+    """The tracking mode's replay in one steady period behind a winch, at each gain of its length feedback: the
+    replay's power over the optimum's (ocp.replay.tracking_mode chooses the first gain)."""
+    from ..ocp.replay import replay_scenario, run_replay, tracking_mode
+    from ..scenario import load_preset
+
+    lines = ["| case | winch speed loop τ_w | " + " | ".join(f"k = {g:g} s⁻¹" for g in GAINS_PER_S) + " |",
+             "| --- | --- |" + " --- |" * len(GAINS_PER_S)]
+    for key in GAIN_CASES:
+        case = _ocp_results()["cases"][key]
+        replay = replay_scenario(load_preset(case["scenario"]["name"]), case)
+        modes = tracking_mode(replay)
+        cells = []
+        for g in GAINS_PER_S:
+            fig = run_replay(replay.with_updates({**modes, "schedule.length_gain_per_s": g}), case)
+            cells.append("did not complete" if fig["ratio"] is None else f"{fig['ratio']:.3f}")
+        lines.append(f"| {key} | {replay.get('winch.speed_time_constant_s'):g} s | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
 @block("ocp-replay")
 def ocp_replay_table():
     """Each stored optimum replayed by both engines on the scenario's linear polar (ocp.replay): its first period's
-    power against the optimum's, and its drift after that period."""
-    from ..ocp.replay import replay_scenario, run_replay
+    power against the optimum's, and its drift after that period; and the same in the tracking mode."""
+    from ..ocp.replay import replay_scenario, run_replay, tracking_mode
     from ..scenario import load_preset
 
     lines = ["| case | optimum | replay, compiled engine | replay, scipy engine | replay / optimum | pieces (phases) "
-             "a period | drift after one period: time, θ̇, length |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
+             "a period | drift after one period: time, θ̇, length | tracking mode (`--replay-mode tracking`) |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for key, case in _ocp_results()["cases"].items():
         replay = replay_scenario(load_preset(case["scenario"]["name"]), case)
         a, b = (run_replay(replay, case, engine=e) for e in ("compiled", "scipy"))
@@ -649,6 +674,10 @@ def ocp_replay_table():
             "" if b["ratio"] is None else f" ({b['ratio']:.4f})")
         drift = "–" if a["drift_time_s"] is None else (f"{a['drift_time_s']:+.3g} s, {a['drift_theta_dot_rad_s']:+.2g} "
                                                       f"rad/s, {a['drift_length_m']:+.3g} m")
+        modes = tracking_mode(replay)
+        t = run_replay(replay.with_updates(modes), case)
+        tracked = fmt(t) + ("" if t["ratio"] is None else f" = {t['ratio']:.4f}") + (
+            f" ({modes['schedule.bridle']}, k = {modes['schedule.length_gain_per_s']:g} s⁻¹)")
         lines.append(f"| {key} | {case['average_power_W']:.5g} W | {fmt(a)} | {fmt(b)} | {ratio} | {a['pieces']} "
-                     f"({a['phases']}) | {drift} |")
+                     f"({a['phases']}) | {drift} | {tracked} |")
     return "\n".join(lines)

@@ -65,11 +65,19 @@ def _phase_law(sch, k):
 
 
 def replay_table(sch):
-    """The ``ReplayTable`` of a replay schedule section (SI, radians)."""
+    """The ``ReplayTable`` of a replay schedule section (SI, radians); the boom's has no reel (speeds 0)."""
+    speeds = sch.get("reel_speed_m_s") or (0.0,) * len(sch["beta_deg"])
     return ReplayTable(tuple(float(v) for v in sch["time_s"]), tuple(rad(float(v)) for v in sch["theta_deg"]),
                        tuple(float(v) for v in sch["theta_dot_rad_s"]), tuple(rad(float(v)) for v in sch["beta_deg"]),
-                       tuple(float(v) for v in sch["reel_speed_m_s"]),
-                       None if sch["alpha_deg"] is None else tuple(rad(float(v)) for v in sch["alpha_deg"]))
+                       tuple(float(v) for v in speeds),
+                       None if sch["alpha_deg"] is None else tuple(rad(float(v)) for v in sch["alpha_deg"]),
+                       None if sch.get("length_m") is None else tuple(float(v) for v in sch["length_m"]))
+
+
+def _replay(sch, tmax):
+    """The replay schedule of a replay section (``control.replay``)."""
+    return replay_schedule(replay_table(sch), sch["periods"], tmax, tracking=sch["bridle"] == "alpha-tracking",
+                           resync=sch["resync"], length_gain_per_s=sch.get("length_gain_per_s", 0.0))
 
 
 def _boom_laws(br):
@@ -102,16 +110,18 @@ def build(scenario, wind_repeats=1) -> Built:
     if d["system"] == "rigid-boom":
         b = d["boom"]
         system = RigidBoom(wing, wind, b["length_m"], b["mass_kg"], b["generator_constant_N_m_s"], _effects(d))
-        deploy, back = _boom_laws(d["bridle"])
-        schedule = boom_cycles(rad(sch["theta_end_deg"]), deploy, back, sch["cycles"], tmax)
+        if sch["kind"] == "replay":
+            schedule = _replay(sch, tmax)
+        else:
+            deploy, back = _boom_laws(d["bridle"])
+            schedule = boom_cycles(rad(sch["theta_end_deg"]), deploy, back, sch["cycles"], tmax)
         initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], b["length_m"])
     else:
         t = d["tether"]
         system = TetheredWing(wing, wind, t["min_length_m"], _effects(d))
         initial = InitialState(rad(d["start"]["theta_deg"]), d["start"]["theta_dot_rad_s"], t["initial_length_m"])
         if sch["kind"] == "replay":
-            schedule = replay_schedule(replay_table(sch), sch["periods"], tmax,
-                                       tracking=sch["bridle"] == "alpha-tracking")
+            schedule = _replay(sch, tmax)
         elif sch["kind"] == "half-cycle":
             schedule = half_cycle(_phase_law(sch, 1), sch["reel_speed1_m_s"], sch["theta_dot_target_rad_s"],
                                   _phase_law(sch, 2), sch["reel_speed2_m_s"], sch["theta_dot_final_rad_s"], tmax)

@@ -86,18 +86,25 @@ def _check_replay(sched):
 
     from ..control.replay import turning_knots
 
-    for key in ("time_s", "theta_deg", "theta_dot_rad_s", "beta_deg", "reel_speed_m_s"):
+    reel = "reel_speed_m_s" in sched  # the boom's replay has no reel
+    for key in ("time_s", "theta_deg", "theta_dot_rad_s", "beta_deg") + (("reel_speed_m_s",) if reel else ()):
         if sched[key] is None:
             raise InputError(f"schedule.{key}: required for the replay schedule (a list of finite numbers)")
     n = len(sched["beta_deg"])
     for key, size in (("time_s", n + 1), ("theta_deg", n + 1), ("theta_dot_rad_s", n + 1), ("reel_speed_m_s", n)):
-        if len(sched[key]) != size:
+        if key in sched and len(sched[key]) != size:
             raise InputError(f"schedule.{key} has {len(sched[key])} entries; expected {size} (schedule.beta_deg has "
                              f"{n} pieces: n + 1 knots for time_s, theta_deg and theta_dot_rad_s, n for "
                              "reel_speed_m_s)")
     if sched["alpha_deg"] is not None and len(sched["alpha_deg"]) != n:
         raise InputError(f"schedule.alpha_deg has {len(sched['alpha_deg'])} entries; expected {n} (one per piece, as "
                          "schedule.beta_deg)")
+    if sched.get("length_m") is not None and len(sched["length_m"]) != n + 1:
+        raise InputError(f"schedule.length_m has {len(sched['length_m'])} entries; expected {n + 1} (one per knot, as "
+                         "schedule.theta_deg)")
+    if sched.get("length_gain_per_s", 0.0) > 0.0 and sched["length_m"] is None:
+        raise InputError("schedule.length_m: required for schedule.length_gain_per_s > 0 (the tether length at "
+                         "every knot)")
     if sched["bridle"] == "alpha-tracking" and sched["alpha_deg"] is None:
         raise InputError("schedule.alpha_deg: required for schedule.bridle: alpha-tracking (the angle of attack of "
                          "each piece)")
@@ -129,6 +136,9 @@ def check_consistency(d):
     n_phases, formula = _phase_count(d)
     if n_phases > MAX_PHASES:
         raise InputError(f"schedule: {formula} = {n_phases} phases; at most {MAX_PHASES} phases per run")
+    if d["system"] == "rigid-boom" and kind == "replay":
+        _check_replay(sched)
+        return
     if d["system"] == "rigid-boom":
         b = d["bridle"]
         nodes = b["table_theta_points"] * b["table_theta_dot_points"]

@@ -10,6 +10,7 @@ import math
 
 from ..components import EFFECTS
 from ..control.bridle import FALLBACK_LAW, laws_for
+from ..control.replay import RESYNC
 from ..engines import DEFAULT_ENGINE, ENGINES
 from ..errors import SEED_MAX, InputError
 from ..wind import (REFERENCE_INTENSITY, edc_amplitude, eog_amplitude, extreme_speeds, kaimal_length_scales,
@@ -187,8 +188,9 @@ BOOM = (
 
 BOOM_START = (
     _f("theta_deg", "deg", "Initial boom angle.", None, -180.0, 180.0, nullable=True,
-       derived="-schedule.theta_end_deg (the thesis starts at theta_start = -theta_end)",
-       derive=lambda d: -d["schedule"]["theta_end_deg"]),
+       derived="-schedule.theta_end_deg (the thesis starts at theta_start = -theta_end); a replay: its first knot",
+       derive=lambda d: (d["schedule"]["theta_deg"][0] if d["schedule"]["kind"] == "replay"
+                         else -d["schedule"]["theta_end_deg"])),
     _f("theta_dot_rad_s", "rad s⁻¹", "Initial angular velocity.", 0.0, -100.0, 100.0),
 )
 
@@ -338,7 +340,21 @@ REPLAY_SCHEDULE = (
           choices=("beta", "alpha-tracking")),
     _fs("alpha_deg", "deg", "Angle of attack of each piece (n), held with bridle: alpha-tracking.", **ANGLE,
         derived="required for bridle: alpha-tracking"),
+    Field("resync", "choice", "-", "How a piece ends. knots: where theta reaches its end knot (theta' near the "
+          "stroke's ends); a wing that misses a knot fails there. strokes: where theta reaches its knot on the "
+          "table's stroke or the stroke turns, whichever comes first; the pieces a stroke did not reach are passed "
+          "over and the next stroke starts at the turn (the tracking mode: docs/optimal-control.md, Replay).",
+          "knots", choices=RESYNC),
+    _fs("length_m", "m", "Tether length at every knot (n + 1; the last equals the first): the reference of the "
+        "length feedback.", 0.0, 1e6, derived="required for length_gain_per_s > 0"),
+    _f("length_gain_per_s", "s⁻¹", "Gain k of a feedback of the tether length on each piece's reel speed, l' = "
+       "v + k (l_ref(theta) - l), l_ref linear in theta between the piece's knots (length_m); 0: none, the "
+       "table's reel speeds as they are.", 0.0, 0.0, 100.0),
 )
+
+# the boom's replay: the same table without the reel (the boom's length is fixed)
+BOOM_REPLAY_SCHEDULE = tuple(f for f in REPLAY_SCHEDULE if f.key not in ("reel_speed_m_s", "length_m",
+                                                                           "length_gain_per_s"))
 
 BASE_COMMON = {"wind": WIND, "wing": WING, "polar": POLAR, "solver": SOLVER}
 BASE_SYSTEM = {
@@ -362,7 +378,7 @@ SYSTEM_SECTIONS = {system: {name: fields for name, fields in _with_effects(secs,
                             if name not in COMMON_SECTIONS or name in secs}
                    for system, secs in BASE_SYSTEM.items()}
 SCHEDULES = {
-    "rigid-boom": {"boom-cycle": BOOM_SCHEDULE},
+    "rigid-boom": {"boom-cycle": BOOM_SCHEDULE, "replay": BOOM_REPLAY_SCHEDULE},
     "tethered-wing": {"set": SET_SCHEDULE, "half-cycle": HALF_SCHEDULE, "replay": REPLAY_SCHEDULE},
 }
 _ORDER = ("wind", "wing", "polar", "boom", "tether", "winch", "actuator", "start", "bridle", "schedule", "solver")

@@ -78,7 +78,7 @@ def _edge_tie(t_cut, model, phase, piece, watch, split, cut_exact, work):
     r0, rc = work.r0, work.rc
     code = rule_before_edge(watch, r0[R_END], rc[R_END], r0[R_REV], rc[R_REV], r0[R_FLOOR], rc[R_FLOOR])
     for k in range(R_EDGE):
-        if rule_outcome(k) == code:
+        if rule_outcome(k, watch.end_kind) == code:
             return k
     return -1
 
@@ -226,7 +226,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             if tie >= 0:
                 hit = tie
         tension_cut = work.auxcut[A_TENSION]
-        ending = hit_outcome(hit)  # a rule, or a mode event that ends the run (policy)
+        ending = hit_outcome(hit, watch.end_kind)  # a rule, or a mode event that ends the run (policy)
         ends = ending != OUTCOME_NOT_RUN
         final = ends or (hit < 0 and t_cut >= t_limit)
         # -- the step's share of the phase's records, on [t, t_cut]
@@ -376,7 +376,7 @@ def run_plan(model, phases, y0, opts, n_aux, record):
     t = 0.0
     for i in range(n):
         row = np.int64(wind_row(t, model.wind_table, model.wind_knots))
-        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row, phases.split[i])
+        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row, phases.split[i], phases.reel[i])
         t, ok, buf, count = run_phase(i, t, y, model, phase, phases.end_kind[i], phases.end_value[i],
                                       phases.max_duration[i], opts, record, work, out_f, out_i, out_y, out_a, buf,
                                       count)
