@@ -23,8 +23,8 @@ from tetherwing.physics.bundles import PhaseSpec
 from tetherwing.physics.dynamics import rhs_at
 from tetherwing.physics.layout import (A_ALPHA, A_DRAG, A_DRAG_COEFFICIENT, A_LIFT, A_LIFT_COEFFICIENT,
                                        A_LIMIT_DEMAND, A_MACHINE_FORCE, A_SPEED, A_TAUT_TENSION, A_TENSION, LAW_FIXED,
-                                       N_AUX, S_BETA, S_ELECTRICAL, S_REEL_SPEED, S_SLACK, S_WINCH_LOSS, Y_ENERGY,
-                                       Y_LENGTH, Y_THETA, Y_THETA_DOT)
+                                       N_AUX, N_REEL_PARAMS, S_BETA, S_ELECTRICAL, S_REEL_SPEED, S_SLACK, S_WINCH_LOSS,
+                                       Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 
 RTOL = 1e-12
 SAMPLES = 400
@@ -85,7 +85,8 @@ def test_thesis_rhs_matches_simulator(preset):
         theta, theta_dot, length, l_dot, beta = random_state(rng, phys, built.system.wing.polar.alpha_rad)
         y = plan.y0.copy()
         y[Y_THETA], y[Y_THETA_DOT], y[Y_LENGTH] = theta, theta_dot, length
-        phase = PhaseSpec(LAW_FIXED, np.array([beta, 0.0]), 0.0 if phys.boom else l_dot, -1, False)
+        phase = PhaseSpec(LAW_FIXED, np.array([beta, 0.0]), 0.0 if phys.boom else l_dot, -1, False,
+                          np.zeros(N_REEL_PARAMS))
         dydt, aux = np.zeros_like(y), np.zeros(N_AUX)
         rhs_at(0.0, y, plan.model, phase, -1, dydt, aux)
         out = [float(v) for v in f(theta, theta_dot, length, l_dot, 0.0, beta, 0.0)]
@@ -121,7 +122,7 @@ def test_winch_rhs_matches_simulator(updates):
             l_ddot = float(terms.speed_loop_acceleration(command, l_dot, w.time_constant_s))
         else:
             command, l_ddot = l_dot, 0.0
-        phase = PhaseSpec(LAW_FIXED, np.array([beta, 0.0]), command, -1, False)
+        phase = PhaseSpec(LAW_FIXED, np.array([beta, 0.0]), command, -1, False, np.zeros(N_REEL_PARAMS))
         dydt, aux = np.zeros_like(y), np.zeros(N_AUX)
         rhs_at(0.0, y, plan.model, phase, -1, dydt, aux)
         if aux[A_LIMIT_DEMAND] >= 1.0:  # the machine at a limit: the simulator's drum then runs free
@@ -201,7 +202,8 @@ def test_realistic_rhs_matches_simulator(preset, updates):
         y = plan.y0.copy()
         y[Y_THETA], y[Y_THETA_DOT], y[Y_LENGTH] = theta, theta_dot, length
         y[slots[S_REEL_SPEED]], y[slots[S_BETA]], y[slots[S_SLACK]] = l_dot, beta, 0.0
-        phase = PhaseSpec(LAW_FIXED, np.array([beta_command, 0.0]), command, -1, False)
+        phase = PhaseSpec(LAW_FIXED, np.array([beta_command, 0.0]), command, -1, False,
+                          np.zeros(N_REEL_PARAMS))
         dydt, aux = np.zeros_like(y), np.zeros(N_AUX)
         rhs_at(0.0, y, plan.model, phase, -1, dydt, aux)
         if aux[A_LIMIT_DEMAND] >= 1.0:  # the machine at a limit: the simulator's drum then runs free

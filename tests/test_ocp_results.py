@@ -25,8 +25,8 @@ from tetherwing.ocp.collocation import radau
 from tetherwing.ocp.polars import SmoothPolar, folded_nodes
 from tetherwing.physics.bundles import PhaseSpec
 from tetherwing.physics.dynamics import rhs_at
-from tetherwing.physics.layout import (LAW_FIXED, N_AUX, S_BETA, S_ELECTRICAL, S_REEL_SPEED, S_SLACK, Y_ENERGY,
-                                       Y_LENGTH, Y_THETA, Y_THETA_DOT)
+from tetherwing.physics.layout import (LAW_FIXED, N_AUX, N_REEL_PARAMS, S_BETA, S_ELECTRICAL, S_REEL_SPEED, S_SLACK,
+                                       Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 
 # OCP_ARTIFACT: check a freshly written artifact (scripts/ocp_results.py --out) before it replaces the committed one
 ARTIFACT = Path(os.environ.get("OCP_ARTIFACT", Path(tw.__file__).parent / "data" / "ocp_results.json"))
@@ -111,7 +111,8 @@ def test_stored_optimum_is_a_motion_of_the_simulators_model(key):
             if slots[S_SLACK] >= 0:
                 y[slots[S_SLACK]] = 0.0
             dydt, aux = np.zeros_like(y), np.zeros(N_AUX)
-            rhs_at(0.0, y, plan.model, PhaseSpec(LAW_FIXED, np.array([command_beta, 0.0]), command, -1, False), -1, dydt, aux)
+            rhs_at(0.0, y, plan.model, PhaseSpec(LAW_FIXED, np.array([command_beta, 0.0]), command, -1, False,
+                                                     np.zeros(N_REEL_PARAMS)), -1, dydt, aux)
             power[k, r - 1] = (dydt[slots[S_ELECTRICAL]] if electrical else dydt[Y_ENERGY]) + correction
             theta_ddot[k, r - 1] = dydt[Y_THETA_DOT]
     average = float(np.sum(power @ col.B[1:]) / n)
