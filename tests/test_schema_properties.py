@@ -92,3 +92,36 @@ def test_every_accepted_input_ends_in_a_result_or_a_named_failure(case):
         assert result.failure is not None and result.failure.reason in REASONS, updates
         assert result.failure.message
     assert result.to_json()  # the JSON of any result is standard (no NaN)
+
+
+def _fully_validated(base, updates):
+    """What with_updates gave before its fast path: every value of the updated scenario checked again."""
+    import copy
+    raw = copy.deepcopy(base.data)
+    for key, value in updates.items():
+        full = base.resolve_key(key)
+        sec, _, leaf = full.partition(".")
+        if leaf:
+            raw[sec][leaf] = value
+        else:
+            raw[full] = value
+    return tw.Scenario(raw, base_dir=base.base_dir, origin=base.origin)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenarios(), st.sampled_from([None, "x", -1e300, 1e300, float("nan"), [1.0, 2.0], True]))
+def test_the_fast_update_is_a_full_validation(case, odd):
+    """with_updates that keeps the sections (the sweep's path) checks only what changed, then the whole: the same
+    scenario or the same one-line error as a full validation, for accepted values and for odd ones."""
+    base, updates = case
+    for trial in (updates, {**updates, next(iter(updates)): odd}):
+        try:
+            expected = _fully_validated(base, trial)
+        except tw.InputError as exc:
+            with pytest.raises(tw.InputError) as got:
+                base.with_updates(trial)
+            assert str(got.value) == str(exc)
+            continue
+        got = base.with_updates(trial)
+        assert got.data == expected.data
+        assert repr(got.build()) == repr(expected.build())

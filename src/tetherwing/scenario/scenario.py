@@ -15,6 +15,7 @@ from .schema import (MAX_LIST, REQUIRED, SCHEDULES, SYSTEM_SECTIONS, TOP, Field,
                      schema_names, sections_for)
 
 TOP_KEYS = {f.key: f for f in TOP}
+STRUCTURAL = ("system", "schedule.kind")  # keys that change which sections and keys a scenario has
 _ELEMENT = {f.key: replace(f, type="float", nullable=False) for f in list_fields()}  # one entry of a list key
 MAX_SCENARIO_BYTES = 2**20  # a complete scenario is about 5 kB [bytes]
 
@@ -212,7 +213,14 @@ class Scenario:
         return self.data[sec][leaf]
 
     def with_updates(self, updates: Mapping[str, Any]) -> "Scenario":
-        """A new Scenario with ``{key: value}`` applied (keys dotted or unique names) and re-validated."""
+        """A new Scenario with ``{key: value}`` applied (keys dotted or unique names) and re-validated.
+
+        Where no update changes the system or the schedule's kind, every other value of this (validated) scenario
+        is valid as it is: only the updated values are checked, then the whole's consistency, and the sections are
+        copied rather than deep-copied (a scenario's values are never changed in place). The result is the one a
+        full validation gives (``tests/test_scenario.py``), at a fraction of the cost per sweep point."""
+        if all(self._structural(k) is False for k in updates):
+            return self._with_values(updates)
         raw = copy.deepcopy(self.data)
         order = sorted(updates.items(), key=lambda kv: 0 if kv[0] in ("system", "schedule.kind") else 1)
         for key, value in order:
@@ -223,6 +231,35 @@ class Scenario:
                 sec, _, leaf = full.partition(".")
                 raw[sec][leaf] = value
         return Scenario(raw, base_dir=self.base_dir, origin=self.origin)
+
+    def _structural(self, key):
+        """Whether ``key`` is the system or the schedule's kind (they change which keys exist); None where it is
+        no key of this scenario (the full path then says so)."""
+        try:
+            return self.resolve_key(key) in STRUCTURAL
+        except InputError:
+            return None
+
+    def _with_values(self, updates):
+        """``with_updates`` for updates that keep the scenario's sections: each value checked, then the whole."""
+        data = {k: (dict(v) if isinstance(v, dict) else v) for k, v in self.data.items()}
+        changed = {self.resolve_key(key): value for key, value in updates.items()}
+        # checked in the schema's order, as a full validation meets them (the same first error)
+        for f in TOP:
+            if f.key in changed:
+                data[f.key] = _checked(data, f.key, f, changed[f.key])
+        for name, fields in self.sections().items():
+            for f in fields:
+                full = f"{name}.{f.key}"
+                if full in changed:
+                    data[name][f.key] = _checked(data[name], full, f, changed[full])
+        from .checks import check_consistency
+        check_consistency(data)
+        new = type(self).__new__(type(self))
+        new.origin, new.base_dir, new.data = self.origin, self.base_dir, data
+        from .build import build
+        new._built = build(new)
+        return new
 
     def with_reeling_factors(self) -> "Scenario":
         """This scenario with every reel speed its schedule gives as a reeling factor f = l' / V_inf.
