@@ -48,10 +48,15 @@ def tracking_error(t, phase, alpha_rad, targets, tolerance_deg=TOLERANCE_DEG):
     unsettled = 0
     counted = 0
     tol = math.radians(tolerance_deg)
+    # each phase's samples as one slice of the samples sorted by phase (stable: in time within a phase), so that a
+    # run of thousands of tracked phases (a replay in its tracking mode) is not searched once per phase
+    order = np.argsort(phase, kind="stable")
+    ids, starts, counts = np.unique(np.asarray(phase)[order], return_index=True, return_counts=True)
+    where = {int(k): (int(a), int(a + n)) for k, a, n in zip(ids, starts, counts)}
     for i, target in targets.items():
-        sel = phase == i
-        if not np.any(sel):
+        if i not in where:
             continue
+        sel = order[where[i][0]:where[i][1]]
         ts = t[sel]
         e = np.abs((alpha_rad[sel] - target + math.pi) % (2.0 * math.pi) - math.pi)
         counted += 1

@@ -27,9 +27,11 @@ INTENSITIES = (0.05, 0.1)
 # the stored optima of the ideal RRS (ocp_results.json) replayed: open loop (beta), holding each piece's alpha,
 # and in the tracking mode (ocp.replay.TRACKING_MODE: alpha held, pieces ending on their stroke, the length fed
 # back on the reel speed) over one period and over ten
-REPLAYS = ("rrs-free", "rrs-slack")
 REPLAY_MODES = ("beta", "alpha-tracking", "tracking")
 REPLAY_RUNS = (("beta", 1), ("alpha-tracking", 1), ("tracking", 1), ("tracking", 10))
+# the realistic sized RRS's optimum (behind its actuator and winch; alpha-tracking behind the actuator lags)
+REALISTIC_RUNS = (("beta", 1), ("tracking", 1), ("tracking", 10))
+REPLAYS = (("rrs-free", REPLAY_RUNS), ("rrs-slack", REPLAY_RUNS), ("rrs-realistic", REALISTIC_RUNS))
 
 
 def tracking_row(updates):
@@ -91,16 +93,25 @@ def compute(seeds=200, workers=2, log=print):
             row = {"retraction_end": end, "turbulence_intensity": intensity, **_summary(r)}
             log(f"turbulence {end} I={intensity}: {r.summary} {row['failures']}")
             out["turbulence"].append(row)
-    for case in REPLAYS:
-        for mode, periods in REPLAY_RUNS:
+    out["replay"] = replay_rows(REPLAYS, seeds, workers, log)
+    return out
+
+
+def replay_rows(cases, seeds, workers, log=print):
+    """The replayed optima in turbulence: one row per (case, mode, periods, intensity) of ``cases``, a tuple of
+    (case, its runs (mode, periods))."""
+    from ..analysis.robustness import robustness
+    rows = []
+    for case, runs in cases:
+        for mode, periods in runs:
             for intensity in INTENSITIES:
                 r = robustness(replay_scenario_of(case, mode, periods), turbulence_intensity=intensity, seeds=seeds,
                                workers=workers)
                 row = {"case": case, "mode": mode, "periods": periods, "turbulence_intensity": intensity,
                        **_summary(r)}
                 log(f"replay {case} {mode} x{periods} I={intensity}: {r.summary} {row['failures']}")
-                out["replay"].append(row)
-    return out
+                rows.append(row)
+    return rows
 
 
 def _w(x):
