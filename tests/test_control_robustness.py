@@ -64,7 +64,8 @@ def test_a_sample_of_the_replayed_optimum_in_turbulence(mode, periods, seed):
 
 def test_the_tracking_mode_completes_where_the_knots_replay_fails():
     """The stored rows: over 200 seeds at both intensities, the tracking mode completes at least 95 % of the seeds
-    over ten periods, for both optima, where the replays that wait for their knots complete at most 10 % of one."""
+    over ten periods, for both ideal optima, where the replays that wait for their knots complete at most 10 % of
+    one; on the realistic sized optimum at least 95 % of one period."""
     rows = {(r["case"], r["mode"], r["periods"], r["turbulence_intensity"]): r for r in DATA["replay"]}
     for case in ("rrs-free", "rrs-slack"):
         for i in (0.05, 0.1):
@@ -72,6 +73,13 @@ def test_the_tracking_mode_completes_where_the_knots_replay_fails():
             assert rows[(case, "tracking", 1, i)]["completed_fraction"] >= 0.95
             for mode in ("beta", "alpha-tracking"):
                 assert rows[(case, mode, 1, i)]["completed_fraction"] <= 0.10
+    # the realistic sized optimum: the open loop fails as there, the tracking mode completes most seeds over one
+    # period (slack nearly throughout) and fewer over ten
+    for i in (0.05, 0.1):
+        tracking, beta = rows[("rrs-realistic", "tracking", 1, i)], rows[("rrs-realistic", "beta", 1, i)]
+        assert tracking["completed_fraction"] >= 0.95 and beta["completed_fraction"] <= 0.10
+        assert tracking["slack_fraction"] >= 0.9
+        assert rows[("rrs-realistic", "tracking", 10, i)]["completed_fraction"] <= tracking["completed_fraction"]
 
 
 def test_the_measurement_scripts_refuse_their_ranges_in_one_line_and_write_atomically(tmp_path, capsys):

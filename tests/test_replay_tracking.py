@@ -83,6 +83,34 @@ def test_the_length_feedback_is_its_closed_form(engine):
     assert ts.reel_speed_m_s.to_numpy() == pytest.approx(v + k * (ref - ts.length_m.to_numpy()), rel=1e-12)
 
 
+@pytest.mark.parametrize("updates", [{}, {"tether.diameter_m": 0.004, "tether.density_kg_m3": 970.0}])
+def test_the_fed_back_reel_loads_the_tension_with_its_acceleration(updates):
+    """At one state, a phase whose reel speed v + k (L - l) comes from the feedback and a phase that prescribes
+    that speed see the same forces; the tension differs by the reel's acceleration, l'' = -k l' (constant
+    reference): T_fb - T = -(m + m_line) l'' where the line's mass moves with it (the thesis's model: m)."""
+    from tetherwing.engines.plan import build_plan
+    from tetherwing.physics import PhaseSpec, rhs_at
+    from tetherwing.physics.layout import A_TENSION, LAW_FIXED, N_AUX, N_REEL_PARAMS
+    built = tw.load_preset("rrs").with_updates(updates).build()
+    plan = build_plan(built.system, built.schedule, built.initial, built.solver)
+    y = plan.y0.copy()
+    k, ref, v = 0.7, 190.0, 2.0
+    speed = v + k * (ref - y[2])
+    law = np.array([math.radians(65.0), 0.0])
+    fb = PhaseSpec(LAW_FIXED, law, v, -1, False, np.array([k, -1.0, 1.0, ref, ref]))
+    plain = PhaseSpec(LAW_FIXED, law, speed, -1, False, np.zeros(N_REEL_PARAMS))
+    out = {}
+    for name, ph in (("fb", fb), ("plain", plain)):
+        dydt, aux = np.zeros_like(y), np.zeros(N_AUX)
+        rhs_at(0.0, y, plan.model, ph, -1, dydt, aux)
+        out[name] = (dydt.copy(), aux[A_TENSION])
+    assert out["fb"][0][2] == pytest.approx(speed, rel=1e-15)  # l' is the fed-back command
+    mass = built.system.wing.mass_kg
+    line = 0.0 if not updates else math.pi / 4 * 0.004 ** 2 * 970.0 * y[2]
+    l_ddot = -k * speed
+    assert out["fb"][1] - out["plain"][1] == pytest.approx(-(mass + line) * l_ddot, rel=1e-9)
+
+
 def _replay(case, **updates):
     return replay_scenario(tw.load_preset(CASES[case]["scenario"]["name"]), CASES[case]).with_updates(updates)
 
@@ -132,3 +160,35 @@ def test_a_bad_tracking_setting_is_one_line(edit, words):
     with pytest.raises(InputError) as exc:
         tw.Scenario(data)
     assert words in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_an_open_length_table_and_a_feedback_a_generator_would_ignore_are_refused():
+    data = _replay("rrs-free").data
+    lengths = data["schedule"]["length_m"]
+    with pytest.raises(InputError) as exc:
+        tw.Scenario(dict(data, schedule=dict(data["schedule"], length_m=lengths[:-1] + [lengths[0] + 1.0])))
+    assert "schedule.length_m: the last knot's length must be the first's" in str(exc.value)
+    real = _replay("rrs-realistic").data  # a winch with dynamics, which a generator law needs
+    with pytest.raises(InputError) as exc:
+        tw.Scenario(dict(real, schedule=dict(real["schedule"], length_gain_per_s=0.1),
+                         winch=dict(real["winch"], reel_out_control="generator", generator_constant_N_m_s=100.0)))
+    assert "winch.reel_out_control: speed" in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_a_stroke_replay_that_starts_at_rest_fails_at_rest_on_both_engines():
+    """theta' = theta'' = 0 at the start: no stroke is over, the rest rule fails the first phase (not a run of
+    phases that each end at once)."""
+    base = tw.load_preset("boom-fixed")  # at theta = 0 with beta = 0 the symmetric wing meets the wind at alpha = 0
+    sched = {"kind": "replay", "periods": 1, "time_s": [0.0, 1.0, 2.0, 3.0, 4.0],
+             "theta_deg": [0.0, 30.0, 0.0, -30.0, 0.0], "theta_dot_rad_s": [0.5, 0.0, -0.5, 0.0, 0.5],
+             "beta_deg": [0.0, 0.0, 0.0, 0.0], "resync": "strokes"}
+    data = dict(base.data, schedule=sched, start={"theta_deg": 0.0, "theta_dot_rad_s": 0.0})
+    for engine in ENGINES:
+        res = tw.run(tw.Scenario(data).with_updates({"solver.engine": engine}), record=False)
+        assert not res.completed and res.failure.reason == "stalled" and res.failure.phase_index == 0, res.failure
+
+
+def test_a_replay_has_no_reeling_factors_to_give():
+    with pytest.raises(InputError) as exc:
+        _replay("rrs-free").with_reeling_factors()
+    assert "--reeling-factors" in str(exc.value) and "\n" not in str(exc.value)

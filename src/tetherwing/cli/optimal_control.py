@@ -389,7 +389,8 @@ def _replay(scenario, data, report, mode):
         print(f"replay: not built: {exc}", file=report)
         return None, {"failure": str(exc)}
     fig = run_replay(replay, data)
-    ends = "at its knot" if mode == "open-loop" else "at its knot or where the stroke turns, holding the length"
+    ends = "at its knot" if mode == "open-loop" else "at its knot or where the stroke turns" + (
+        "" if scenario.system == "rigid-boom" else ", holding the length")
     head = (f"replay ({fig['pieces']} pieces a period in {fig['phases']} phases, each ending {ends}; the "
             f"{fig['engine']} engine on the scenario's linear polar): ")
     if fig["power_W"] is None:

@@ -31,6 +31,12 @@ class LengthFeedback:
     length_a_m: float
     length_b_m: float
 
+    def __post_init__(self):
+        if not self.gain_per_s > 0.0:
+            raise ValueError("LengthFeedback.gain_per_s: expected a number > 0 [s⁻¹]")
+        if not self.theta_a_rad != self.theta_b_rad:
+            raise ValueError("LengthFeedback.theta_b_rad: expected a theta other than theta_a_rad")
+
     def params(self):
         """``PhaseSpec.reel``: (k, theta_a, theta_b, l_a, l_b)."""
         return (float(self.gain_per_s), float(self.theta_a_rad), float(self.theta_b_rad), float(self.length_a_m),

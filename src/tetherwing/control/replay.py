@@ -135,7 +135,7 @@ def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX
 
     ``length_gain_per_s`` k > 0: each piece's reel speed gets a feedback of the tether length on the table's,
     l'_cmd = v_k + k (l_ref(theta) - l), l_ref linear in theta between the piece's end knots' ``length_m``
-    (``LengthFeedback``, ``physics.reel``): a stroke that a gust lengthens or shortens does not carry its length
+    (``LengthFeedback``, ``physics.reel``; a piece next to a turn holds their mean): a stroke that a gust lengthens or shortens does not carry its length
     error into the next period. 0: the table's reel speeds as they are.
 
     ``tracking``: each piece holds its angle of attack ``alpha_rad`` by the alpha-tracking law (beta = alpha +
@@ -186,7 +186,12 @@ def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX
                 end = ThetaReaches(float(table.theta_rad[b + 1]))
             feedback = None
             if length_gain_per_s > 0.0:
-                feedback = LengthFeedback(length_gain_per_s, th[a], th[b + 1], table.length_m[a], table.length_m[b + 1])
+                l_a, l_b = table.length_m[a], table.length_m[b + 1]
+                if turns[b] or (a > 0 and turns[a - 1]):
+                    # next to a turn theta hardly moves: a reference linear in theta would be steep there (l'' of
+                    # the command spikes), so the piece holds its knots' mean length
+                    l_a = l_b = 0.5 * (l_a + l_b)
+                feedback = LengthFeedback(length_gain_per_s, th[a], th[b + 1], l_a, l_b)
             label = f"piece {a + 1}" if a == b else f"pieces {a + 1}-{b + 1}"
             phases.append(Phase(f"{label} ({reel_label(speed)})", law, end, speed, max_duration_s, cycle=p,
                                 reel_feedback=feedback))

@@ -58,12 +58,13 @@ TURN_TOL = 1e-9  # rad s-1: |theta'| below this at a phase's start is a turn loc
 @kernel
 def stroke_over(end_kind, end_value, theta, theta_dot, theta_ddot):
     """Whether a stroke phase has nothing left at its start: the wing is past its value, or no longer moves with
-    the stroke (theta' against it; at a turn just located, theta' ~ 0, theta'' against it)."""
+    the stroke (theta' against it; at a turn just located, theta' ~ 0, theta'' against it). A wing at rest (theta'
+    and theta'' both 0) is left to the rest rule, which fails the phase."""
     s = stroke_sign(end_kind)
     if s * (end_value - theta) <= 0.0:
         return True
     if abs(theta_dot) <= TURN_TOL:
-        return s * theta_ddot <= 0.0
+        return s * theta_ddot < 0.0
     return s * theta_dot < 0.0
 
 

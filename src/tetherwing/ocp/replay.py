@@ -182,8 +182,8 @@ def replay_scenario(scenario, data, periods=DEFAULT_PERIODS, substeps=DEFAULT_SU
     p = data.get("average_power_W")
     raw["name"] = f"{scenario.name or 'scenario'}-ocp-replay"
     raw["description"] = (f"the periodic optimum of tetherwing optimal-control ({p:.6g} W, period "
-                          f"{data['period_s']:.6g} s) replayed: {len(table['beta_deg'])} pieces a period, each "
-                          "ending at its knot in theta" if p is not None else
+                          f"{data['period_s']:.6g} s) replayed: {len(table['beta_deg'])} pieces a period "
+                          "(schedule.resync says where each ends)" if p is not None else
                           "a replay of tetherwing optimal-control's controls")
     updates = {
         "start.theta_deg": math.degrees(float(tr["theta_rad"][0])),

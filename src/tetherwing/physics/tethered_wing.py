@@ -42,7 +42,7 @@ from .loads import wing_loads
 from .outputs import write_outputs
 from .tether import drum_power, tether_angular_acceleration, tether_tension
 from .shear import line_drag_moment
-from .reel import reel_command
+from .reel import reel_acceleration, reel_command
 from .wind import free_stream
 from .winch import (electrical_power, force_limit, friction_force, speed_control_acceleration,
                     speed_limit_acceleration, torque_control_force)
@@ -63,7 +63,7 @@ def thesis_rhs(t, y, model, phase, piece, dydt, aux):
                                                    p[P_LIFT_FACTOR], model.nodes, model.cl, model.cd, piece)
     mass = p[P_WING_MASS]
     acc = tether_angular_acceleration(theta, theta_dot, y[Y_LENGTH], r_dot, fx, fy, mass)
-    tension = tether_tension(theta, theta_dot, y[Y_LENGTH], fx, fy, mass, 0.0)
+    tension = tether_tension(theta, theta_dot, y[Y_LENGTH], fx, fy, mass, reel_acceleration(y, phase, r_dot))
     power = drum_power(tension, r_dot)
     dydt[Y_THETA] = theta_dot
     dydt[Y_THETA_DOT] = acc
@@ -167,6 +167,15 @@ def _drum_without_load(control, command, l_dot, p, drum_mass, friction):
 
 
 @inlined
+def _kinematic_accel(y, phase, command, l_dot, p):
+    """l'' [m s⁻²] of a reel without dynamics: the command's rate (``reel.reel_acceleration``), 0 where the speed
+    limit holds it."""
+    if abs(command) >= p[P_WINCH_SPEED_LIMIT]:
+        return 0.0
+    return reel_acceleration(y, phase, l_dot)
+
+
+@inlined
 def general_rhs(t, y, model, phase, piece, dydt, aux):
     """dy/dt and the auxiliary outputs of the tethered wing with the effects of the model's parameters."""
     p = model.params
@@ -193,7 +202,7 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
             machine, l_ddot, hit = _drum_without_load(control, command, l_dot, p, drum_mass + line, friction)
             limited = limited or hit
         else:
-            machine, l_ddot = -friction, 0.0
+            machine, l_ddot = -friction, _kinematic_accel(y, phase, command, l_dot, p)
         tension = -line * l_ddot
         least = 0.0
     else:
@@ -236,9 +245,9 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
                     length, l_dot, theta_dot, f_r, f_theta + f_extra, m, m_a, n_r, n_theta, mu, drum_mass, machine,
                     friction, w_line)
         else:
-            l_ddot = 0.0
+            l_ddot = _kinematic_accel(y, phase, command, l_dot, p)
             theta_ddot, tension, tension_wing = taut_motion_of(theta, length, l_dot, theta_dot, fx, fy, f_r, f_theta,
-                                                               m, m_a, n_r, n_theta, mu, 0.0, f_extra, w_line)
+                                                               m, m_a, n_r, n_theta, mu, l_ddot, f_extra, w_line)
             machine = tension - friction
         r_ddot = l_ddot
         # T(s) is concave along the line (d2T/ds2 = -mu theta'^2): its least value is at an end

@@ -9,6 +9,7 @@ from .schema import resolved
 from .wind_models import WIND_MODELS, check_wind
 
 ANGLE_GAP_DEG = 1e-6       # end angles closer than this are one angle (and below 1e-308 deg, radians() gives 0)
+LENGTH_GAP_M = 1e-6        # a replay table's lengths this close are one length (the period closed)
 MAX_PHASES = 100_000       # phases of one run: more is refused before any work (memory and time)
 MAX_TABLE_NODES = 4_000_000  # nodes of a torque-max table (181 x 201 by default; each costs a full-turn search)
 
@@ -105,6 +106,9 @@ def _check_replay(sched):
     if sched.get("length_gain_per_s", 0.0) > 0.0 and sched["length_m"] is None:
         raise InputError("schedule.length_m: required for schedule.length_gain_per_s > 0 (the tether length at "
                          "every knot)")
+    if sched.get("length_m") is not None and abs(sched["length_m"][-1] - sched["length_m"][0]) > LENGTH_GAP_M:
+        raise InputError("schedule.length_m: the last knot's length must be the first's: the table is one closed "
+                         "period")
     if sched["bridle"] == "alpha-tracking" and sched["alpha_deg"] is None:
         raise InputError("schedule.alpha_deg: required for schedule.bridle: alpha-tracking (the angle of attack of "
                          "each piece)")
@@ -161,6 +165,9 @@ def check_consistency(d):
                          f"tether.initial_length_m = {tether['initial_length_m']:g}")
     if kind == "replay":
         _check_replay(sched)
+        if sched["length_gain_per_s"] > 0.0 and d["winch"]["reel_out_control"] != "speed":
+            raise InputError("schedule.length_gain_per_s > 0 needs winch.reel_out_control: speed (the length "
+                             "feedback is a speed command; a generator or tension law would ignore it)")
         return
     if kind == "half-cycle":
         if sched["theta_dot_target_rad_s"] == d["start"]["theta_dot_rad_s"]:

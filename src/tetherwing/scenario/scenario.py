@@ -218,7 +218,7 @@ class Scenario:
         Where no update changes the system or the schedule's kind, every other value of this (validated) scenario
         is valid as it is: only the updated values are checked, then the whole's consistency, and the sections are
         copied rather than deep-copied (a scenario's values are never changed in place). The result is the one a
-        full validation gives (``tests/test_scenario.py``), at a fraction of the cost per sweep point."""
+        full validation gives (``tests/test_schema_properties.py``), at a fraction of the cost per sweep point."""
         if all(self._structural(k) is False for k in updates):
             return self._with_values(updates)
         raw = copy.deepcopy(self.data)
@@ -289,7 +289,9 @@ class Scenario:
         (-1.2, None)
         """
         sched = self.data["schedule"]
-        speeds = [k for k in sched if k.startswith("reel_speed") and k.endswith("_m_s")]
+        # the phases' reel speeds (reel_speedN_m_s), each with its reeling factor (a replay's table has none)
+        speeds = [k for k in sched if k.startswith("reel_speed") and k.endswith("_m_s")
+                  and f"reeling_factor{k[len('reel_speed'):-len('_m_s')]}" in sched]
         if not speeds:
             raise InputError(f"--reeling-factors: a {self.system} scenario with a {self.schedule_kind} schedule has "
                              "no reel speeds; expected a tethered-wing schedule (set or half-cycle)")
