@@ -99,6 +99,16 @@ def test_a_quarter_of_the_tether_drag_at_the_wing_where_crosswind_motion_dominat
     errors = [abs(lumped_drag_moment(theta, 0.15, 200.0, 0.0, w) / distributed_drag_moment(theta, 0.15, 200.0, 0.0, w)
                   - 1.0) for w in (0.1, 1.0, 10.0)]
     assert errors[0] < 2e-3 and errors[0] < errors[1] < errors[2]
+    if theta == -0.8:  # docs/realistic.md's figures for theta = -46 deg
+        assert (round(100 * errors[0], 2), round(100 * errors[1], 1), round(100 * errors[2])) == (0.16, 1.7, 28)
+
+
+def test_the_snap_page_figures():
+    """docs/realistic.md, "The snap": a 1.5 mm Dyneema line (E = 55 GPa) of 200 m has EA/l = 486 N/m, and a 1 kg
+    wing on it oscillates with a period of 0.285 s."""
+    stiffness = 55e9 * math.pi * 0.0015 ** 2 / 4.0 / 200.0
+    assert round(stiffness) == 486
+    assert round(2.0 * math.pi * math.sqrt(1.0 / stiffness), 3) == 0.285
 
 
 @pytest.mark.parametrize("theta", [0.2, 0.5, 1.0, 1.4])

@@ -100,6 +100,23 @@ def test_spectra_high_frequency_constants():
     assert kaimal_lateral == pytest.approx(4.0 / 3.0, rel=2e-3)
 
 
+def test_the_spectra_page_figures():
+    """docs/wind.md's figures, computed: the von Karman pair (70.8 for 70.78) integrates to 0.99986 sigma²; the
+    lateral pair shares its -5/3 tail with Kaimal's at L_1v = (755.2 283.2^(-11/6) 6^(5/3))^(-3/2) xL_v =
+    3.0254 xL_v, not Burton's 3.2054; a 600 s grid misses the Kaimal variance below 1/1200 Hz, about 10 % at
+    10 m/s with L_u = 340.2 m."""
+    for psd in (lambda f: von_karman(f, SIGMA, VK_L_U, V), lambda f: von_karman(f, SIGMA, VK_L_U / 2, V, "lateral")):
+        assert round(quad(psd, 0.0, np.inf, limit=400)[0] / SIGMA ** 2, 5) == 0.99986
+    closed = (755.2 * 283.2 ** (-11 / 6) * 6.0 ** (5 / 3)) ** -1.5
+    assert round(closed, 4) == 3.0254
+    f = 1e4  # deep in the tail
+    assert kaimal(f, SIGMA, closed * VK_L_U / 2, V) / von_karman(f, SIGMA, VK_L_U / 2, V, "lateral") == pytest.approx(
+        1.0, abs=1e-4)
+    assert abs(kaimal(f, SIGMA, 3.2054 * VK_L_U / 2, V) / von_karman(f, SIGMA, VK_L_U / 2, V, "lateral") - 1.0) > 0.03
+    missed = quad(lambda f: kaimal(f, SIGMA, L_U, V), 0.0, 1.0 / 1200.0)[0] / SIGMA ** 2
+    assert round(missed, 2) == 0.10
+
+
 def test_von_karman_refuses_unknown_component():
     """Only the two components the formulas cover."""
     with pytest.raises(InputError, match=r"wind\.component.*longitudinal, lateral"):
