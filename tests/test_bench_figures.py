@@ -25,3 +25,19 @@ def test_a_compiled_case_takes_the_stored_steps(t):
     built = load_preset(t["case"]).with_updates(dict(CASES)[t["case"]]).build()
     out, _, _ = _measure(built, "compiled", t["rtol"], 1, 0.0)
     assert (int(out.n_steps.sum()), int(out.n_rhs.sum())) == (t["steps"], t["rhs_evaluations"])
+
+
+def test_the_stored_tension_maxima_are_todays():
+    """The tension-maximum errors are deterministic (compiled runs against the compiled tight reference): rrs's and
+    rrs-realistic-tuned's, computed again, are the stored ones; every preset with a tension has one."""
+    from tetherwing.bench import tension_maximum_errors
+    stored = BENCH["tension_max"]
+    assert {k for k, v in stored.items() if v is not None} >= {"rrs", "rrs-realistic-tuned", "clrs"}
+    again = tension_maximum_errors(lambda m: None, ("rrs", "rrs-realistic-tuned"))
+    assert again == {k: stored[k] for k in again}
+    # the error falls with the tolerance: the trajectory's, not the search's
+    assert all(v["error_rtol_tenth"] < v["error"] or v["error"] == 0.0 for v in stored.values() if v is not None)
+
+
+def test_the_python_per_point_is_a_measured_time():
+    assert 0.0 < BENCH["sweep"]["python_per_point_s"] < BENCH["timings"][0]["wall_s"] * 10

@@ -76,6 +76,9 @@ def test_bench_quick(capsys):
         assert t["error"] <= figures["accuracy"] and t["wall_s"] > 0 and t["rhs_evaluations"] > 0
     assert figures["ratios"]["rrs"]["matched"] > 1.0  # the compiled engine beats scipy at matched accuracy
     assert figures["startup"] and figures["sweep"]
+    # and the issue-22 figures: Python per sweep point, the tension maximum against the tight reference
+    assert figures["sweep"]["python_per_point_s"] > 0.0
+    assert 0.0 <= figures["tension_max"]["rrs"]["error"] < 1e-6
 
 
 def test_run_consumes_energy_says_so(capsys):

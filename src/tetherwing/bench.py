@@ -7,7 +7,9 @@ repeats, with the min and max of the repeats), the scipy/compiled ratio, right-h
 evaluations, steps, simulated seconds per wall second; also the ratio against scipy DOP853 at
 rtol 1e-6, and the time to a first result in a fresh process from interpreter start: with an
 empty compilation cache (cold start, once: it compiles the engine) and with a filled one (warm
-start, repeated; ``--quick`` times the warm start only, on the cache in use).
+start, repeated; ``--quick`` times the warm start only, on the cache in use); a sweep's rate on two
+workers and its Python per point (``python_per_point``); and each preset's tension maximum against a
+tight reference (``tension_maximum_errors``; ``--quick``: rrs only).
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ from .scenario import load_preset
 # rrs-realistic-tuned: the RRS with every effect beyond the thesis and its control re-optimised (the realistic
 # preset with the thesis's control does not complete, so it would time a failure)
 CASES = (("rrs", {"sets": 3}), ("rrs-realistic-tuned", {"sets": 3}), ("clrs", {}), ("boom-fixed", {"cycles": 4}))
+CHUNK = 8  # points a sweep task evaluates (the sweep throughput's and the Python per point's)
 LADDER = (1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12)
 
 
@@ -131,8 +134,81 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
             f"evaluations)")
     starts = startup_times(log, cold=not quick)
     through = sweep_throughput(40 if quick else 600, 2, log)
+    through["python_per_point_s"] = python_per_point(20 if quick else 200, log)
     return {"accuracy": accuracy, "timings": [dict(asdict(t), sim_per_wall=t.sim_per_wall) for t in rows],
-            "ratios": ratios, "startup": starts, "sweep": through}
+            "ratios": ratios, "startup": starts, "sweep": through,
+            "tension_max": tension_maximum_errors(log, ("rrs",) if quick else None)}
+
+
+def python_per_point(points, log=print):
+    """Seconds of Python per point of a sweep of ``rrs`` over beta1 in one process: each point's whole time
+    (update and check the scenario, build the plan, run, assemble the row: ``sweep.rows.evaluate_chunk``) minus
+    its compiled run (``run_plan``, timed inside the same point), in chunks of ``CHUNK`` points as a worker
+    evaluates them; the median over the chunks."""
+    from .engines import compiled
+    from .sweep.rows import evaluate_chunk
+    base = load_preset("rrs")
+    evaluate_chunk(base.data, None, "compiled", [(0, {})])  # the engine loaded
+    inner = []
+    run_plan = compiled.run_plan
+
+    def timed(*args):
+        t0 = time.perf_counter()
+        out = run_plan(*args)
+        inner.append(time.perf_counter() - t0)
+        return out
+
+    python = []
+    compiled.run_plan = timed
+    try:
+        values = [(k, {"beta1_deg": 60.0 + 10.0 * k / max(points - 1, 1)}) for k in range(points)]
+        for c in range(0, points, CHUNK):  # in the sweep's chunks, as a worker evaluates them
+            chunk = values[c:c + CHUNK]
+            inner.clear()
+            t0 = time.perf_counter()
+            evaluate_chunk(base.data, None, "compiled", chunk)
+            python.append((time.perf_counter() - t0 - sum(inner)) / len(chunk))
+    finally:
+        compiled.run_plan = run_plan
+    per = float(np.median(python))
+    log(f"Python per sweep point of rrs (median over {len(python)} chunks of {CHUNK} points, the compiled runs taken out): "
+        f"{per * 1e3:.3f} ms")
+    return per
+
+
+def tension_maximum_errors(log=print, names=None):
+    """|T_max / T_max,ref - 1| of each preset's run at its own tolerance, the reference the compiled engine at
+    rtol = atol = 1e-13 with 20 tension samples a step (``tests/test_tension_extremes.py``): the run's largest
+    tension over its phases; also at a tenth of the tolerance (the error falls with it where the trajectory sets
+    it, not the search). Presets without a tension, or whose runs differ in outcome from the reference's: None."""
+    import dataclasses
+
+    from .scenario.presets import preset_names
+    from .simulation import simulate
+
+    out = {}
+    for name in names or preset_names():
+        built = load_preset(name).build()
+        tight = dataclasses.replace(built.solver, rtol=1e-13, atol=1e-13, tension_points=20)
+        ref = simulate(built.system, built.schedule, built.initial, solver=tight, engine="compiled", record=False)
+        want = [p.tension_max_N for p in ref.phases if p.tension_max_N is not None]
+        errors = []
+        # at the preset's tolerance, and ten times tighter: where the error falls with it, it is the trajectory's
+        for rtol in (built.solver.rtol, built.solver.rtol / 10.0):
+            solver = dataclasses.replace(built.solver, rtol=rtol, atol=rtol * built.solver.atol / built.solver.rtol)
+            res = simulate(built.system, built.schedule, built.initial, solver=solver, engine="compiled", record=False)
+            got = [p.tension_max_N for p in res.phases if p.tension_max_N is not None]
+            if not want or [p.outcome for p in ref.phases] != [p.outcome for p in res.phases]:
+                break
+            errors.append(abs(max(got) / max(want) - 1.0))
+        if len(errors) < 2:
+            out[name] = None
+            log(f"tension maximum of {name}: not compared (no tension, or the outcomes differ from the reference's)")
+            continue
+        out[name] = {"rtol": built.solver.rtol, "error": errors[0], "error_rtol_tenth": errors[1]}
+        log(f"tension maximum of {name}: |rel| {errors[0]:.1e} at rtol {built.solver.rtol:.0e}, {errors[1]:.1e} at "
+            f"a tenth of it")
+    return out
 
 
 def _warm_worker(data, barrier):
@@ -153,10 +229,10 @@ def sweep_throughput(points, workers, log=print):
     from .sweep.workers import worker_pool
     base = load_preset("rrs")
     t0 = time.perf_counter()
-    sweep(base, {"beta1_deg": (60.0, 70.0, points)}, workers=workers, chunk=8)
+    sweep(base, {"beta1_deg": (60.0, 70.0, points)}, workers=workers, chunk=CHUNK)
     rate_total = points / (time.perf_counter() - t0)
     values = [(k, {"beta1_deg": 60.0 + 10.0 * k / max(points - 1, 1)}) for k in range(points)]
-    chunks = [values[k:k + 8] for k in range(0, points, 8)]
+    chunks = [values[k:k + CHUNK] for k in range(0, points, CHUNK)]
     barrier = get_context("spawn").Barrier(workers)
     with worker_pool(workers, _warm_worker, (base.data, barrier)) as pool:
         # one task per worker; each worker starts only once every worker has run a simulation

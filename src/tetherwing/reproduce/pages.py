@@ -300,7 +300,7 @@ BENCH_LABELS = {"rrs": "`rrs` (3 sets)", "rrs-realistic-tuned": "`rrs-realistic-
 
 @block("bench")
 def bench_tables():
-    """The speed table, the ratios, start-up and sweep rates, and issue 13's targets, from
+    """The speed table, the ratios, start-up and sweep rates, and issue 22's targets, from
     ``scripts/bench_pages.py``'s artifact (``tetherwing.bench.run_bench``)."""
     b = artifact("bench.json")
     rows = b["timings"]
@@ -336,32 +336,62 @@ def bench_tables():
              f"{sw['workers']} running workers, {sw['per_s']:.0f} per second for a {sw['points']}-point `sweep` call "
              "with process start-up. Absolute times vary between runs on a shared virtual machine; ratios in one run "
              "are what compares.")
-    lines += ["", text, "", "Against the targets of issue 13, all in the run above:", "",
-              "| target | measured | |", "| --- | --- | --- |"]
+    lines += ["", text, "", "Against the targets of issue 22, all in the run above (the reason of each miss is "
+              "measured in it too):", "", "| target | measured | | why |", "| --- | --- | --- | --- |"]
     compiled = {t["case"]: t for t in rows if t["engine"] == "compiled"}
 
-    def row(target, measured, goal, better_low=True):
+    def row(target, measured, shown, goal, why, better_low=True):
         ok = measured <= goal if better_low else measured >= goal
         factor = measured / goal if better_low else goal / measured
-        return f"| {target} | {{}} | {'met' if ok else f'missed {factor:.2g}x'} |"
+        return f"| {target} | {shown} | {'met' if ok else f'missed {factor:.2g}x'} | {'' if ok else why} |"
 
     checks = []
-    if "rrs" in compiled:
-        w = compiled["rrs"]["wall_s"]
-        checks.append(row("`rrs` ≤ 1 ms per simulation", w, 1e-3).format(_ms(w)))
+    c = compiled.get("rrs")
+    if c:
+        w = c["wall_s"]
+        checks.append(row("`rrs` (3 sets) ≤ 2 ms per simulation", w, _ms(w), 2e-3,
+                          f"{_int(c['rhs_evaluations'])} right-hand-side evaluations at "
+                          f"{w / c['rhs_evaluations'] * 1e9:.0f} ns each, step and event work included"))
     if "rrs" in r:
         x = r["rrs"]["vs_scipy_rtol_1e-6"]
-        checks.append(row("≥ 700x scipy DOP853 at rtol 1e-6", x, 700.0, False).format(f"{x:.0f}x"))
-    if rt:
-        checks.append(row("`rrs-realistic-tuned` within 3x of `rrs`", rt["wall"], 3.0).format(f"{rt['wall']:.2f}x"))
-    checks.append(row("sweeps ≥ 1500 per second running", sw["steady_per_s"], 1500.0, False).format(
-        f"{sw['steady_per_s']:.0f} per second"))
-    checks.append(row(f"≥ 1000 per second for {sw['points']} points", sw["per_s"], 1000.0, False).format(
-        f"{sw['per_s']:.0f} per second"))
+        checks.append(row("≥ 400x scipy DOP853 at rtol 1e-6", x, f"{x:.0f}x", 400.0,
+                          "the compiled run's time above; scipy's is "
+                          f"{_ms(r['rrs']['scipy_rtol_1e-6_wall_s'])}", better_low=False))
+    tm = {k: v for k, v in b.get("tension_max", {}).items() if v is not None}
+    if tm:
+        worst = max(tm, key=lambda k: tm[k]["error"])
+        e = tm[worst]
+        tenth = max(v["error_rtol_tenth"] for v in tm.values())
+        checks.append(row(f"tension maximum of every preset within 1e-9 of the tight reference ({len(tm)} with a "
+                          "tension)", e["error"], f"{e['error']:.2g} ({worst})", 1e-9,
+                          f"the trajectory at the presets' rtol {_exp(e['rtol'])}: at a tenth of it every preset is "
+                          f"within {tenth:.2g}"))
+    pp = sw.get("python_per_point_s")
+    per_sim = (c["wall_s"] if c else 0.0) + (pp or 0.0)
+    bound = (f"a point's simulation{' and Python' if pp is not None else ''} ({_ms(per_sim)}) bound "
+             f"{sw['workers']} workers at {sw['workers'] / per_sim:.0f} per second; the rest is the pool's task traffic "
+             "(not timed apart)")
+    checks.append(row("sweeps ≥ 1000 per second running", sw["steady_per_s"], f"{sw['steady_per_s']:.0f} per second",
+                      1000.0, bound, better_low=False))
+    checks.append(row(f"≥ 600 per second for {sw['points']} points, start-up included", sw["per_s"],
+                      f"{sw['per_s']:.0f} per second", 600.0, "as above, and the workers' start", better_low=False))
+    if pp is not None:
+        checks.append(row("Python per sweep point ≤ 0.2 ms", pp, _ms(pp), 2e-4,
+                          "updating and checking the scenario, building the plan and assembling the row "
+                          "(the batch path is not built)"))
+    h = s.get("help")
+    if h:
+        checks.append(row("`tetherwing --help` ≤ 0.25 s", h["process_s"]["median"], f"{h['process_s']['median']:.2f} s",
+                          0.25, "the interpreter's start and the command table"))
+    checks.append(row("warm first result of `rrs` ≤ 0.8 s from interpreter start", warm["median"],
+                      f"{warm['median']:.2f} s", 0.8, f"numpy, numba and loading the cached engine; "
+                      f"{s['warm']['in_process_s']['median']:.2f} s of it after the interpreter started"))
     if "cold" in s:
-        c = s["cold"]["process_s"]["median"]
-        checks.append(row("cold start ≤ 10 s", c, 10.0).format(f"{c:.1f} s"))
-    checks.append(row("warm start ≤ 1 s from interpreter start", warm["median"], 1.0).format(f"{warm['median']:.2f} s"))
+        cold = s["cold"]["process_s"]["median"]
+        checks.append(row("cold start ≤ 20 s (the thesis path)", cold, f"{cold:.1f} s", 20.0,
+                          f"numba compiling the engine: {cold - warm['median']:.0f} s more than the warm start"))
+    checks += ["", "The target for a fixed `power-curve` command (≥ 3x faster than before issue 22) is a before-and-after "
+               "timing of two versions, not a figure of one run: it is not in this table."]
     return "\n".join(lines + checks)
 
 
