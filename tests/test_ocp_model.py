@@ -85,8 +85,8 @@ def test_thesis_rhs_matches_simulator(preset):
         theta, theta_dot, length, l_dot, beta = random_state(rng, phys, built.system.wing.polar.alpha_rad)
         y = plan.y0.copy()
         y[Y_THETA], y[Y_THETA_DOT], y[Y_LENGTH] = theta, theta_dot, length
-        phase = PhaseSpec(LAW_FIXED, np.array([beta, 0.0]), 0.0 if phys.boom else l_dot, -1, False,
-                          np.zeros(N_REEL_PARAMS))
+        phase = PhaseSpec(LAW_FIXED, (beta, 0.0), 0.0 if phys.boom else l_dot, -1, False,
+                          (0.0,) * N_REEL_PARAMS)
         dydt, aux = np.zeros_like(y), np.zeros(N_AUX)
         rhs_at(0.0, y, plan.model, phase, -1, dydt, aux)
         out = [float(v) for v in f(theta, theta_dot, length, l_dot, 0.0, beta, 0.0)]
@@ -122,7 +122,7 @@ def test_winch_rhs_matches_simulator(updates):
             l_ddot = float(terms.speed_loop_acceleration(command, l_dot, w.time_constant_s))
         else:
             command, l_ddot = l_dot, 0.0
-        phase = PhaseSpec(LAW_FIXED, np.array([beta, 0.0]), command, -1, False, np.zeros(N_REEL_PARAMS))
+        phase = PhaseSpec(LAW_FIXED, (beta, 0.0), command, -1, False, (0.0,) * N_REEL_PARAMS)
         dydt, aux = np.zeros_like(y), np.zeros(N_AUX)
         rhs_at(0.0, y, plan.model, phase, -1, dydt, aux)
         if aux[A_LIMIT_DEMAND] >= 1.0:  # the machine at a limit: the simulator's drum then runs free
@@ -202,8 +202,8 @@ def test_realistic_rhs_matches_simulator(preset, updates):
         y = plan.y0.copy()
         y[Y_THETA], y[Y_THETA_DOT], y[Y_LENGTH] = theta, theta_dot, length
         y[slots[S_REEL_SPEED]], y[slots[S_BETA]], y[slots[S_SLACK]] = l_dot, beta, 0.0
-        phase = PhaseSpec(LAW_FIXED, np.array([beta_command, 0.0]), command, -1, False,
-                          np.zeros(N_REEL_PARAMS))
+        phase = PhaseSpec(LAW_FIXED, (beta_command, 0.0), command, -1, False,
+                          (0.0,) * N_REEL_PARAMS)
         dydt, aux = np.zeros_like(y), np.zeros(N_AUX)
         rhs_at(0.0, y, plan.model, phase, -1, dydt, aux)
         if aux[A_LIMIT_DEMAND] >= 1.0:  # the machine at a limit: the simulator's drum then runs free

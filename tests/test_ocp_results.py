@@ -111,8 +111,8 @@ def test_stored_optimum_is_a_motion_of_the_simulators_model(key):
             if slots[S_SLACK] >= 0:
                 y[slots[S_SLACK]] = 0.0
             dydt, aux = np.zeros_like(y), np.zeros(N_AUX)
-            rhs_at(0.0, y, plan.model, PhaseSpec(LAW_FIXED, np.array([command_beta, 0.0]), command, -1, False,
-                                                     np.zeros(N_REEL_PARAMS)), -1, dydt, aux)
+            rhs_at(0.0, y, plan.model, PhaseSpec(LAW_FIXED, (command_beta, 0.0), command, -1, False,
+                                                     (0.0,) * N_REEL_PARAMS), -1, dydt, aux)
             power[k, r - 1] = (dydt[slots[S_ELECTRICAL]] if electrical else dydt[Y_ENERGY]) + correction
             theta_ddot[k, r - 1] = dydt[Y_THETA_DOT]
     average = float(np.sum(power @ col.B[1:]) / n)

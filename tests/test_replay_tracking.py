@@ -96,9 +96,9 @@ def test_the_fed_back_reel_loads_the_tension_with_its_acceleration(updates):
     y = plan.y0.copy()
     k, ref, v = 0.7, 190.0, 2.0
     speed = v + k * (ref - y[2])
-    law = np.array([math.radians(65.0), 0.0])
-    fb = PhaseSpec(LAW_FIXED, law, v, -1, False, np.array([k, -1.0, 1.0, ref, ref]))
-    plain = PhaseSpec(LAW_FIXED, law, speed, -1, False, np.zeros(N_REEL_PARAMS))
+    law = (math.radians(65.0), 0.0)
+    fb = PhaseSpec(LAW_FIXED, law, v, -1, False, (k, -1.0, 1.0, ref, ref))
+    plain = PhaseSpec(LAW_FIXED, law, speed, -1, False, (0.0,) * N_REEL_PARAMS)
     out = {}
     for name, ph in (("fb", fb), ("plain", plain)):
         dydt, aux = np.zeros_like(y), np.zeros(N_AUX)

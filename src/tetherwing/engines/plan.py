@@ -18,8 +18,22 @@ from ..physics import Model, PhaseSpec, model_record
 from ..physics.layout import (AUX_NAMES, N_LAW_PARAMS, N_REEL_PARAMS, N_OPTIONAL, OPTIONAL_STATES, P_MIN_LENGTH, S_RADIUS,
                               STATE_NAMES, SYSTEM_BOOM, QUADRATURES,
                               SYSTEM_TETHER, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+from ..physics.jit import inlined
 from ..physics.wind import wind_row
 from .options import SolverOptions
+
+assert N_LAW_PARAMS == 2 and N_REEL_PARAMS == 5, "phase_spec reads 2 law parameters and 5 reel parameters"
+
+
+@inlined
+def phase_spec(phases, i, row):
+    """The record the right-hand side reads for phase ``i`` of the PhaseTable ``phases`` with the wind's row ``row``:
+    its parameters as tuples (``physics.bundles``)."""
+    lp = phases.law_params
+    rp = phases.reel
+    return PhaseSpec(phases.law[i], (float(lp[i, 0]), float(lp[i, 1])), float(phases.reel_speed[i]), row,
+                     bool(phases.split[i]),
+                     (float(rp[i, 0]), float(rp[i, 1]), float(rp[i, 2]), float(rp[i, 3]), float(rp[i, 4])))
 
 THESIS_SAMPLES = {SYSTEM_BOOM: 9000, SYSTEM_TETHER: 7000}  # titer in A.1.1 and A.4.1
 
@@ -114,9 +128,7 @@ class Plan:
 
     def phase(self, i, t=0.0) -> PhaseSpec:
         """The record the right-hand side reads for phase ``i`` at time ``t`` [s] (the wind's row in force)."""
-        ph = self.phases
-        return PhaseSpec(int(ph.law[i]), ph.law_params[i], float(ph.reel_speed[i]), self.wind_row(t), bool(ph.split[i]),
-                         ph.reel[i])
+        return phase_spec.py_func(self.phases, i, self.wind_row(t))
 
     def wind_row(self, t):
         """Row of the model's wind table in force at time ``t`` [s]; -1 for a steady wind (``physics.wind``)."""
@@ -165,8 +177,7 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     y0[Y_THETA] = initial.theta_rad
     y0[Y_THETA_DOT] = initial.theta_dot_rad_s
     y0[Y_LENGTH] = initial.length_m
-    first = PhaseSpec(int(table.law[0]), table.law_params[0], float(table.reel_speed[0]), _wind_row(model, 0.0),
-                      bool(table.split[0]), table.reel[0])
+    first = phase_spec.py_func(table, 0, _wind_row(model, 0.0))
     # optional states start where the thesis's model would be: each effect sets its own (the reel speed and the
     # bridle angle as commanded, the wing at the tether's end)
     for name, obj in system.effects.items():

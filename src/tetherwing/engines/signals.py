@@ -2,9 +2,10 @@
 
 import numpy as np
 
-from ..physics import PhaseSpec, rhs_at
+from ..physics import rhs_at
 from ..physics.jit import allocating
 from ..physics.wind import wind_row
+from .plan import phase_spec
 
 
 @allocating
@@ -16,6 +17,6 @@ def aux_at_samples(model, phases, t, y, phase_index, n_aux):
     for k in range(n):
         i = phase_index[k]
         row = wind_row(t[k], model.wind_table, model.wind_knots)
-        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row, phases.split[i], phases.reel[i])
+        phase = phase_spec(phases, i, row)
         rhs_at(t[k], y[k], model, phase, np.int64(-1), dydt, out[k])
     return out

@@ -40,10 +40,13 @@ def model_record(*fields):
 
 PhaseSpec = namedtuple("PhaseSpec", (
     "law",         # bridle law code LAW_* (layout)
-    "law_params",  # float64[N_LAW_PARAMS]: the law's parameters (physics.laws)
+    "law_params",  # (float,) * N_LAW_PARAMS: the law's parameters (physics.laws)
     "reel_speed",  # prescribed reel speed l' [m s-1] (0 for the rigid boom)
     "wind",        # row of model.wind_table in force (int; -1: the steady V_inf of the parameters)
     "split",       # bool: its law lets alpha move smoothly through the polar's kinks, so the phase may be integrated
                    # piece by piece (the law's ``splits``; the engines' ``rules.splits``)
-    "reel",        # float64[N_REEL_PARAMS]: the length feedback on the reel speed (physics.reel.reel_command)
+    "reel",        # (float,) * N_REEL_PARAMS: the length feedback on the reel speed (physics.reel.reel_command)
 ))
+# law_params and reel are tuples, not arrays: a record holding an array may alias the arrays the right-hand side
+# writes (dy/dt, the outputs), and compiled code must then read it again after every write (an array there made
+# rrs 1.2x slower); engines.plan.phase_spec builds the record from a PhaseTable row

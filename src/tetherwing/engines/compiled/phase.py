@@ -26,6 +26,7 @@ from .events import EPS, alpha_rate, alpha_rate_from, first_event, locate, resid
 from .measures import tension_range, thesis_samples
 from .record import new_buffer, push, trimmed
 from .work import allocate
+from ..plan import phase_spec
 
 
 
@@ -376,7 +377,7 @@ def run_plan(model, phases, y0, opts, n_aux, record):
     t = 0.0
     for i in range(n):
         row = np.int64(wind_row(t, model.wind_table, model.wind_knots))
-        phase = PhaseSpec(phases.law[i], phases.law_params[i], phases.reel_speed[i], row, phases.split[i], phases.reel[i])
+        phase = phase_spec(phases, i, row)
         t, ok, buf, count = run_phase(i, t, y, model, phase, phases.end_kind[i], phases.end_value[i],
                                       phases.max_duration[i], opts, record, work, out_f, out_i, out_y, out_a, buf,
                                       count)
