@@ -47,6 +47,6 @@ PhaseSpec = namedtuple("PhaseSpec", (
                    # piece by piece (the law's ``splits``; the engines' ``rules.splits``)
     "reel",        # (float,) * N_REEL_PARAMS: the length feedback on the reel speed (physics.reel.reel_command)
 ))
-# law_params and reel are tuples, not arrays: a record holding an array may alias the arrays the right-hand side
-# writes (dy/dt, the outputs), and compiled code must then read it again after every write (an array there made
-# rrs 1.2x slower); engines.plan.phase_spec builds the record from a PhaseTable row
+# law_params and reel are tuples, not arrays: with the two arrays there rrs ran 1.8x slower (measured; the likely
+# reason: an array in the record may alias dy/dt and the outputs the right-hand side writes, so compiled code reads
+# it again after every write); engines.plan.phase_spec builds the record from a PhaseTable row
