@@ -192,7 +192,8 @@ class Result:
     alpha_tracking : dict or None
         How closely the phases under the alpha-tracking law hold their angle of attack, over the recorded
         samples (``control.tracking.tracking_error``: largest and RMS error [deg], the longest settling time
-        within 1 deg [s], the fraction of the time within it); None without such phases or a time series.
+        within 1 deg [s], the fraction of the time within it, and behind an actuator the floor under the largest
+        error at the switches [deg]); None without such phases or a time series.
     """
 
     name: str

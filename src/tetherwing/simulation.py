@@ -13,7 +13,7 @@ from .engines import SolverOptions, build_plan, get_engine
 from .engines.signals import aux_at_samples
 from .errors import InputError, shown
 from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SPEED, A_SPEED, A_TENSION, AUX_NAMES,
-                             LAW_ALPHA, OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_ELECTRICAL, S_LIMIT_TIME,
+                             LAW_ALPHA, OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_BETA, S_ELECTRICAL, S_LIMIT_TIME,
                              S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, S_WIND_SEEN,
                              STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .results import METRICS, Failure, PhaseRecord, Result, SegmentRecord, TensionSummary, UpperBound
@@ -202,7 +202,9 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
                    if int(plan.phases.law[i]) == LAW_ALPHA}
         if targets:
             ts = result.timeseries
-            result.alpha_tracking = tracking_error(ts["t_s"], ts["phase"], np.radians(ts["alpha_deg"]), targets)
+            # behind an actuator beta is a state, continuous at the switches: the floor of the error there
+            result.alpha_tracking = tracking_error(ts["t_s"], ts["phase"], np.radians(ts["alpha_deg"]), targets,
+                                                   continuous_beta=bool(plan.model.slots[S_BETA] >= 0))
     return result
 
 

@@ -120,7 +120,9 @@ def summary(result, scenario=None, max_phase_rows=13):
         lines.append(f"alpha tracking ({a['phases']} phases): largest error {a['error_max_deg']:.3g} deg, RMS "
                      f"{a['error_rms_deg']:.3g} deg; within {tol} {100 * a['within_fraction']:.3g} % of the time, "
                      f"settled within {tol} after at most {a['settle_max_s']:.3g} s"
-                     + (f" ({a['unsettled_phases']} phases end outside it)" if a["unsettled_phases"] else ""))
+                     + (f" ({a['unsettled_phases']} phases end outside it)" if a["unsettled_phases"] else "")
+                     + (f"; no law with a continuous bridle angle gets the largest error below "
+                        f"{a['error_floor_deg']:.3g} deg at its switches" if a.get("error_floor_deg") else ""))
     on = [name.replace("_", " ") for name, flag in result.effects.items() if flag]
     if on:
         lines.append("effects beyond the thesis: " + ", ".join(on))

@@ -15,7 +15,11 @@ import numpy as np
 TOLERANCE_DEG = 1.0  # the error a phase is settled within
 
 
-def tracking_error(t, phase, alpha_rad, targets, tolerance_deg=TOLERANCE_DEG):
+def _fold(x):
+    return (x + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def tracking_error(t, phase, alpha_rad, targets, tolerance_deg=TOLERANCE_DEG, continuous_beta=False):
     """The angle-of-attack tracking error over the phases that hold a target.
 
     Parameters
@@ -30,6 +34,8 @@ def tracking_error(t, phase, alpha_rad, targets, tolerance_deg=TOLERANCE_DEG):
         {phase index: target angle of attack [rad]} of the phases under an alpha-tracking law.
     tolerance_deg : float
         The error a phase counts as settled within [deg].
+    continuous_beta : bool
+        Whether the bridle angle is continuous in time (a state behind an actuator): then ``error_floor_deg``.
 
     Returns
     -------
@@ -38,7 +44,17 @@ def tracking_error(t, phase, alpha_rad, targets, tolerance_deg=TOLERANCE_DEG):
         time [deg]; ``settle_max_s``: the longest time from a phase's start after which its error stays
         within the tolerance [s] (the phase's duration where it ends outside it); ``within_fraction``: the
         fraction of the time within it [-]; ``unsettled_phases``: phases that end outside it; ``phases``, and
-        ``tolerance_deg``. None where no sample lies in such a phase.
+        ``tolerance_deg``; ``error_floor_deg``: with ``continuous_beta``, half the largest jump of the error at a
+        switch between two tracked phases [deg], a floor under ``error_max_deg`` that no law with a continuous
+        bridle angle goes below on this trajectory (None without such a switch, or without ``continuous_beta``).
+        None where no sample lies in such a phase.
+
+    Notes
+    -----
+    The floor: alpha = beta - gamma, gamma the inflow angle. At a switch the reel speed and the target may step;
+    gamma then jumps with the state's reel speed, whatever the law, while a continuous beta does not jump. The
+    errors e- = alpha(t-) - alpha*_i and e+ = alpha(t+) - alpha*_i+1 then differ by the jump J = [alpha] - [alpha*]
+    of the samples at the switch, so max(|e-|, |e+|) >= |J| / 2 (docs/control.md, "The tracking error").
     """
     err_max = 0.0
     sq = 0.0
@@ -58,7 +74,7 @@ def tracking_error(t, phase, alpha_rad, targets, tolerance_deg=TOLERANCE_DEG):
             continue
         sel = order[where[i][0]:where[i][1]]
         ts = t[sel]
-        e = np.abs((alpha_rad[sel] - target + math.pi) % (2.0 * math.pi) - math.pi)
+        e = np.abs(_fold(alpha_rad[sel] - target))
         counted += 1
         err_max = max(err_max, float(e.max()))
         if ts.size > 1:
@@ -76,7 +92,19 @@ def tracking_error(t, phase, alpha_rad, targets, tolerance_deg=TOLERANCE_DEG):
                 settle = max(settle, float(ts[last + 1] - ts[0]))
     if counted == 0:
         return None
+    floor = None
+    if continuous_beta:
+        for i, target in targets.items():
+            after = targets.get(i + 1)
+            if after is None or i not in where or i + 1 not in where:
+                continue
+            last, first = order[where[i][1] - 1], order[where[i + 1][0]]
+            if t[first] != t[last]:  # the two phases' samples do not meet at one switch time
+                continue
+            jump = abs(_fold((alpha_rad[first] - alpha_rad[last]) - (after - target)))
+            floor = max(floor or 0.0, 0.5 * math.degrees(jump))
     return {"tolerance_deg": float(tolerance_deg), "phases": counted, "error_max_deg": math.degrees(err_max),
+            "error_floor_deg": floor,
             "error_rms_deg": math.degrees(math.sqrt(sq / total)) if total > 0 else math.degrees(err_max),
             "settle_max_s": settle, "within_fraction": inside / total if total > 0 else float(err_max <= tol),
             "unsettled_phases": unsettled}

@@ -41,8 +41,8 @@ def tracking_row(updates):
     tr = res.alpha_tracking or {}
     return {"completed": res.completed, "failure": None if res.failure is None else res.failure.reason,
             "average_power_W": res.average_power_W, "steps": res.solver["steps"],
-            **{k: tr.get(k) for k in ("error_max_deg", "error_rms_deg", "settle_max_s", "within_fraction",
-                                      "unsettled_phases", "phases")}}
+            **{k: tr.get(k) for k in ("error_max_deg", "error_floor_deg", "error_rms_deg", "settle_max_s",
+                                      "within_fraction", "unsettled_phases", "phases")}}
 
 
 def turbulent_scenario(end):
@@ -128,12 +128,14 @@ def _header(*columns):
 
 def section(data):
     """The page's text: the tracking table and the turbulence table, from the artifact."""
-    lines = _header("`rrs`, α-tracking 10°/8°, 1 set", "completed", "power", "largest error", "RMS error",
-                    "settled within 1° after", "time within 1°", "steps")
+    lines = _header("`rrs`, α-tracking 10°/8°, 1 set", "completed", "power", "largest error",
+                    "floor at the switches", "RMS error", "settled within 1° after", "time within 1°", "steps")
     for r in data["tracking"]:
+        floor = r.get("error_floor_deg")
         lines.append(f"| {r['case']} | {'yes' if r['completed'] else r['failure']} | {_w(r['average_power_W'])} | "
-                     f"{r['error_max_deg']:.3g}° | {r['error_rms_deg']:.3g}° | {r['settle_max_s']:.3g} s | "
-                     f"{100 * r['within_fraction']:.3g} % | {r['steps']} |")
+                     f"{r['error_max_deg']:.3g}° | {'–' if floor is None else f'{floor:.3g}°'} | "
+                     f"{r['error_rms_deg']:.3g}° | {r['settle_max_s']:.3g} s | {100 * r['within_fraction']:.3g} % | "
+                     f"{r['steps']} |")
     lines += ["", *_header("`rrs`, α-tracking 10°/8°", "retraction end", "I", "seeds", "completed", "mean", "std",
                            "p5", "p95", "failures")]
     for r in data["turbulence"]:
