@@ -35,9 +35,13 @@ def test_the_stored_tension_maxima_are_todays():
     assert {k for k, v in stored.items() if v is not None} >= {"rrs", "rrs-realistic-tuned", "clrs"}
     again = tension_maximum_errors(lambda m: None, ("rrs", "rrs-realistic-tuned"))
     assert again == {k: stored[k] for k in again}
-    # the error falls with the tolerance: the trajectory's, not the search's
-    assert all(v["error_rtol_tenth"] < v["error"] or v["error"] == 0.0 for v in stored.values() if v is not None)
+    # the error falls with the tolerance and not with five times the samples a step: the trajectory's, not the search's
+    for v in (v for v in stored.values() if v is not None and v["error"] > 1e-10):
+        assert v["error_rtol_tenth"] < v["error"] and v["error_more_samples"] >= 0.5 * v["error"]
 
 
 def test_the_python_per_point_is_a_measured_time():
-    assert 0.0 < BENCH["sweep"]["python_per_point_s"] < BENCH["timings"][0]["wall_s"] * 10
+    sweep = BENCH["sweep"]
+    assert 0.0 < sweep["python_per_point_s"] < sweep["simulation_per_point_s"] * 10
+    # a sweep point runs at the preset's tolerance, tighter than the table's matched one: its run takes longer
+    assert sweep["simulation_per_point_s"] > 0.5 * BENCH["timings"][0]["wall_s"]

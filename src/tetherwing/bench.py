@@ -5,7 +5,7 @@ tolerance whose average power is within ``accuracy`` (relative) of a tight refer
 DOP853, rtol = atol = 1e-12). The figures printed: wall time per simulation (median of
 repeats, with the min and max of the repeats), the scipy/compiled ratio, right-hand-side
 evaluations, steps, simulated seconds per wall second; also the ratio against scipy DOP853 at
-rtol 1e-6, and the time to a first result in a fresh process from interpreter start: with an
+rtol 1e-6, and the time to a first result in a fresh process (from its launch to its exit): with an
 empty compilation cache (cold start, once: it compiles the engine) and with a filled one (warm
 start, repeated; ``--quick`` times the warm start only, on the cache in use); a sweep's rate on two
 workers and its Python per point (``python_per_point``); and each preset's tension maximum against a
@@ -134,7 +134,7 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
             f"evaluations)")
     starts = startup_times(log, cold=not quick)
     through = sweep_throughput(40 if quick else 600, 2, log)
-    through["python_per_point_s"] = python_per_point(20 if quick else 200, log)
+    through["python_per_point_s"], through["simulation_per_point_s"] = python_per_point(20 if quick else 200, log)
     return {"accuracy": accuracy, "timings": [dict(asdict(t), sim_per_wall=t.sim_per_wall) for t in rows],
             "ratios": ratios, "startup": starts, "sweep": through,
             "tension_max": tension_maximum_errors(log, ("rrs",) if quick else None)}
@@ -144,7 +144,7 @@ def python_per_point(points, log=print):
     """Seconds of Python per point of a sweep of ``rrs`` over beta1 in one process: each point's whole time
     (update and check the scenario, build the plan, run, assemble the row: ``sweep.rows.evaluate_chunk``) minus
     its compiled run (``run_plan``, timed inside the same point), in chunks of ``CHUNK`` points as a worker
-    evaluates them; the median over the chunks."""
+    evaluates them; the median over the chunks. Returns (Python, compiled run) per point [s]."""
     from .engines import compiled
     from .sweep.rows import evaluate_chunk
     base = load_preset("rrs")
@@ -158,7 +158,7 @@ def python_per_point(points, log=print):
         inner.append(time.perf_counter() - t0)
         return out
 
-    python = []
+    python, simulation = [], []
     compiled.run_plan = timed
     try:
         values = [(k, {"beta1_deg": 60.0 + 10.0 * k / max(points - 1, 1)}) for k in range(points)]
@@ -168,19 +168,21 @@ def python_per_point(points, log=print):
             t0 = time.perf_counter()
             evaluate_chunk(base.data, None, "compiled", chunk)
             python.append((time.perf_counter() - t0 - sum(inner)) / len(chunk))
+            simulation.append(sum(inner) / len(chunk))
     finally:
         compiled.run_plan = run_plan
-    per = float(np.median(python))
+    per, sim = float(np.median(python)), float(np.median(simulation))
     log(f"Python per sweep point of rrs (median over {len(python)} chunks of {CHUNK} points, the compiled runs taken out): "
-        f"{per * 1e3:.3f} ms")
-    return per
+        f"{per * 1e3:.3f} ms; the compiled run per point (the preset's tolerance): {sim * 1e3:.3f} ms")
+    return per, sim
 
 
 def tension_maximum_errors(log=print, names=None):
     """|T_max / T_max,ref - 1| of each preset's run at its own tolerance, the reference the compiled engine at
     rtol = atol = 1e-13 with 20 tension samples a step (``tests/test_tension_extremes.py``): the run's largest
-    tension over its phases; also at a tenth of the tolerance (the error falls with it where the trajectory sets
-    it, not the search). Presets without a tension, or whose runs differ in outcome from the reference's: None."""
+    tension over its phases; also at a tenth of the tolerance and with five times the tension samples a step
+    (an error that falls with the first and not the second is the trajectory's, not the search's). Presets
+    without a tension, or whose runs differ in outcome from the reference's: None."""
     import dataclasses
 
     from .scenario.presets import preset_names
@@ -193,21 +195,24 @@ def tension_maximum_errors(log=print, names=None):
         ref = simulate(built.system, built.schedule, built.initial, solver=tight, engine="compiled", record=False)
         want = [p.tension_max_N for p in ref.phases if p.tension_max_N is not None]
         errors = []
-        # at the preset's tolerance, and ten times tighter: where the error falls with it, it is the trajectory's
-        for rtol in (built.solver.rtol, built.solver.rtol / 10.0):
-            solver = dataclasses.replace(built.solver, rtol=rtol, atol=rtol * built.solver.atol / built.solver.rtol)
+        # at the preset's tolerance, ten times tighter, and with five times the tension samples a step: an error that
+        # falls with the tolerance and not with the samples is the trajectory's, not the search's
+        s = built.solver
+        for rtol, points in ((s.rtol, s.tension_points), (s.rtol / 10.0, s.tension_points),
+                             (s.rtol, 5 * s.tension_points)):
+            solver = dataclasses.replace(s, rtol=rtol, atol=rtol * s.atol / s.rtol, tension_points=points)
             res = simulate(built.system, built.schedule, built.initial, solver=solver, engine="compiled", record=False)
             got = [p.tension_max_N for p in res.phases if p.tension_max_N is not None]
             if not want or [p.outcome for p in ref.phases] != [p.outcome for p in res.phases]:
                 break
             errors.append(abs(max(got) / max(want) - 1.0))
-        if len(errors) < 2:
+        if len(errors) < 3:
             out[name] = None
             log(f"tension maximum of {name}: not compared (no tension, or the outcomes differ from the reference's)")
             continue
-        out[name] = {"rtol": built.solver.rtol, "error": errors[0], "error_rtol_tenth": errors[1]}
-        log(f"tension maximum of {name}: |rel| {errors[0]:.1e} at rtol {built.solver.rtol:.0e}, {errors[1]:.1e} at "
-            f"a tenth of it")
+        out[name] = {"rtol": s.rtol, "error": errors[0], "error_rtol_tenth": errors[1], "error_more_samples": errors[2]}
+        log(f"tension maximum of {name}: |rel| {errors[0]:.1e} at rtol {s.rtol:.0e}, {errors[1]:.1e} at a tenth of it, "
+            f"{errors[2]:.1e} with five times the samples a step")
     return out
 
 
@@ -252,7 +257,8 @@ def _fmt(seconds):
 
 
 def _first_result(env):
-    """(seconds from interpreter start, seconds after it) to a first rrs result in a new process."""
+    """A first rrs result in a new process: (seconds from its launch to its exit, seconds from its interpreter's
+    start to the result)."""
     code = ("import time; t0 = time.perf_counter(); import tetherwing as tw; "
             "r = tw.run(tw.load_preset('rrs'), engine='compiled', record=False); "
             "print(time.perf_counter() - t0)")
@@ -284,7 +290,8 @@ def _range(values):
 
 
 def startup_times(log=print, cold=True, warm_repeats=3):
-    """Time to a first compiled result in fresh processes, from interpreter start.
+    """Time to a first compiled result in fresh processes: from launch to exit, and from the interpreter's start
+    to the result.
 
     ``cold``: once with an empty compilation cache (it compiles the engine: about a minute), then
     ``warm_repeats`` times with that cache filled; without ``cold``, the warm start only, on the cache
@@ -305,12 +312,12 @@ def startup_times(log=print, cold=True, warm_repeats=3):
         p, q = out[label]["process_s"], out[label]["in_process_s"]
         what = "empty cache" if label == "cold" else "filled cache"
         if len(values) == 1:
-            log(f"{label} start, first rrs result in a new process, {what}: {p['median']:.2f} s from interpreter "
-                f"start ({q['median']:.2f} s after it)")
+            log(f"{label} start, first rrs result in a new process, {what}: {p['median']:.2f} s from launch to exit "
+                f"({q['median']:.2f} s from the interpreter's start to the result)")
         else:
             log(f"{label} start, first rrs result in a new process, {what} ({len(values)} runs, min-median-max): "
-                f"{p['min']:.2f}-{p['median']:.2f}-{p['max']:.2f} s from interpreter start "
-                f"({q['min']:.2f}-{q['median']:.2f}-{q['max']:.2f} s after it)")
+                f"{p['min']:.2f}-{p['median']:.2f}-{p['max']:.2f} s from launch to exit "
+                f"({q['min']:.2f}-{q['median']:.2f}-{q['max']:.2f} s from the interpreter's start to the result)")
     return out
 
 

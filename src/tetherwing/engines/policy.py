@@ -198,7 +198,7 @@ def apply_mode(k, t, y, model, phase, split, dydt, aux):
     return seg, n_rhs
 
 
-@allocating  # it returns a record holding an array: reference counted (a kernel's would be freed twice)
+@allocating  # reference counted: written when the record it returns held arrays (PhaseSpec has tuples now)
 def cross_knot(t, y, model, phase, dydt, aux):
     """At a knot of the wind at t: the phase record with the wind's next row (from here on), and whether the mode
     changed (a step of the wind makes alpha and the tension jump: a taut tether may go slack; y changed in place).

@@ -327,8 +327,8 @@ def bench_tables():
                  "times the evaluations).")
     s = b["startup"]
     warm = s["warm"]["process_s"]
-    text += (f" A new process with the cache filled reaches its first `rrs` result in {warm['min']:.2f}-"
-             f"{warm['median']:.2f}-{warm['max']:.2f} s from interpreter start (min-median-max of {warm['runs']})")
+    text += (f" A new process with the cache filled runs from its launch to its first `rrs` result and its exit in "
+             f"{warm['min']:.2f}-{warm['median']:.2f}-{warm['max']:.2f} s (min-median-max of {warm['runs']})")
     if "cold" in s:
         text += f"; with an empty cache in {s['cold']['process_s']['median']:.1f} s"
     sw = b["sweep"]
@@ -362,19 +362,23 @@ def bench_tables():
         worst = max(tm, key=lambda k: tm[k]["error"])
         e = tm[worst]
         tenth = max(v["error_rtol_tenth"] for v in tm.values())
+        more = e.get("error_more_samples")
+        samples = "" if more is None else f"; five times the tension samples a step leave {worst} at {more:.2g}"
         checks.append(row(f"tension maximum of every preset within 1e-9 of the tight reference ({len(tm)} with a "
                           "tension)", e["error"], f"{e['error']:.2g} ({worst})", 1e-9,
                           f"the trajectory at the presets' rtol {_exp(e['rtol'])}: at a tenth of it every preset is "
-                          f"within {tenth:.2g}"))
+                          f"within {tenth:.2g}{samples}"))
     pp = sw.get("python_per_point_s")
-    per_sim = (c["wall_s"] if c else 0.0) + (pp or 0.0)
+    # a sweep point runs at the preset's tolerance (the table's rrs row is at the matched one)
+    per_sim = sw.get("simulation_per_point_s", c["wall_s"] if c else 0.0) + (pp or 0.0)
     bound = (f"a point's simulation{' and Python' if pp is not None else ''} ({_ms(per_sim)}) bound "
              f"{sw['workers']} workers at {sw['workers'] / per_sim:.0f} per second; the rest is the pool's task traffic "
              "(not timed apart)")
     checks.append(row("sweeps ≥ 1000 per second running", sw["steady_per_s"], f"{sw['steady_per_s']:.0f} per second",
                       1000.0, bound, better_low=False))
     checks.append(row(f"≥ 600 per second for {sw['points']} points, start-up included", sw["per_s"],
-                      f"{sw['per_s']:.0f} per second", 600.0, "as above, and the workers' start", better_low=False))
+                      f"{sw['per_s']:.0f} per second", 600.0, "as above, and the pool's start (not timed apart)",
+                      better_low=False))
     if pp is not None:
         checks.append(row("Python per sweep point ≤ 0.2 ms", pp, _ms(pp), 2e-4,
                           "updating and checking the scenario, building the plan and assembling the row "
@@ -383,9 +387,10 @@ def bench_tables():
     if h:
         checks.append(row("`tetherwing --help` ≤ 0.25 s", h["process_s"]["median"], f"{h['process_s']['median']:.2f} s",
                           0.25, "the interpreter's start and the command table"))
-    checks.append(row("warm first result of `rrs` ≤ 0.8 s from interpreter start", warm["median"],
-                      f"{warm['median']:.2f} s", 0.8, f"numpy, numba and loading the cached engine; "
-                      f"{s['warm']['in_process_s']['median']:.2f} s of it after the interpreter started"))
+    checks.append(row("warm first result of `rrs` ≤ 0.8 s", warm["median"],
+                      f"{warm['median']:.2f} s", 0.8, f"measured to the process's exit; the result itself comes "
+                      f"{s['warm']['in_process_s']['median']:.2f} s after the interpreter started (numpy, numba, "
+                      "loading the cached engine and the run)"))
     if "cold" in s:
         cold = s["cold"]["process_s"]["median"]
         checks.append(row("cold start ≤ 20 s (the thesis path)", cold, f"{cold:.1f} s", 20.0,
