@@ -146,11 +146,12 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
     """Turn an engine's per-phase arrays into a Result."""
     phases = []
     failure = None
+    cols = _columns(out, plan)
     for i, ph in enumerate(schedule.phases):
         code = int(out.outcome[i])
         if code == OUTCOME_NOT_RUN:
             break
-        rec = _phase_record(i, ph, code, out, system.kind, plan)
+        rec = _phase_record(i, ph, code, cols, system.kind)
         phases.append(rec)
         if code != OUTCOME_COMPLETED:
             failure = _failure(i, ph, code, out, plan)
@@ -261,39 +262,62 @@ def effects_of(system):
     return out
 
 
-def _state_change(plan, out, i, slot):
-    """Change of optional state ``slot`` (layout.S_*) over phase i; 0 where the model does not have it."""
-    k = int(plan.model.slots[slot])
-    if k < 0:
-        return 0.0
-    start = plan.y0[k] if i == 0 else out.y_end[i - 1][k]
-    return float(out.y_end[i][k] - start)
+_CHANGES = {"electrical": S_ELECTRICAL, "winch_loss": S_WINCH_LOSS, "slack": S_SLACK_TIME, "snaps": S_SNAPS,
+            "snap_loss": S_SNAP_LOSS, "limit": S_LIMIT_TIME, "line_loss": S_LINE_LOSS}
 
 
-def _phase_record(i, ph, code, out, system_kind, plan):
+def _columns(out, plan):
+    """The engine's per-phase arrays as Python lists, read once for every phase record (a numpy scalar read per
+    field and phase was most of a sweep point's assembly): the same floats, converted once. ``changes``: each
+    optional state's change over each phase (``_CHANGES``; zeros where the model does not have it)."""
+    n = out.outcome.shape[0]
+    y_end = out.y_end.tolist()
+    changes = {}
+    for name, slot in _CHANGES.items():
+        k = int(plan.model.slots[slot])
+        if k < 0:
+            changes[name] = None
+            continue
+        starts = [float(plan.y0[k])] + [row[k] for row in y_end[:-1]]
+        changes[name] = [row[k] - a for row, a in zip(y_end, starts)]
+    demand = out.aux_max[:, A_LIMIT_DEMAND].tolist() if out.aux_max is not None else [0.0] * n
+    return {"t_start": out.t_start.tolist(), "t_end": out.t_end.tolist(), "energy": out.energy.tolist(),
+            "energy_thesis": out.energy_thesis.tolist(), "tension_min": out.tension_min.tolist(),
+            "tension_max": out.tension_max.tolist(), "negative_s": out.negative_tension_s.tolist(),
+            "alpha_max": out.alpha_max.tolist(), "steps": out.n_steps.tolist(), "rhs": out.n_rhs.tolist(),
+            "y_end": y_end, "changes": changes, "demand": demand}
+
+
+def _change(cols, name, i):
+    c = cols["changes"][name]
+    return 0.0 if c is None else c[i]
+
+
+def _phase_record(i, ph, code, cols, system_kind):
     beta = ph.bridle.fixed_beta_rad
-    y = out.y_end[i]
+    y = cols["y_end"][i]
     tether = system_kind == SYSTEM_TETHER
-    has_electrical = plan.model.slots[S_ELECTRICAL] >= 0
-    demand = out.aux_max[i, A_LIMIT_DEMAND] if out.aux_max is not None else 0.0
+    demand = cols["demand"][i]
+    t0, t1 = cols["t_start"][i], cols["t_end"][i]
+    energy = cols["energy"][i]
     return PhaseRecord(
         index=i, name=ph.name, cycle=ph.cycle, set=ph.set, bridle=ph.bridle.describe(),
         beta_deg=None if beta is None else math.degrees(beta), reel_speed_m_s=float(ph.reel_speed_m_s),
         end_condition=ph.end.describe(), outcome=OUTCOMES[code][0],
-        t_start_s=float(out.t_start[i]), t_end_s=float(out.t_end[i]), duration_s=float(out.t_end[i] - out.t_start[i]),
-        energy_J=float(out.energy[i]), energy_thesis_J=float(out.energy_thesis[i]),
-        tension_min_N=float(out.tension_min[i]) if tether else None,
-        tension_max_N=float(out.tension_max[i]) if tether else None,
-        negative_tension_s=float(out.negative_tension_s[i]),
-        alpha_max_deg=math.degrees(float(out.alpha_max[i])),
-        theta_end_deg=math.degrees(y[Y_THETA]), theta_dot_end_rad_s=float(y[Y_THETA_DOT]),
-        length_end_m=float(y[Y_LENGTH]),
-        steps=int(out.n_steps[i]), rhs_evaluations=int(out.n_rhs[i]),
-        electrical_energy_J=(_state_change(plan, out, i, S_ELECTRICAL) if has_electrical else float(out.energy[i])),
-        winch_loss_J=_state_change(plan, out, i, S_WINCH_LOSS), slack_s=_state_change(plan, out, i, S_SLACK_TIME),
-        snaps=int(round(_state_change(plan, out, i, S_SNAPS))), snap_loss_J=_state_change(plan, out, i, S_SNAP_LOSS),
-        winch_limit_s=_state_change(plan, out, i, S_LIMIT_TIME), line_loss_J=_state_change(plan, out, i, S_LINE_LOSS),
-        winch_demand_max=float(demand) if np.isfinite(demand) else 0.0,
+        t_start_s=t0, t_end_s=t1, duration_s=t1 - t0,
+        energy_J=energy, energy_thesis_J=cols["energy_thesis"][i],
+        tension_min_N=cols["tension_min"][i] if tether else None,
+        tension_max_N=cols["tension_max"][i] if tether else None,
+        negative_tension_s=cols["negative_s"][i],
+        alpha_max_deg=math.degrees(cols["alpha_max"][i]),
+        theta_end_deg=math.degrees(y[Y_THETA]), theta_dot_end_rad_s=y[Y_THETA_DOT],
+        length_end_m=y[Y_LENGTH],
+        steps=int(cols["steps"][i]), rhs_evaluations=int(cols["rhs"][i]),
+        electrical_energy_J=energy if cols["changes"]["electrical"] is None else _change(cols, "electrical", i),
+        winch_loss_J=_change(cols, "winch_loss", i), slack_s=_change(cols, "slack", i),
+        snaps=int(round(_change(cols, "snaps", i))), snap_loss_J=_change(cols, "snap_loss", i),
+        winch_limit_s=_change(cols, "limit", i), line_loss_J=_change(cols, "line_loss", i),
+        winch_demand_max=demand if math.isfinite(demand) else 0.0,
     )
 
 
