@@ -140,6 +140,11 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
             "tension_max": tension_maximum_errors(log, ("rrs",) if quick else None)}
 
 
+def _beta1_points(points):
+    """The sweep's points [(index, {key: value})]: beta1 over 60-70 deg, as ``sweep`` spaces them."""
+    return [(k, {"beta1_deg": 60.0 + 10.0 * k / max(points - 1, 1)}) for k in range(points)]
+
+
 def python_per_point(points, log=print):
     """Seconds of Python per point of a sweep of ``rrs`` over beta1 in one process: each point's whole time
     (update and check the scenario, build the plan, run, assemble the row: ``sweep.rows.evaluate_chunk``) minus
@@ -161,7 +166,7 @@ def python_per_point(points, log=print):
     python, simulation = [], []
     compiled.run_plan = timed
     try:
-        values = [(k, {"beta1_deg": 60.0 + 10.0 * k / max(points - 1, 1)}) for k in range(points)]
+        values = _beta1_points(points)
         for c in range(0, points, CHUNK):  # in the sweep's chunks, as a worker evaluates them
             chunk = values[c:c + CHUNK]
             inner.clear()
@@ -193,7 +198,6 @@ def tension_maximum_errors(log=print, names=None):
         built = load_preset(name).build()
         tight = dataclasses.replace(built.solver, rtol=1e-13, atol=1e-13, tension_points=20)
         ref = simulate(built.system, built.schedule, built.initial, solver=tight, engine="compiled", record=False)
-        want = [p.tension_max_N for p in ref.phases if p.tension_max_N is not None]
         errors = []
         # at the preset's tolerance, ten times tighter, and with five times the tension samples a step: an error that
         # falls with the tolerance and not with the samples is the trajectory's, not the search's
@@ -202,10 +206,9 @@ def tension_maximum_errors(log=print, names=None):
                              (s.rtol, 5 * s.tension_points)):
             solver = dataclasses.replace(s, rtol=rtol, atol=rtol * s.atol / s.rtol, tension_points=points)
             res = simulate(built.system, built.schedule, built.initial, solver=solver, engine="compiled", record=False)
-            got = [p.tension_max_N for p in res.phases if p.tension_max_N is not None]
-            if not want or [p.outcome for p in ref.phases] != [p.outcome for p in res.phases]:
+            if ref.tension is None or [p.outcome for p in ref.phases] != [p.outcome for p in res.phases]:
                 break
-            errors.append(abs(max(got) / max(want) - 1.0))
+            errors.append(abs(res.tension.max_N / ref.tension.max_N - 1.0))
         if len(errors) < 3:
             out[name] = None
             log(f"tension maximum of {name}: not compared (no tension, or the outcomes differ from the reference's)")
@@ -236,7 +239,7 @@ def sweep_throughput(points, workers, log=print):
     t0 = time.perf_counter()
     sweep(base, {"beta1_deg": (60.0, 70.0, points)}, workers=workers, chunk=CHUNK)
     rate_total = points / (time.perf_counter() - t0)
-    values = [(k, {"beta1_deg": 60.0 + 10.0 * k / max(points - 1, 1)}) for k in range(points)]
+    values = _beta1_points(points)
     chunks = [values[k:k + CHUNK] for k in range(0, points, CHUNK)]
     barrier = get_context("spawn").Barrier(workers)
     with worker_pool(workers, _warm_worker, (base.data, barrier)) as pool:

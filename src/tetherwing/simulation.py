@@ -269,28 +269,25 @@ _CHANGES = {"electrical": S_ELECTRICAL, "winch_loss": S_WINCH_LOSS, "slack": S_S
 def _columns(out, plan):
     """The engine's per-phase arrays as Python lists, read once for every phase record (a numpy scalar read per
     field and phase was most of a sweep point's assembly): the same floats, converted once. ``changes``: each
-    optional state's change over each phase (``_CHANGES``; zeros where the model does not have it)."""
+    optional state's change over each phase (``_CHANGES``; zeros where the model does not have it, and the
+    mechanical energy for the electrical one: without a winch the two are one)."""
     n = out.outcome.shape[0]
     y_end = out.y_end.tolist()
+    energy = out.energy.tolist()
     changes = {}
     for name, slot in _CHANGES.items():
         k = int(plan.model.slots[slot])
         if k < 0:
-            changes[name] = None
+            changes[name] = energy if slot == S_ELECTRICAL else [0.0] * n
             continue
         starts = [float(plan.y0[k])] + [row[k] for row in y_end[:-1]]
         changes[name] = [row[k] - a for row, a in zip(y_end, starts)]
     demand = out.aux_max[:, A_LIMIT_DEMAND].tolist() if out.aux_max is not None else [0.0] * n
-    return {"t_start": out.t_start.tolist(), "t_end": out.t_end.tolist(), "energy": out.energy.tolist(),
+    return {"t_start": out.t_start.tolist(), "t_end": out.t_end.tolist(), "energy": energy,
             "energy_thesis": out.energy_thesis.tolist(), "tension_min": out.tension_min.tolist(),
             "tension_max": out.tension_max.tolist(), "negative_s": out.negative_tension_s.tolist(),
             "alpha_max": out.alpha_max.tolist(), "steps": out.n_steps.tolist(), "rhs": out.n_rhs.tolist(),
             "y_end": y_end, "changes": changes, "demand": demand}
-
-
-def _change(cols, name, i):
-    c = cols["changes"][name]
-    return 0.0 if c is None else c[i]
 
 
 def _phase_record(i, ph, code, cols, system_kind):
@@ -299,13 +296,13 @@ def _phase_record(i, ph, code, cols, system_kind):
     tether = system_kind == SYSTEM_TETHER
     demand = cols["demand"][i]
     t0, t1 = cols["t_start"][i], cols["t_end"][i]
-    energy = cols["energy"][i]
+    change = {name: c[i] for name, c in cols["changes"].items()}
     return PhaseRecord(
         index=i, name=ph.name, cycle=ph.cycle, set=ph.set, bridle=ph.bridle.describe(),
         beta_deg=None if beta is None else math.degrees(beta), reel_speed_m_s=float(ph.reel_speed_m_s),
         end_condition=ph.end.describe(), outcome=OUTCOMES[code][0],
         t_start_s=t0, t_end_s=t1, duration_s=t1 - t0,
-        energy_J=energy, energy_thesis_J=cols["energy_thesis"][i],
+        energy_J=cols["energy"][i], energy_thesis_J=cols["energy_thesis"][i],
         tension_min_N=cols["tension_min"][i] if tether else None,
         tension_max_N=cols["tension_max"][i] if tether else None,
         negative_tension_s=cols["negative_s"][i],
@@ -313,10 +310,9 @@ def _phase_record(i, ph, code, cols, system_kind):
         theta_end_deg=math.degrees(y[Y_THETA]), theta_dot_end_rad_s=y[Y_THETA_DOT],
         length_end_m=y[Y_LENGTH],
         steps=int(cols["steps"][i]), rhs_evaluations=int(cols["rhs"][i]),
-        electrical_energy_J=energy if cols["changes"]["electrical"] is None else _change(cols, "electrical", i),
-        winch_loss_J=_change(cols, "winch_loss", i), slack_s=_change(cols, "slack", i),
-        snaps=int(round(_change(cols, "snaps", i))), snap_loss_J=_change(cols, "snap_loss", i),
-        winch_limit_s=_change(cols, "limit", i), line_loss_J=_change(cols, "line_loss", i),
+        electrical_energy_J=change["electrical"], winch_loss_J=change["winch_loss"], slack_s=change["slack"],
+        snaps=int(round(change["snaps"])), snap_loss_J=change["snap_loss"], winch_limit_s=change["limit"],
+        line_loss_J=change["line_loss"],
         winch_demand_max=demand if math.isfinite(demand) else 0.0,
     )
 
