@@ -16,6 +16,7 @@ from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SP
                              LAW_ALPHA, OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_BETA, S_ELECTRICAL, S_LIMIT_TIME,
                              S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, S_WIND_SEEN,
                              STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+from .records import frozen_record
 from .results import METRICS, Failure, PhaseRecord, Result, SegmentRecord, TensionSummary, UpperBound
 from .sampling import DENSE_POINTS, check_dt, resample
 
@@ -144,18 +145,12 @@ def _note_held_wind(result, wind, scenario):
 
 def assemble(system, schedule, plan, out, *, engine, metric, name="", record=True, sample_dt=None):
     """Turn an engine's per-phase arrays into a Result."""
-    phases = []
-    failure = None
-    cols = _columns(out, plan)
-    for i, ph in enumerate(schedule.phases):
-        code = int(out.outcome[i])
-        if code == OUTCOME_NOT_RUN:
-            break
-        rec = _phase_record(i, ph, code, cols, system.kind)
-        phases.append(rec)
-        if code != OUTCOME_COMPLETED:
-            failure = _failure(i, ph, code, out, plan)
-            break
+    codes = out.outcome.tolist()
+    run = next((i for i, c in enumerate(codes) if c == OUTCOME_NOT_RUN), len(codes))
+    ended = next((i for i, c in enumerate(codes[:run]) if c != OUTCOME_COMPLETED), None)
+    n = run if ended is None else ended + 1  # the phases run: up to the first that did not complete
+    phases = _phase_records(schedule.phases[:n], codes, _columns(out, plan), system.kind)
+    failure = None if ended is None else _failure(ended, schedule.phases[ended], codes[ended], out, plan)
     segments = []
     for seg in schedule.segments:
         if seg.first >= len(phases):
@@ -176,8 +171,8 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
     loyd_wind = _loyd_wind(system, plan, out, len(phases), t_run)
     tension = None
     if system.kind == SYSTEM_TETHER:  # the boom's phases carry no tension
-        lows = [p.tension_min_N for p in phases if np.isfinite(p.tension_min_N)]
-        highs = [p.tension_max_N for p in phases if np.isfinite(p.tension_max_N)]
+        lows = [p.tension_min_N for p in phases if math.isfinite(p.tension_min_N)]
+        highs = [p.tension_max_N for p in phases if math.isfinite(p.tension_max_N)]
         if lows:
             tmin, tmax = float(min(lows)), float(max(highs))
             neg = float(sum(p.negative_tension_s for p in phases))
@@ -290,31 +285,46 @@ def _columns(out, plan):
             "y_end": y_end, "changes": changes, "demand": demand}
 
 
-def _phase_record(i, ph, code, cols, system_kind):
-    beta = ph.bridle.fixed_beta_rad
-    y = cols["y_end"][i]
+def _phase_records(phases, codes, cols, system_kind):
+    """The PhaseRecord of each phase run, in one pass over the engine's columns (``_columns``): a sweep point
+    makes 39, each without PhaseRecord's __init__ (``records.frozen_record``: every field, in its order), and a
+    law's or an end condition's description once however many phases share it."""
     tether = system_kind == SYSTEM_TETHER
-    demand = cols["demand"][i]
-    t0, t1 = cols["t_start"][i], cols["t_end"][i]
-    change = {name: c[i] for name, c in cols["changes"].items()}
-    return PhaseRecord(
-        index=i, name=ph.name, cycle=ph.cycle, set=ph.set, bridle=ph.bridle.describe(),
-        beta_deg=None if beta is None else math.degrees(beta), reel_speed_m_s=float(ph.reel_speed_m_s),
-        end_condition=ph.end.describe(), outcome=OUTCOMES[code][0],
-        t_start_s=t0, t_end_s=t1, duration_s=t1 - t0,
-        energy_J=cols["energy"][i], energy_thesis_J=cols["energy_thesis"][i],
-        tension_min_N=cols["tension_min"][i] if tether else None,
-        tension_max_N=cols["tension_max"][i] if tether else None,
-        negative_tension_s=cols["negative_s"][i],
-        alpha_max_deg=math.degrees(cols["alpha_max"][i]),
-        theta_end_deg=math.degrees(y[Y_THETA]), theta_dot_end_rad_s=y[Y_THETA_DOT],
-        length_end_m=y[Y_LENGTH],
-        steps=int(cols["steps"][i]), rhs_evaluations=int(cols["rhs"][i]),
-        electrical_energy_J=change["electrical"], winch_loss_J=change["winch_loss"], slack_s=change["slack"],
-        snaps=int(round(change["snaps"])), snap_loss_J=change["snap_loss"], winch_limit_s=change["limit"],
-        line_loss_J=change["line_loss"],
-        winch_demand_max=demand if math.isfinite(demand) else 0.0,
-    )
+    ch = cols["changes"]
+    said = {}
+
+    def described(obj):
+        key = id(obj)
+        if key not in said:
+            said[key] = obj.describe()
+        return said[key]
+
+    records = []
+    for i, ph in enumerate(phases):
+        beta = ph.bridle.fixed_beta_rad
+        y = cols["y_end"][i]
+        demand = cols["demand"][i]
+        t0, t1 = cols["t_start"][i], cols["t_end"][i]
+        records.append(frozen_record(PhaseRecord, {
+            "index": i, "name": ph.name, "cycle": ph.cycle, "set": ph.set, "bridle": described(ph.bridle),
+            "beta_deg": None if beta is None else math.degrees(beta), "reel_speed_m_s": float(ph.reel_speed_m_s),
+            "end_condition": described(ph.end), "outcome": OUTCOMES[codes[i]][0],
+            "t_start_s": t0, "t_end_s": t1, "duration_s": t1 - t0,
+            "energy_J": cols["energy"][i], "energy_thesis_J": cols["energy_thesis"][i],
+            "tension_min_N": cols["tension_min"][i] if tether else None,
+            "tension_max_N": cols["tension_max"][i] if tether else None,
+            "negative_tension_s": cols["negative_s"][i],
+            "alpha_max_deg": math.degrees(cols["alpha_max"][i]),
+            "theta_end_deg": math.degrees(y[Y_THETA]), "theta_dot_end_rad_s": y[Y_THETA_DOT],
+            "length_end_m": y[Y_LENGTH],
+            "steps": int(cols["steps"][i]), "rhs_evaluations": int(cols["rhs"][i]),
+            "electrical_energy_J": ch["electrical"][i], "winch_loss_J": ch["winch_loss"][i],
+            "slack_s": ch["slack"][i], "snaps": int(round(ch["snaps"][i])), "snap_loss_J": ch["snap_loss"][i],
+            "winch_limit_s": ch["limit"][i],
+            "winch_demand_max": demand if math.isfinite(demand) else 0.0,
+            "line_loss_J": ch["line_loss"][i],
+        }))
+    return records
 
 
 def _failure(i, ph, code, out, plan):

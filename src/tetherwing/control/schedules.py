@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Tuple
 
+from ..records import frozen_record
 from .bridle import as_law
 from .end_conditions import DurationElapses, LengthReaches, ThetaDotReaches, ThetaReaches
 from .phases import DEFAULT_MAX_DURATION_S, Phase
@@ -139,13 +140,17 @@ def reeling_sets(strokes, retraction_beta_rad, retraction_speed_m_s, retraction_
     phases = []
     segments = []
     reel_out = strokes[1].reel_speed_m_s if strokes[1].reel_speed_m_s > 0 else None
+    # each stroke's name, law and end once: a cycle's phases differ only in their cycle and set numbers, and are
+    # made without Phase's __init__ (records.frozen_record; every field in Phase's order)
+    made = [(f"phase {k} ({reel_label(sp.reel_speed_m_s)})", as_law(sp.beta_rad), ThetaReaches(sp.end_theta_rad),
+             sp.reel_speed_m_s) for k, sp in enumerate(strokes, start=1)]
     for s in range(1, sets + 1):
         first = len(phases)
         for c in range(1, cycles_per_set + 1):
-            for k, sp in enumerate(strokes, start=1):
-                phases.append(Phase(f"phase {k} ({reel_label(sp.reel_speed_m_s)})", as_law(sp.beta_rad),
-                                    ThetaReaches(sp.end_theta_rad), sp.reel_speed_m_s, max_duration_s,
-                                    cycle=c, set=s))
+            phases += [frozen_record(Phase, {"name": name, "bridle": law, "end": end, "reel_speed_m_s": reel,
+                                             "max_duration_s": max_duration_s, "cycle": c, "set": s,
+                                             "reel_feedback": None})
+                       for name, law, end, reel in made]
         phases += retraction(retraction_beta_rad, retraction_speed_m_s, retraction_length_m, retraction_end,
                              retraction_duration_s, max_duration_s, s, reel_out)
         segments.append(Segment("set", s, first, len(phases) - 1))

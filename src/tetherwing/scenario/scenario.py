@@ -11,8 +11,8 @@ from typing import Any, Mapping
 from ..errors import InputError, named, shown
 from ..io import format_value, load_yaml, read_user_text
 from ..io.yaml_text import place
-from .schema import (MAX_LIST, REQUIRED, SCHEDULES, SYSTEM_SECTIONS, TOP, Field, is_finite_number, list_fields,
-                     schema_names, sections_for)
+from .schema import (MAX_LIST, REQUIRED, SCHEDULES, SYSTEM_SECTIONS, TOP, Field, bare_keys, field_index, is_finite_number,
+                     list_fields, schema_names, sections_for)
 
 TOP_KEYS = {f.key: f for f in TOP}
 STRUCTURAL = ("system", "schedule.kind")  # keys that change which sections and keys a scenario has
@@ -188,7 +188,7 @@ class Scenario:
                 raise InputError(f"{sec}.{_bare(leaf)}: unknown key{_suggest(leaf, names)}; {sec} takes "
                                  f"{', '.join(names)}")
             return key
-        hits = [f"{sec}.{f.key}" for sec, fields in sections.items() for f in fields if f.key == key]
+        hits = bare_keys(self.system, self.schedule_kind).get(key, [])
         if len(hits) == 1:
             return hits[0]
         if len(hits) > 1:
@@ -248,11 +248,10 @@ class Scenario:
         for f in TOP:
             if f.key in changed:
                 data[f.key] = _checked(data, f.key, f, changed[f.key])
-        for name, fields in self.sections().items():
-            for f in fields:
-                full = f"{name}.{f.key}"
-                if full in changed:
-                    data[name][f.key] = _checked(data[name], full, f, changed[full])
+        index = field_index(self.system, self.schedule_kind)
+        for full in sorted((k for k in changed if k in index), key=lambda k: index[k][0]):
+            _, name, f = index[full]
+            data[name][f.key] = _checked(data[name], full, f, changed[full])
         from .checks import check_consistency
         check_consistency(data)
         new = type(self).__new__(type(self))

@@ -6,6 +6,7 @@ the generated parameter reference (docs/parameters.md) all read it.
 
 from __future__ import annotations
 
+import functools
 import math
 
 from ..components import EFFECTS
@@ -400,6 +401,24 @@ def sections_for(system, schedule_kind):
     return out
 
 
+@functools.lru_cache(maxsize=None)
+def field_index(system, schedule_kind):
+    """{``section.key``: (position, section, Field)} of a system and schedule kind, in the schema's order (computed
+    once: a sweep point's updates are checked in this order, as a full validation meets them)."""
+    every = [(sec, f) for sec, fields in sections_for(system, schedule_kind).items() for f in fields]
+    return {f"{sec}.{f.key}": (k, sec, f) for k, (sec, f) in enumerate(every)}
+
+
+@functools.lru_cache(maxsize=None)
+def bare_keys(system, schedule_kind):
+    """{key: [``section.key``, ...]} of every key name of a system and schedule kind, sections in the schema's
+    order (``Scenario.resolve_key`` reads a bare key here)."""
+    out = {}
+    for full, (_, sec, f) in field_index(system, schedule_kind).items():
+        out.setdefault(f.key, []).append(full)
+    return out
+
+
 def schema_names():
     """Every name the schema defines: sections, keys (bare and dotted), systems, schedule kinds and choices.
 
@@ -433,11 +452,19 @@ def resolved(data):
     angle of the boom, the retraction length, ...): building and cross-key checks read this.
     """
     out = {k: (dict(v) if isinstance(v, dict) else v) for k, v in data.items()}
-    for name, fields in sections_for(data["system"], data["schedule"]["kind"]).items():
-        for f in fields:
-            if f.derive is not None and out[name][f.key] is None:
-                out[name][f.key] = f.derive(out)
+    for name, f in _derived_fields(data["system"], data["schedule"]["kind"]):
+        if out[name][f.key] is None:
+            out[name][f.key] = f.derive(out)
     return out
+
+
+@functools.lru_cache(maxsize=None)
+def _derived_fields(system, schedule_kind):
+    """(section, field) of every derived field of a system and schedule kind, in the schema's order (``resolved``
+    derives them in it: a derivation may read one derived before it); computed once, not at each of a sweep
+    point's three calls."""
+    return tuple((name, f) for name, fields in sections_for(system, schedule_kind).items() for f in fields
+                 if f.derive is not None)
 
 
 def is_finite_number(x):
