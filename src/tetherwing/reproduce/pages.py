@@ -400,6 +400,9 @@ def bench_tables():
     return "\n".join(lines + checks)
 
 
+MULTIPLIER_ZERO = 1e-7  # a Floquet multiplier below this is shown as ~0: the finite differences' resolution
+
+
 @block("periodic-orbits")
 def periodic_orbits():
     """``tw.analyze`` of the presets with a periodic orbit: the table of README "Periodic orbits"."""
@@ -415,7 +418,7 @@ def periodic_orbits():
         for coord, x in zip(o["coordinates"], o["fixed_point"]):
             point.append(f"θ = {math.degrees(x):.2f}°".replace("-", "−") if coord == "theta_rad"
                          else f"θ̇ = {x:.4g} rad/s")
-        mult = ", ".join("~0" if m["abs"] < 1e-7 else f"{m['abs']:.2g}" for m in o["multipliers"])
+        mult = ", ".join("~0" if m["abs"] < MULTIPLIER_ZERO else f"{m['abs']:.2g}" for m in o["multipliers"])
         unit = "cycles" if o["coordinates"] == ["theta_dot_rad_s"] else "sets"
         lines.append(f"| `{name}` | {o['verdict']} | {', '.join(point)} | {o['period_s']:.2f} s | "
                      f"{o['average_power_W']:.4g} W | {mult} | {o['contraction_observed']:.2g} | "
