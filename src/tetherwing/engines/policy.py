@@ -23,6 +23,8 @@ engine inlines and the scipy engine calls:
 Each engine keeps only what is its own: its steps, its dense output, locating a crossing on it.
 """
 
+import numpy as np
+
 from ..physics import PhaseSpec, mode_outcome, mode_residual, rhs_at, settle_after, settle_mode, switch_mode
 from ..physics.jit import allocating, kernel
 from ..physics.laws import known_law
@@ -155,7 +157,7 @@ def begin_phase(t, y, model, phase, end_kind, end_value, opts, dydt, aux):
     """The start of a phase at (t, y): the mode settled (``y`` changed in place), dy/dt and the outputs there in
     ``dydt`` and ``aux``, and (verdict, stroke sign, right-hand-side evaluations): ``OUTCOME_NOT_RUN`` to integrate,
     else the outcome reached at once (``rules.start_check``)."""
-    rhs_at(t, y, model, phase, -1, dydt, aux)
+    rhs_at(t, y, model, phase, np.int64(-1), dydt, aux)
     n_rhs = 1
     if not known_law(phase.law):
         return OUTCOME_UNKNOWN_LAW, 1.0, n_rhs
@@ -163,7 +165,7 @@ def begin_phase(t, y, model, phase, end_kind, end_value, opts, dydt, aux):
     if ended != OUTCOME_NOT_RUN:
         return ended, 1.0, n_rhs
     if settle_mode(t, y, model, phase, aux):  # e.g. a taut tether whose tension is negative goes slack
-        rhs_at(t, y, model, phase, -1, dydt, aux)
+        rhs_at(t, y, model, phase, np.int64(-1), dydt, aux)
         n_rhs += 1
     verdict, sign = start_check(model.kind, end_kind, end_value, phase.reel_speed, y[Y_THETA], y[Y_THETA_DOT],
                                 y[Y_LENGTH], dydt[Y_THETA_DOT], model.params[P_MIN_LENGTH], opts.rest_theta_dot,
@@ -204,5 +206,5 @@ def cross_knot(t, y, model, phase, dydt, aux):
     changed (a step of the wind makes alpha and the tension jump: a taut tether may go slack; y changed in place).
     dy/dt and the outputs at (t, y) in ``dydt``, ``aux``."""
     phase = PhaseSpec(phase.law, phase.law_params, phase.reel_speed, phase.wind + 1, phase.split, phase.reel)
-    rhs_at(t, y, model, phase, -1, dydt, aux)
+    rhs_at(t, y, model, phase, np.int64(-1), dydt, aux)
     return phase, settle_mode(t, y, model, phase, aux)

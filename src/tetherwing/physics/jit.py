@@ -14,6 +14,12 @@ its parts), so that the stage loops of the integrator compile to one function.
 All three use numpy's error model: a float division by zero gives inf or nan, as in IEEE
 arithmetic, instead of raising ZeroDivisionError out of compiled code (Python's model). A
 non-finite state is then a named failure of the run (``non_finite``), never a traceback.
+
+A constant passed to a compiled function is typed as a literal (``Literal[int](-1)``, ``Literal[bool](True)``,
+a module constant too), and numba compiles the callee once more for it: the right-hand side twice cost some
+10 s of the cold start. Call sites pass such constants as ``np.int64(...)`` or ``np.bool_(...)``, which are typed
+as plain int64 and bool, so that every caller shares one compilation; a literal is kept where its own copy
+pays at run time (the tension search's residual, ``engines.compiled.measures``).
 """
 
 from numba import njit

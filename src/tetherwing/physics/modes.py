@@ -31,6 +31,8 @@ In a vertical plane the wing reaching the ground (its height z = h + r sin theta
 run with the outcome ``mode_outcome`` names (``ground``), through the event policy (``engines.policy``).
 """
 
+import numpy as np
+
 from .added_mass import chord_normal
 from .gravity import ground_residual
 from .jit import kernel
@@ -159,7 +161,7 @@ def settle_after(k, t, y, model, phase, aux):
     if k != M_SNAP or model.slots[S_SLACK] < 0:
         return False
     if aux[A_TAUT_TENSION] < -SNAP_PUSH_TOL * (1.0 + abs(aux[A_LIFT]) + abs(aux[A_DRAG])):
-        switch_mode(M_SLACKEN, t, y, model, phase)
+        switch_mode(np.int64(M_SLACKEN), t, y, model, phase)
         return True
     return False
 
@@ -168,7 +170,7 @@ def settle_after(k, t, y, model, phase, aux):
 def settle_mode(t, y, model, phase, aux):
     """Bring the mode in line with the state at a phase's start (``aux`` at (t, y)): a taut tether whose
     tension is negative goes slack at once. Returns whether it switched."""
-    if model.slots[S_SLACK] >= 0 and mode_residual(M_SLACKEN, y, model, aux) < 0.0:
-        switch_mode(M_SLACKEN, t, y, model, phase)
+    if model.slots[S_SLACK] >= 0 and mode_residual(np.int64(M_SLACKEN), y, model, aux) < 0.0:
+        switch_mode(np.int64(M_SLACKEN), t, y, model, phase)
         return True
     return False

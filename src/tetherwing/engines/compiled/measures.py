@@ -21,6 +21,8 @@ def _tension_at(x, t, h, y, model, phase, piece, work):
 def _tension_extremum(sign, a, b, x, v_x, t, h, y, model, phase, piece, watch, work):
     """Extremum of T (sign +1: maximum, -1: minimum) on [a, b] inside the step [t, t + h], by Brent's minimisation
     of -sign * T (``events.brent_min``) from x (value ``v_x``). Returns (T there [N], evaluations)."""
+    # R_TENSION as a literal on purpose (physics.jit): its own copy of brent_min, with the residual's dispatch on k
+    # folded away, runs the thesis path 3 % faster than the shared one
     _, fx, evals = brent_min(R_TENSION, -sign, a, b, x, -sign * v_x, t, h, y, model, phase, piece, watch, work)
     return -sign * fx, evals
 

@@ -117,7 +117,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         out_f[i, F_TENSION_MAX] = tension0
         out_f[i, F_ALPHA_MAX] = abs(alpha0)
         out_f[i, F_NEGATIVE_S] = 0.0
-        _close(i, t, y, energy0, verdict, 0, n_rhs, out_f, out_i, out_y)
+        _close(i, t, y, energy0, verdict, np.int64(0), n_rhs, out_f, out_i, out_y)
         return t, verdict == OUTCOME_COMPLETED, buf, count
 
     watch, split, pc = phase_rules(t, y, model, phase, end_kind, end_value, sign, opts)
@@ -125,7 +125,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
     tension = work.aux[A_TENSION]
     n_rhs += 1
     modes = has_modes(model)
-    residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
+    residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, np.bool_(True))
     watch_tension = model.kind == SYSTEM_TETHER
     t_limit = time_limit(t, end_kind, end_value, max_duration)
     # thesis metric: trapezoid on linspace(t_start, thesis_t_final, thesis_samples) before the end, then the end
@@ -171,7 +171,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             rhs_at(t, y, model, phase, pc, f, work.aux)
             n_rhs += 1
             tension = work.aux[A_TENSION]
-            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
+            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, np.bool_(True))
             rate0 = alpha_rate(t, y, f, h, model, phase, work) if split else 0.0
             continue
         # -- one step under scipy's step-size control
@@ -286,7 +286,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             bounces = 0
             n_ctrl = controlled_states(y, model, opts.n_controlled, opts.n_controlled_taut)
             tension = work.aux[A_TENSION]
-            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
+            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, np.bool_(True))
             for k in range(R_MODE, N_RES):  # the mode just entered starts on its boundary
                 work.r0[k] = max(work.r0[k], 0.0)
             if record:
@@ -336,12 +336,12 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         if window_end >= 0 and t >= window_end and t < t_limit:
             window_end = -1.0
             bounces = 0
-            split = True
+            split = np.bool_(True)  # not a literal: residuals below would compile again for it
             pc = current_segment(t, y, model, phase)
             t_piece = t
             rhs_at(t, y, model, phase, pc, f, work.aux)
             n_rhs += 1
-            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, True)
+            residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, np.bool_(True))
             rate0 = alpha_rate(t, y, f, h, model, phase, work)
         elif t >= t_limit:
             verdict = limit_outcome(end_kind, end_value, max_duration)
