@@ -5,7 +5,9 @@ Truth: the thesis text (Table B.1) and the definition of periodic linear interpo
 
 import csv
 import math
+import re
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -44,9 +46,12 @@ def test_shipped_table_matches_thesis_rows():
 def test_3d_columns_are_2d_columns_shifted_by_one_row():
     """Why the model uses cl/cd plus induced drag: Table B.1's CL/CD are cl/cd one row later."""
     rows = _table()
-    for a, b in zip(rows[:-1], rows[1:]):
+    pairs = list(zip(rows[:-1], rows[1:]))
+    for a, b in pairs:
         assert float(a["CL"]) == float(b["cl"])
         assert float(a["CD"]) == float(b["cd"])
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    assert re.search(r"checked for all\s+(\d+) pairs by `tests/test_polar.py`", readme).group(1) == str(len(pairs))
 
 
 def test_nodes_reproduced_exactly(polar):

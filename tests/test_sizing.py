@@ -76,3 +76,28 @@ def test_the_realistic_presets_are_what_the_sizing_script_writes(name):
         for key, value in expected.data[section].items():
             assert shipped.data[section][key] == pytest.approx(value, rel=1e-12) if isinstance(value, float) \
                 else shipped.data[section][key] == value, f"{section}.{key}"
+
+
+def _as_written(value, text):
+    """``value`` rounded to the significant digits of ``text`` (a number as a page writes it)."""
+    digits = len(text.replace(".", "").lstrip("0"))
+    return float(f"{value:.{digits}g}")
+
+
+@pytest.mark.parametrize("pattern, value", [
+    (r"at its 4 kN rated force, ([\d.]+) MPa", DELFT.working_stress_Pa / 1e6),
+    (r"Coulomb friction ([\d.]+) F_r", DELFT.coulomb_friction_N / DELFT.rated_force_N),
+    (r"viscous friction ([\d.]+) F_r / v_r", DELFT.viscous_friction_N_s_m * DELFT.rated_speed_m_s / DELFT.rated_force_N),
+    (r"power ([\d.]+) F_r v_r", DELFT.rated_power_W / (DELFT.rated_force_N * DELFT.rated_speed_m_s)),
+    (r"M = ([\d.]+) s × F_r / v_r", DELFT.time_constant_s),
+    (r"the drum radius ([\d.]+) d", DELFT.drum_radius_m / DELFT.tether_diameter_m),
+    (r"that is ([\d.]+) kg at the\s+tether", DELFT.drum_mass_kg),
+])
+def test_the_reference_ratios_docs_realistic_states_are_the_references(pattern, value):
+    """docs/realistic.md's sizing rule states the reference station's working stress and ratios: each is what the
+    reference's published numbers give, to the digits written."""
+    import re
+
+    page = (Path(__file__).resolve().parents[1] / "docs" / "realistic.md").read_text(encoding="utf-8")
+    written = re.search(pattern, page).group(1)
+    assert float(written) == _as_written(value, written)
