@@ -114,3 +114,13 @@ def test_custom_polar_csv(tmp_path):
     pol = tw.read_polar_csv(p)
     assert pol.section(math.radians(45))[0] == pytest.approx(0.5)
     assert pol.section(math.radians(45 + 360))[0] == pytest.approx(0.5)
+
+
+def test_the_stall_node_docs_optimal_control_names():
+    """docs/optimal-control.md bounds alpha at 15 deg, "Table B.1's last node before its drag jumps fourfold": the
+    table's cd from 15 to 16 deg is 4x to the nearest integer, and no earlier step of cd from 0 deg is as large."""
+    cd = {int(float(r["alpha_deg"])): float(r["cd"]) for r in _table()}
+    page = (Path(__file__).resolve().parents[1] / "docs" / "optimal-control.md").read_text(encoding="utf-8")
+    assert re.search(r"15°: Table B\.1's last node before its drag jumps fourfold", page)
+    assert round(cd[16] / cd[15]) == 4
+    assert all(cd[a + 1] / cd[a] < 2.0 for a in range(0, 15))
