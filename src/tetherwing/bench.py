@@ -273,6 +273,17 @@ def _first_result(env):
     return wall, float(proc.stdout.strip())
 
 
+def _command_time(env):
+    """Seconds of ``tetherwing run rrs`` (the command, as its console script runs it) from launch to exit."""
+    t0 = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "tetherwing.cli.main", "run", "rrs"], env=env, capture_output=True,
+                          text=True)
+    wall = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise RuntimeError(proc.stderr.strip().splitlines()[-1])
+    return wall
+
+
 _HELP = ("import sys, contextlib, io\nfrom tetherwing.cli.main import main\nwith contextlib.redirect_stdout(io.StringIO()):\n"
          "    try:\n        main(['--help'])\n    except SystemExit:\n        pass")
 
@@ -298,13 +309,19 @@ def startup_times(log=print, cold=True, warm_repeats=3):
 
     ``cold``: once with an empty compilation cache (it compiles the engine: about a minute), then
     ``warm_repeats`` times with that cache filled; without ``cold``, the warm start only, on the cache
-    this process uses (filled by the runs before). Returns min, median and max of each.
+    this process uses (filled by the runs before). ``command``: the command ``tetherwing run rrs`` on the filled
+    cache, launch to exit (it ends without the interpreter's teardown, ``cli.main.exit_now``; a script's
+    ``tw.run`` pays it). Returns min, median and max of each.
     """
     out = {}
     with tempfile.TemporaryDirectory(prefix="tetherwing-numba-") as cache:
         env = dict(os.environ, NUMBA_CACHE_DIR=cache) if cold else dict(os.environ)
         runs = {"cold": [_first_result(env)]} if cold else {}
         runs["warm"] = [_first_result(env) for _ in range(warm_repeats)]
+        command = [_command_time(env) for _ in range(max(warm_repeats, 5))]
+    out["command"] = {"process_s": _range(command)}
+    log(f"tetherwing run rrs in a new process, filled cache ({len(command)} runs, min-median-max): "
+        f"{min(command):.2f}-{np.median(command):.2f}-{max(command):.2f} s")
     for label, code in (("help", _HELP), ("import", "import tetherwing")):
         times = [_process_time(code) for _ in range(max(warm_repeats, 5))]
         out[label] = {"process_s": _range(times)}

@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import atexit
+import os
 import sys
+import threading
 
 from importlib import import_module
 
@@ -113,5 +116,31 @@ def main(argv=None):
         return 0
 
 
+def entry():
+    """The ``tetherwing`` command: ``main``, then the process ends (``exit_now``)."""
+    exit_now(main())
+
+
+def exit_now(code):
+    """End the process with ``code`` without the interpreter's teardown where nothing else runs.
+
+    The teardown frees numba's loaded machine code object by object: a quarter of a second after a ``run``,
+    a third of its whole time. The output is flushed and the exit handlers run (``atexit``: temporary
+    directories, logging, multiprocessing's), then ``os._exit``; where another thread or a child process is
+    still alive (nothing of tetherwing's leaves one), the normal exit instead.
+    """
+    code = 0 if code is None else code
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (BrokenPipeError, ValueError):  # a reader that went away (``| head``), or a closed stream
+            pass
+    mp = sys.modules.get("multiprocessing")
+    if threading.active_count() > 1 or (mp is not None and mp.active_children()):
+        sys.exit(code)
+    atexit._run_exitfuncs()
+    os._exit(code)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    entry()

@@ -387,8 +387,14 @@ def bench_tables():
     if h:
         checks.append(row("`tetherwing --help` ≤ 0.25 s", h["process_s"]["median"], f"{h['process_s']['median']:.2f} s",
                           0.25, "the interpreter's start and the command table"))
-    checks.append(row("warm first result of `rrs` ≤ 0.8 s", warm["median"],
-                      f"{warm['median']:.2f} s", 0.8, f"measured to the process's exit; the result itself comes "
+    command = s.get("command")
+    if command:  # the command the target names, then a script's first result
+        med = command["process_s"]["median"]
+        checks.append(row("warm `tetherwing run rrs` ≤ 0.8 s", med, f"{med:.2f} s", 0.8,
+                          "launch to exit, the report printed; it ends without the interpreter's teardown"))
+    checks.append(row("warm first result of `rrs` ≤ 0.8 s" + (" (a script's `tw.run`)" if command else ""),
+                      warm["median"], f"{warm['median']:.2f} s", 0.8,
+                      f"measured to the process's exit, teardown included; the result itself comes "
                       f"{s['warm']['in_process_s']['median']:.2f} s after the interpreter started (numpy, numba, "
                       "loading the cached engine and the run)"))
     if "cold" in s:
