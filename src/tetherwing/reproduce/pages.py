@@ -343,7 +343,8 @@ def bench_tables():
     def row(target, measured, shown, goal, why, better_low=True):
         ok = measured <= goal if better_low else measured >= goal
         factor = measured / goal if better_low else goal / measured
-        return f"| {target} | {shown} | {'met' if ok else f'missed {factor:.2g}x'} | {'' if ok else why} |"
+        digits = 2 if factor >= 1.1 else 3  # a near miss is not "missed 1x"
+        return f"| {target} | {shown} | {'met' if ok else f'missed {factor:.{digits}g}x'} | {'' if ok else why} |"
 
     checks = []
     c = compiled.get("rrs")
