@@ -31,6 +31,10 @@ def test_each_proof_effect_names_as_many_files_as_it_counts(bullet):
         assert (ROOT / "src" / "tetherwing" / f).is_file(), f
 
 
+def test_the_proof_effects_section_is_read():
+    assert len(_bullets("What the proof effects touched (issue 21)")) >= 3  # else the test above has no cases
+
+
 def test_the_readme_threshold_of_a_zero_multiplier_is_the_generators():
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     said = re.search(r"the table's ~0: below ([0-9.e-]+)", readme).group(1)

@@ -25,12 +25,23 @@ def _dispatchers():
                 yield obj
 
 
+def _compiled_signatures(d):
+    """Every signature ``d`` has: compiled in this process, or stored in numba's cache index by the process that
+    compiled it (a caller loaded from the cache never compiles its callees here, so they show none)."""
+    sigs = set(d.signatures)
+    try:
+        sigs |= {key[0] for key in d._cache._cache_file._load_index()}  # numba's private index: {(sig, ...): file}
+    except (AttributeError, OSError, EOFError):
+        pass
+    return sorted(sigs, key=str)
+
+
 def test_no_function_is_compiled_again_for_a_constant():
     for preset in ("rrs", "boom-fixed", "rrs-realistic-tuned"):
         assert tw.run(preset, record=False).completed
     seen = 0
     for d in _dispatchers():
-        sigs = list(d.signatures)
+        sigs = _compiled_signatures(d)
         seen += len(sigs)
         plain = {tuple(types.unliteral(a) for a in sig) for sig in sigs}
         if d.py_func.__name__ not in KEPT:

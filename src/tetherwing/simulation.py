@@ -145,7 +145,7 @@ def _note_held_wind(result, wind, scenario):
 
 def assemble(system, schedule, plan, out, *, engine, metric, name="", record=True, sample_dt=None):
     """Turn an engine's per-phase arrays into a Result."""
-    codes = out.outcome.tolist()
+    codes = out.outcome[:len(schedule.phases)].tolist()  # an engine of one's own might give more
     run = next((i for i, c in enumerate(codes) if c == OUTCOME_NOT_RUN), len(codes))
     ended = next((i for i, c in enumerate(codes[:run]) if c != OUTCOME_COMPLETED), None)
     n = run if ended is None else ended + 1  # the phases run: up to the first that did not complete

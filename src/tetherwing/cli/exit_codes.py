@@ -20,7 +20,10 @@ def fail(message):
     print(f"tetherwing: error: {printable(bounded(message))}", file=sys.stderr)
     return EXIT_BAD_INPUT
 
-COMMON = "2 bad input (one stderr line naming the option or file and what it accepts); 130 interrupted"
+EXIT_NO_OUTPUT = 120  # Python's own status when its output cannot be written
+
+COMMON = ("2 bad input (one stderr line naming the option or file and what it accepts); 120 the output could not "
+          "be written (a full disk); 130 interrupted")
 
 EXIT_CODES = {
     "run": "0 the run completed; 1 it ran but did not complete (the verdict says where and why)",

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import atexit
+import errno
 import os
 import sys
 import threading
@@ -13,7 +14,9 @@ from importlib import import_module
 from .. import __version__
 from ..errors import InputError
 from .commands import COMMANDS, SIMULATING
-from .exit_codes import fail
+from .exit_codes import EXIT_NO_OUTPUT, fail
+
+WRITE_ERRORS = (errno.ENOSPC, errno.EIO, errno.EFBIG, errno.EDQUOT)  # a device that takes no more output
 
 
 _ARGV = []  # the command line being parsed, so that its own text is never quoted back (see _Parser.error)
@@ -114,6 +117,10 @@ def main(argv=None):
         return 130
     except BrokenPipeError:
         return 0
+    except OSError as exc:  # standard output or error on a full or failing device (files are checked by io)
+        if exc.errno not in WRITE_ERRORS:
+            raise
+        return _no_output(exc.errno)
 
 
 def entry():
@@ -125,21 +132,53 @@ def exit_now(code):
     """End the process with ``code`` without the interpreter's teardown where nothing else runs.
 
     The teardown frees numba's loaded machine code object by object: a quarter of a second after a ``run``,
-    a third of its whole time. The output is flushed and the exit handlers run (``atexit``: temporary
-    directories, logging, multiprocessing's), then ``os._exit``; where another thread or a child process is
-    still alive (nothing of tetherwing's leaves one), the normal exit instead.
+    a third of its whole time. The output is flushed, the exit handlers run (``atexit``: temporary
+    directories, logging, multiprocessing's) and what they print is flushed, then ``os._exit``; where another
+    thread or a child process is still alive (nothing of tetherwing's leaves one), or ``code`` is not a status
+    number, the normal exit instead.
     """
     code = 0 if code is None else code
+    mp = sys.modules.get("multiprocessing")
+    if not isinstance(code, int) or threading.active_count() > 1 or (mp is not None and mp.active_children()):
+        sys.exit(code)
+    failed = _flush()
+    atexit._run_exitfuncs()
+    failed = _flush() or failed
+    if failed:
+        code = _no_output(failed) if code == 0 else (_no_output(failed), code)[1]  # the command's own failure stays
+    os._exit(code)
+
+
+def _no_output(error):
+    """Say in one line that the output could not be written (``error``: its errno); the exit status for it."""
+    try:
+        print(f"tetherwing: error: the output could not be written: {os.strerror(error)}", file=sys.stderr,
+              flush=True)
+    except (OSError, ValueError, AttributeError):  # standard error on the failing device too
+        pass
+    return EXIT_NO_OUTPUT
+
+
+def _flush():
+    """Flush standard output and error; the errno where one could not be written (a full disk, an I/O error),
+    else 0. A reader that went away (``| head``) is no error: what is still buffered goes to the null device, as
+    Python's docs advise."""
+    failed = 0
     for stream in (sys.stdout, sys.stderr):
         try:
             stream.flush()
-        except (BrokenPipeError, ValueError):  # a reader that went away (``| head``), or a closed stream
+        except BrokenPipeError:
+            try:
+                null = os.open(os.devnull, os.O_WRONLY)
+                os.dup2(null, stream.fileno())
+                os.close(null)
+            except (OSError, ValueError, AttributeError):
+                pass
+        except (ValueError, AttributeError):  # a closed or absent stream (None): nothing to flush
             pass
-    mp = sys.modules.get("multiprocessing")
-    if threading.active_count() > 1 or (mp is not None and mp.active_children()):
-        sys.exit(code)
-    atexit._run_exitfuncs()
-    os._exit(code)
+        except OSError as exc:
+            failed = failed or exc.errno or errno.EIO
+    return failed
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -188,7 +188,7 @@ class Scenario:
                 raise InputError(f"{sec}.{_bare(leaf)}: unknown key{_suggest(leaf, names)}; {sec} takes "
                                  f"{', '.join(names)}")
             return key
-        hits = bare_keys(self.system, self.schedule_kind).get(key, [])
+        hits = bare_keys(self.system, self.schedule_kind).get(key, ())
         if len(hits) == 1:
             return hits[0]
         if len(hits) > 1:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import functools
 import math
+from types import MappingProxyType
 
 from ..components import EFFECTS
 from ..control.bridle import FALLBACK_LAW, laws_for
@@ -406,7 +407,7 @@ def field_index(system, schedule_kind):
     """{``section.key``: (position, section, Field)} of a system and schedule kind, in the schema's order (computed
     once: a sweep point's updates are checked in this order, as a full validation meets them)."""
     every = [(sec, f) for sec, fields in sections_for(system, schedule_kind).items() for f in fields]
-    return {f"{sec}.{f.key}": (k, sec, f) for k, (sec, f) in enumerate(every)}
+    return MappingProxyType({f"{sec}.{f.key}": (k, sec, f) for k, (sec, f) in enumerate(every)})
 
 
 @functools.lru_cache(maxsize=None)
@@ -416,7 +417,7 @@ def bare_keys(system, schedule_kind):
     out = {}
     for full, (_, sec, f) in field_index(system, schedule_kind).items():
         out.setdefault(f.key, []).append(full)
-    return out
+    return MappingProxyType({key: tuple(hits) for key, hits in out.items()})  # cached: read-only
 
 
 def schema_names():
