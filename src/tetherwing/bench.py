@@ -199,8 +199,6 @@ def tension_maximum_errors(log=print, names=None):
         tight = dataclasses.replace(built.solver, rtol=1e-13, atol=1e-13, tension_points=20)
         ref = simulate(built.system, built.schedule, built.initial, solver=tight, engine="compiled", record=False)
         errors = []
-        # at the preset's tolerance, ten times tighter, and with five times the tension samples a step: an error that
-        # falls with the tolerance and not with the samples is the trajectory's, not the search's
         s = built.solver
         for rtol, points in ((s.rtol, s.tension_points), (s.rtol / 10.0, s.tension_points),
                              (s.rtol, 5 * s.tension_points)):
@@ -259,29 +257,29 @@ def _fmt(seconds):
     return f"{seconds * 1e3:.3f} ms" if seconds < 1 else f"{seconds:.3f} s"
 
 
+def _timed(args, env=None):
+    """(seconds from launch to exit, standard output) of a new interpreter run with ``args``."""
+    t0 = time.perf_counter()
+    proc = subprocess.run([sys.executable, *args], env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if proc.returncode != 0:
+        raise RuntimeError(proc.stderr.strip().splitlines()[-1])
+    return wall, proc.stdout
+
+
 def _first_result(env):
     """A first rrs result in a new process: (seconds from its launch to its exit, seconds from its interpreter's
     start to the result)."""
     code = ("import time; t0 = time.perf_counter(); import tetherwing as tw; "
             "r = tw.run(tw.load_preset('rrs'), engine='compiled', record=False); "
             "print(time.perf_counter() - t0)")
-    t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
-    wall = time.perf_counter() - t0
-    if proc.returncode != 0:
-        raise RuntimeError(proc.stderr.strip().splitlines()[-1])
-    return wall, float(proc.stdout.strip())
+    wall, out = _timed(["-c", code], env)
+    return wall, float(out.strip())
 
 
 def _command_time(env):
     """Seconds of ``tetherwing run rrs`` (the command, as its console script runs it) from launch to exit."""
-    t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-m", "tetherwing.cli.main", "run", "rrs"], env=env, capture_output=True,
-                          text=True)
-    wall = time.perf_counter() - t0
-    if proc.returncode != 0:
-        raise RuntimeError(proc.stderr.strip().splitlines()[-1])
-    return wall
+    return _timed(["-m", "tetherwing.cli.main", "run", "rrs"], env)[0]
 
 
 _HELP = ("import sys, contextlib, io\nfrom tetherwing.cli.main import main\nwith contextlib.redirect_stdout(io.StringIO()):\n"
@@ -290,12 +288,7 @@ _HELP = ("import sys, contextlib, io\nfrom tetherwing.cli.main import main\nwith
 
 def _process_time(code):
     """Seconds of a new interpreter running ``code``, start to exit."""
-    t0 = time.perf_counter()
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    wall = time.perf_counter() - t0
-    if proc.returncode != 0:
-        raise RuntimeError(proc.stderr.strip().splitlines()[-1])
-    return wall
+    return _timed(["-c", code])[0]
 
 
 def _range(values):

@@ -145,7 +145,8 @@ def exit_now(code):
     atexit._run_exitfuncs()
     failed = _flush() or failed
     if failed:
-        code = _no_output(failed) if code == 0 else (_no_output(failed), code)[1]  # the command's own failure stays
+        status = _no_output(failed)
+        code = code or status  # a command that failed keeps its own status
     os._exit(code)
 
 

@@ -52,7 +52,8 @@ def summary(result, scenario=None, max_phase_rows=13):
                 run += f", electrical {_w(result.run_average_power('electrical'))}"
             lines.append(run)
         ratio = result.loyd_ratio()
-        lines.append(f"Loyd ratio: {'–' if ratio is None else format(ratio, '.4f')}  (Loyd limit {_w(result.loyd_limit_W)} at alpha = "
+        shown = "–" if ratio is None else f"{ratio:.4f}"
+        lines.append(f"Loyd ratio: {shown}  (Loyd limit {_w(result.loyd_limit_W)} at alpha = "
                      f"{result.loyd_alpha_deg:.3g} deg, C_L = {result.loyd_lift_coefficient:.4g}, "
                      f"C_D = {result.loyd_drag_coefficient:.4g})")
     else:

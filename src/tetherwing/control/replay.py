@@ -135,8 +135,8 @@ def replay_schedule(table: ReplayTable, periods: int, max_duration_s=DEFAULT_MAX
 
     ``length_gain_per_s`` k > 0: each piece's reel speed gets a feedback of the tether length on the table's,
     l'_cmd = v_k + k (l_ref(theta) - l), l_ref linear in theta between the piece's end knots' ``length_m``
-    (``LengthFeedback``, ``physics.reel``; a piece next to a turn holds their mean): a stroke that a gust lengthens or shortens does not carry its length
-    error into the next period. 0: the table's reel speeds as they are.
+    (``LengthFeedback``, ``physics.reel``; a piece next to a turn holds their mean): a stroke that a gust lengthens
+    or shortens does not carry its length error into the next period. 0: the table's reel speeds as they are.
 
     ``tracking``: each piece holds its angle of attack ``alpha_rad`` by the alpha-tracking law (beta = alpha +
     gamma from the measured inflow angle: a feedback on beta that holds the optimum's alpha where a gust turns

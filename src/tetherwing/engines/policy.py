@@ -26,7 +26,7 @@ Each engine keeps only what is its own: its steps, its dense output, locating a 
 import numpy as np
 
 from ..physics import PhaseSpec, mode_outcome, mode_residual, rhs_at, settle_after, settle_mode, switch_mode
-from ..physics.jit import allocating, kernel
+from ..physics.jit import kernel
 from ..physics.laws import known_law
 from ..physics.layout import (N_MODE_EVENTS, OUTCOME_AT_REST, OUTCOME_COMPLETED, OUTCOME_NOT_RUN,
                               OUTCOME_TETHER_LENGTH, OUTCOME_UNKNOWN_LAW, P_MIN_LENGTH, Y_LENGTH, Y_THETA, Y_THETA_DOT)
@@ -200,7 +200,7 @@ def apply_mode(k, t, y, model, phase, split, dydt, aux):
     return seg, n_rhs
 
 
-@allocating  # reference counted: written when the record it returns held arrays (PhaseSpec has tuples now)
+@kernel
 def cross_knot(t, y, model, phase, dydt, aux):
     """At a knot of the wind at t: the phase record with the wind's next row (from here on), and whether the mode
     changed (a step of the wind makes alpha and the tension jump: a taut tether may go slack; y changed in place).
