@@ -53,6 +53,34 @@ def test_the_optimised_curve_is_feasible_and_not_worse_than_its_start():
     assert again == curve.rows[0]["power_W"]
 
 
+def test_two_workers_give_the_one_worker_rows_from_one_pool(monkeypatch):
+    """The curve's speeds share one pool (its workers start once, not once per speed), and each speed's problem
+    is set up in the workers at its first point there: the rows are those of one worker, bit for bit."""
+    import importlib
+    driver = importlib.import_module("tetherwing.optimize.driver")
+    module = importlib.import_module("tetherwing.optimize.power_curve")
+    started = []
+
+    def counted(workers, *args):
+        started.append(workers)
+        return pool_of(workers, *args)
+
+    pool_of = module.worker_pool
+    monkeypatch.setattr(module, "worker_pool", counted)
+    monkeypatch.setattr(driver, "worker_pool", counted)
+    bounds = {"beta1_deg": (55.0, 75.0), "reel_speed2_m_s": (3.0, 7.0)}
+    one = power_curve(RRS, [9.0, 10.0, 11.0], bounds=bounds, budget=16)
+    two = power_curve(RRS, [9.0, 10.0, 11.0], bounds=bounds, budget=16, workers=2)
+    assert started == [2]
+    assert json.dumps(one.rows) == json.dumps(two.rows)
+    assert all(r["feasible"] for r in two.rows)
+
+
+def test_power_curve_refuses_a_worker_count_before_any_work():
+    with pytest.raises(tw.InputError, match="--workers"):
+        power_curve(RRS, [10.0], bounds={"beta2_deg": (85.0, 100.0)}, workers=10_000)
+
+
 def test_a_resumed_curve_gives_the_same_rows(tmp_path):
     cp = tmp_path / "pc.points.jsonl"
     first = power_curve(RRS, [9.0, 10.0, 11.0], checkpoint=cp)

@@ -12,7 +12,7 @@ from ..errors import SEED_MAX, InputError, max_workers, require_int_in, shown
 from ..progress import progress_bar
 from ..sweep.spec import Axis, check_axes
 from ..sweep.workers import worker_pool
-from .evaluation import Checkpoint, _init, identity, score_many
+from .evaluation import Checkpoint, identity, score_problem
 from .quantities import DEFAULT_OBJECTIVE
 
 METHODS = ("de", "cmaes", "nelder-mead")
@@ -58,25 +58,37 @@ class Optimum:
 
 
 class Evaluator:
-    """Scores batches of points: from the checkpoint when known, else on the worker pool."""
+    """Scores batches of points: from the checkpoint when known, else on the worker pool.
 
-    def __init__(self, init_args, workers, checkpoint, progress, budget):
+    ``pool``: a pool of ``workers`` processes (``sweep.workers.worker_pool``) to use and leave open, so that a
+    caller that solves many problems (a power curve's speeds) starts its workers once: each problem is set up in
+    a worker at its first point there (``evaluation.score_problem``). None starts a pool for this problem where
+    ``workers`` > 1. A batch of one point (a Nelder-Mead step) is scored in this process: a worker would
+    only add the round trip.
+    """
+
+    def __init__(self, init_args, workers, checkpoint, progress, budget, pool=None):
         self.checkpoint = checkpoint
         self.history = []
         self.computed = 0
         self.budget = budget
         self.bar = progress_bar(total=budget, desc="optimize", unit="evaluation", enabled=progress)
-        self.pool = None
-        if workers > 1:
-            self.pool = worker_pool(workers, _init, init_args)
-            self.workers = workers
-        else:
-            _init(*init_args)
+        self.init_args = tuple(init_args)
+        self.pool, self.own_pool, self.workers = pool, False, workers
+        if pool is None and workers > 1:
+            self.pool, self.own_pool = worker_pool(workers), True
 
     def close(self):
         self.bar.close()
-        if self.pool is not None:
+        if self.own_pool:
             self.pool.shutdown()
+
+    def _score(self, pts):
+        if self.pool is None or len(pts) == 1:
+            return score_problem(self.init_args, pts)
+        size = max(1, math.ceil(len(pts) / (4 * self.workers)))
+        chunks = [pts[k:k + size] for k in range(0, len(pts), size)]
+        return [r for part in self.pool.map(score_problem, [self.init_args] * len(chunks), chunks) for r in part]
 
     def best(self):
         return min(self.history, key=lambda r: r["score"]) if self.history else None
@@ -91,13 +103,7 @@ class Evaluator:
                 first.setdefault(tuple(xs[i]), i)
         todo = list(first.values())
         if todo:
-            pts = [xs[i] for i in todo]
-            if self.pool is None:
-                new = score_many(pts)
-            else:
-                size = max(1, math.ceil(len(pts) / (4 * self.workers)))
-                chunks = [pts[k:k + size] for k in range(0, len(pts), size)]
-                new = [r for part in self.pool.map(score_many, chunks) for r in part]
+            new = self._score([xs[i] for i in todo])
             for i, rec in zip(todo, new):
                 self.checkpoint.put(rec)
             self.computed += len(todo)
@@ -177,10 +183,11 @@ def _nelder_mead(evaluator, lower, upper, x0, budget):
 
 def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTIVE, sense="max", constraints=(),
                       method="de", budget=400, seed=0, workers=1, checkpoint=None, resume=False, polish=False,
-                      engine=None, progress=False, de_x0=False):
+                      engine=None, progress=False, de_x0=False, pool=None):
     """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum.
 
-    ``de_x0`` seeds differential evolution's population with the scenario's own values of the keys.
+    ``de_x0`` seeds differential evolution's population with the scenario's own values of the keys;
+    ``pool`` (a ``worker_pool(workers)``) is used, and left open, instead of a pool of this optimisation's own.
     """
     if method not in METHODS:
         raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {shown(method, METHODS)}")
@@ -195,7 +202,7 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTI
                     keys=keys)
     init_args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, list(keys), objective, sense,
                  list(constraints), engine)
-    ev = Evaluator(init_args, workers, cp, progress, budget)
+    ev = Evaluator(init_args, workers, cp, progress, budget, pool)
     try:
         run_method(method, ev, lower, upper, x0, budget, seed, polish, de_x0)
     finally:

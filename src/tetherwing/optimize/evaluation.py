@@ -30,7 +30,8 @@ _STATE = {}
 
 def _init(data, base_dir, keys, objective, sense, constraints, engine):
     _STATE.update(base=Scenario(data, base_dir=base_dir, origin="optimisation base"), keys=keys,
-                  objective=objective, sense=sense, constraints=constraints, engine=engine)
+                  objective=objective, sense=sense, constraints=constraints, engine=engine,
+                  args=(data, base_dir, keys, objective, sense, constraints, engine))
 
 
 def rounded_updates(scenario, keys, values):
@@ -96,6 +97,14 @@ def score_of(completed, objective, sense, constraints, margins, done):
 
 def score_many(xs):
     return [score_point(x) for x in xs]
+
+
+def score_problem(init_args, xs):
+    """``score_many`` of the problem ``init_args`` (``_init``'s arguments), set up in this process where it is
+    not already: a pool that outlives one problem (a power curve's speeds) scores each of them in turn."""
+    if _STATE.get("args") != tuple(init_args):
+        _init(*init_args)
+    return score_many(xs)
 
 
 class Checkpoint:

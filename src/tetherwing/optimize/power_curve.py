@@ -17,11 +17,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List
 
-from ..errors import InputError, named
+from ..errors import InputError, max_workers, named, require_int_in
 from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 from ..progress import progress_bar
 from ..scenario import Scenario, as_scenario
 from ..simulation import run_scenario
+from ..sweep.workers import worker_pool
 from .driver import bound_axes, optimize_scenario
 from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constraint
 
@@ -183,8 +184,8 @@ def _row(speed, result, scenario, keys, values, objective, feasible, reason):
     return row
 
 
-def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget, seed, workers, engine, progress):
-    """(row, updates at the optimum) at one speed."""
+def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget, seed, workers, engine, pool):
+    """(row, updates at the optimum) at one speed, optimised on ``pool`` (the curve's, or None)."""
     try:
         at_speed = base.with_updates({"wind.speed_m_s": speed})
         if keys:
@@ -197,7 +198,7 @@ def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget
         lower, upper = [b[0] for b in bounds], [b[1] for b in bounds]
         opt = optimize_scenario(at_speed, keys, lower, upper, objective=objective, constraints=constraints,
                                 method="de", budget=budget, seed=seed, workers=workers, polish=True, engine=engine,
-                                progress=False, de_x0=True)  # never worse than where it starts
+                                progress=False, de_x0=True, pool=pool)  # never worse than where it starts
         values = list(opt.best["x"])
         try:
             at_speed = at_speed.with_updates(dict(zip(keys, values)))
@@ -264,6 +265,7 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     if QUANTITIES.get(objective, ("",))[0] != "W":
         raise InputError(f"--objective {named(objective, QUANTITIES)}: expected a power quantity [W]: "
                          + ", ".join(k for k, v in QUANTITIES.items() if v[0] == "W"))
+    require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")  # before the pool starts
     cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
     keys, box = [], []
     if bounds:
@@ -278,19 +280,25 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     rows, scenarios, x_start = [], {}, None
     bar = progress_bar(total=len(speeds), desc="power curve", unit="speed", enabled=progress,
                        initial=sum(v in points.done for v in speeds))
-    for speed in speeds:
-        rec = points.done.get(speed)
-        if rec is None:
-            row, updates = _evaluate(speed, scenario, keys, box, x_start, objective, cons, budget, seed, workers,
-                                     engine, progress)
-            rec = {"row": row, "updates": updates}
-            points.put(rec)
-            bar.update(1)
-        row, updates = rec["row"], rec["updates"]
-        rows.append(row)
-        if row["feasible"]:
-            scenarios[speed] = scenario.with_updates({"wind.speed_m_s": speed, **(updates or {})})
-            if keys:
-                x_start = [updates[k] for k in keys]  # the next speed starts from this optimum
-    bar.close()
+    # one pool for every speed: its workers start once, not once per speed
+    pool = worker_pool(workers) if keys and workers > 1 and any(v not in points.done for v in speeds) else None
+    try:
+        for speed in speeds:
+            rec = points.done.get(speed)
+            if rec is None:
+                row, updates = _evaluate(speed, scenario, keys, box, x_start, objective, cons, budget, seed, workers,
+                                         engine, pool)
+                rec = {"row": row, "updates": updates}
+                points.put(rec)
+                bar.update(1)
+            row, updates = rec["row"], rec["updates"]
+            rows.append(row)
+            if row["feasible"]:
+                scenarios[speed] = scenario.with_updates({"wind.speed_m_s": speed, **(updates or {})})
+                if keys:
+                    x_start = [updates[k] for k in keys]  # the next speed starts from this optimum
+    finally:
+        if pool is not None:
+            pool.shutdown()
+        bar.close()
     return PowerCurve(rows, keys, objective, [str(c) for c in cons], scenarios)
