@@ -95,3 +95,50 @@ def test_the_measurement_scripts_refuse_their_ranges_in_one_line_and_write_atomi
     artifacts.write(out, {"x": 1}, time.perf_counter())
     data = json.loads(out.read_text(encoding="utf-8"))
     assert data["x"] == 1 and data["elapsed_s"] >= 0.0
+
+
+def test_the_rate_demand_is_this_code():
+    from tetherwing.reproduce.control_robustness import rate_demand
+    stored, got = DATA["rate_demand"], rate_demand()
+    assert [r["phase"] for r in got["phases"]] == [r["phase"] for r in stored["phases"]]
+    for a, b in zip(got["phases"], stored["phases"]):
+        for key in ("rate_max_deg_s", "deficit_deg", "above_s"):
+            assert a[key] == pytest.approx(b[key], rel=1e-9, abs=1e-12), key
+    # the exact law asks more than the actuator's 90 deg/s in the reel-in strokes: 1 deg is out of reach there
+    assert max(r["deficit_deg"] for r in got["phases"]) / 2 > 1.0
+
+
+def test_a_ramp_faster_than_the_limit_has_the_deficit_of_its_excess():
+    import numpy as np
+    from tetherwing.control.tracking import rate_deficit
+    t = np.linspace(0.0, 3.0, 3001)
+    # still, then 2 rad/s for 1 s, then still: against 0.5 rad/s the excess is 1.5 rad over 1 s
+    beta = np.clip(t - 1.0, 0.0, 1.0) * 2.0
+    rate, deficit, above = rate_deficit(t, beta, 0.5)
+    assert rate == pytest.approx(2.0, rel=1e-9)
+    assert deficit == pytest.approx(1.5, rel=1e-9)
+    assert above == pytest.approx(1.0, abs=2e-3)
+    assert rate_deficit(t, -beta, 0.5)[1] == pytest.approx(1.5, rel=1e-9)  # either sense
+    assert rate_deficit(t, beta, 2.5)[1] == 0.0
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_no_rate_limited_follower_beats_half_the_deficit(seed):
+    """The floor D/2 holds for any bridle held to the rate: here a greedy follower that starts anywhere, with
+    a lead, on random commands."""
+    import numpy as np
+    from tetherwing.control.tracking import rate_deficit
+    rng = np.random.default_rng(seed)
+    t = np.linspace(0.0, 4.0, 801)
+    dt = t[1] - t[0]
+    command = np.cumsum(rng.normal(0.0, 3.0, t.size)) * dt + np.sin(rng.uniform(1, 4) * t) * rng.uniform(0, 2)
+    limit = rng.uniform(0.5, 3.0)
+    _, deficit, _ = rate_deficit(t, command, limit)
+    lead = rng.uniform(0.0, 0.5)
+    ahead = np.interp(t + lead, t, command)
+    b = np.empty_like(t)
+    b[0] = command[0] + rng.uniform(-0.5, 0.5) * deficit
+    for k in range(1, t.size):
+        b[k] = b[k - 1] + np.clip(ahead[k] - b[k - 1], -limit * dt, limit * dt)
+    assert deficit > 0.0  # the commands outrun the limit somewhere
+    assert np.max(np.abs(b - command)) >= deficit / 2 - 1e-12

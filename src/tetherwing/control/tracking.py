@@ -108,3 +108,47 @@ def tracking_error(t, phase, alpha_rad, targets, tolerance_deg=TOLERANCE_DEG, co
             "error_rms_deg": math.degrees(math.sqrt(sq / total)) if total > 0 else math.degrees(err_max),
             "settle_max_s": settle, "within_fraction": inside / total if total > 0 else float(err_max <= tol),
             "unsettled_phases": unsettled}
+
+
+def rate_deficit(t, beta_rad, rate_limit):
+    """How far a bridle held to ``rate_limit`` must fall behind a commanded angle that turns faster.
+
+    Parameters
+    ----------
+    t : ndarray
+        Increasing sample times of one phase [s] (the command continuous between them).
+    beta_rad : ndarray
+        The commanded bridle angle at each sample [rad] (unwrapped, or small steps).
+    rate_limit : float
+        The actuator's largest rate omega_max [rad s⁻¹], > 0.
+
+    Returns
+    -------
+    (float, float, float)
+        The command's largest |d beta / dt| [rad s⁻¹] between samples; the deficit D [rad], the largest
+        integral of (s d beta / dt - omega_max) over an interval of the samples, for either sense s = +-1; the
+        time the command turns faster than omega_max [s].
+
+    Notes
+    -----
+    A bridle b with |b'| <= omega_max that follows a command c has an error e = b - c with
+    e' = b' - c' <= omega_max - c', so e(a) - e(z) >= integral of (c' - omega_max) over any [a, z] (and
+    e(z) - e(a) >= integral of (-c' - omega_max)). Over the interval where that integral is largest (the
+    largest sum of a subarray: Kadane's scan, for each sense), |e(a) - e(z)| >= D, and
+    max(|e(a)|, |e(z)|) >= D / 2, whatever the law: D / 2 is a floor under the largest error of any
+    rate-limited bridle on this command's trajectory (docs/control.md, "Behind the actuator").
+    """
+    t = np.asarray(t, float)
+    dt = np.diff(t)
+    keep = dt > 0.0
+    rate = np.diff(np.asarray(beta_rad, float))[keep] / dt[keep]
+    dt = dt[keep]
+    if rate.size == 0:
+        return 0.0, 0.0, 0.0
+    best = 0.0
+    for sense in (1.0, -1.0):
+        run = 0.0
+        for g in (sense * rate - rate_limit) * dt:
+            run = max(0.0, run + g)
+            best = max(best, run)
+    return float(np.max(np.abs(rate))), float(best), float(np.sum(dt[np.abs(rate) > rate_limit]))

@@ -45,6 +45,34 @@ def tracking_row(updates):
                                       "within_fraction", "unsettled_phases", "phases")}}
 
 
+RATE_SAMPLE_S = 1e-3  # [s] the exact law's run sampled this finely for the rate its bridle turns at
+
+
+def rate_demand():
+    """What the law's exact run asks of a bridle actuator: per tracked phase, the largest rate of the commanded
+    bridle angle [deg s⁻¹], and against the actuator's rate limit (``ACTUATOR``) the time above it [s] and the
+    deficit [deg] (``control.tracking.rate_deficit``: half of it is a floor under any rate-limited bridle's
+    largest error on this trajectory)."""
+    import numpy as np
+
+    from ..control.bridle import AlphaTrackingBridle
+    from ..control.tracking import rate_deficit
+    from ..simulation import run_scenario
+    scenario = load_preset("rrs").with_updates(TRACKING_BASE)
+    res = run_scenario(scenario, sample_dt=RATE_SAMPLE_S)
+    ts = res.timeseries
+    limit = math.radians(ACTUATOR["actuator.max_rate_deg_s"])
+    rows = []
+    for i, ph in enumerate(scenario.build().schedule.phases):
+        if not isinstance(ph.bridle, AlphaTrackingBridle):
+            continue
+        m = np.asarray(ts["phase"]) == i
+        rate, deficit, above = rate_deficit(np.asarray(ts["t_s"])[m], np.asarray(ts["beta_command_rad"])[m], limit)
+        rows.append({"phase": i, "name": ph.name, "rate_max_deg_s": math.degrees(rate),
+                     "deficit_deg": math.degrees(deficit), "above_s": above})
+    return {"sample_dt_s": RATE_SAMPLE_S, "rate_limit_deg_s": ACTUATOR["actuator.max_rate_deg_s"], "phases": rows}
+
+
 def turbulent_scenario(end):
     return load_preset("rrs").with_updates({**ALPHA, "schedule.retraction_end": end})
 
@@ -87,6 +115,7 @@ def compute(seeds=200, workers=2, log=print):
         row = tracking_row(updates)
         log(f"tracking {label}: {row}")
         out["tracking"].append({"case": label, "updates": updates, **row})
+    out["rate_demand"] = rate_demand()
     for end in ENDS:
         for intensity in INTENSITIES:
             r = robustness(turbulent_scenario(end), turbulence_intensity=intensity, seeds=seeds, workers=workers)
@@ -126,6 +155,25 @@ def _header(*columns):
     return ["| " + " | ".join(columns) + " |", "|" + " --- |" * len(columns)]
 
 
+def rate_text(d):
+    """The sentence on the rate the exact law asks of the actuator (``rate_demand``'s figures)."""
+    short = [r for r in d["phases"] if r["deficit_deg"] > 0.0]
+    rates = [r["rate_max_deg_s"] for r in d["phases"]]
+    text = (f"Between the switches too: on the law's exact run (the first row, sampled every "
+            f"{d['sample_dt_s'] * 1e3:g} ms), the commanded bridle angle turns at up to {max(rates):.3g}°/s. ")
+    if not short:
+        return text + f"That is within the actuator's {d['rate_limit_deg_s']:g}°/s in every tracked phase."
+    deficits = [r["deficit_deg"] for r in short]
+    above = [r["above_s"] for r in short]
+    which = " (the reel-in strokes)" if all("reel-in" in r["name"] for r in short) else ""
+    return text + (f"In {len(short)} of its {len(d['phases'])} tracked phases{which} that is faster "
+                   f"than the actuator's {d['rate_limit_deg_s']:g}°/s for {min(above):.2g}-{max(above):.2g} s, a "
+                   f"deficit of {min(deficits):.2g}-{max(deficits):.2g}° (`control.tracking.rate_deficit`). A bridle "
+                   "held to that rate errs by at least half the deficit there, whatever its law, on this trajectory: "
+                   f"{min(deficits) / 2:.2g}° or more, so the 1° target is out of reach away from the switches as "
+                   "well.")
+
+
 def section(data):
     """The page's text: the tracking table and the turbulence table, from the artifact."""
     lines = _header("`rrs`, α-tracking 10°/8°, 1 set", "completed", "power", "largest error",
@@ -136,6 +184,8 @@ def section(data):
                      f"{r['error_max_deg']:.3g}° | {'–' if floor is None else f'{floor:.3g}°'} | "
                      f"{r['error_rms_deg']:.3g}° | {r['settle_max_s']:.3g} s | {100 * r['within_fraction']:.3g} % | "
                      f"{r['steps']} |")
+    if data.get("rate_demand"):
+        lines += ["", rate_text(data["rate_demand"])]
     lines += ["", *_header("`rrs`, α-tracking 10°/8°", "retraction end", "I", "seeds", "completed", "mean", "std",
                            "p5", "p95", "failures")]
     for r in data["turbulence"]:
