@@ -146,3 +146,24 @@ def test_bad_timeseries_options_exit_2(tmp_path, capsys, args, needle):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and needle.format(d=tmp_path) in err[0], err
     assert not list(tmp_path.iterdir())
+
+
+def test_a_step_of_a_few_ulp_interpolates_without_a_division_by_zero():
+    """A step just past an event can be a few ulp long: its recorded node times round onto each other. The
+    interpolant takes them equally spaced (an inf weight made a warning, and NaN between its nodes)."""
+    import warnings
+
+    from tetherwing.sampling import DENSE_POINTS, DenseOutput
+    m = DENSE_POINTS + 2
+    first = np.linspace(0.0, 1.0, m)
+    tiny = 1.0 + np.arange(m) * 1e-16  # rounds to 1.0 and 1.0000000000000002
+    t = np.concatenate([first, tiny[1:]])
+    y = np.column_stack([t ** 2, np.ones_like(t)])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        dense = DenseOutput(t, y, np.zeros(t.size), DENSE_POINTS)
+        assert dense.t0.size == 2
+        values, _ = dense(np.array([0.5, 1.0, 1.0000000000000002]))
+    assert np.all(np.isfinite(values))
+    assert values[0, 0] == pytest.approx(0.25, rel=1e-12)
+    assert np.allclose(values[1:, 0], 1.0, rtol=1e-15, atol=0.0)

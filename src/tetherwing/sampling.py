@@ -94,6 +94,10 @@ class DenseOutput:
         idx = self.rows[:, None] + np.arange(m)[None, :]
         h = (self.t1 - self.t0)[:, None]
         self.x = (t[idx] - self.t0[:, None]) / h if self.rows.size else np.zeros((0, m))
+        # a step of a few ulp (an event just past a step's end) has nodes whose recorded times round onto each
+        # other: its interpolant takes them at their exact places, equally spaced (its states agree to rounding)
+        flat = ~np.all(np.diff(self.x, axis=1) > 0.0, axis=1)
+        self.x[flat] = np.linspace(0.0, 1.0, m)
         diff = self.x[:, :, None] - self.x[:, None, :]
         diff[:, np.arange(m), np.arange(m)] = 1.0
         self.w = 1.0 / diff.prod(axis=2)   # barycentric weights of each step's nodes
