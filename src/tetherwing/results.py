@@ -9,10 +9,13 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict, dataclass, field
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, field, fields
 from typing import Dict, List, Optional
 
 import numpy as np
+
+from .records import frozen_record
 
 # The one default objective of optimize, power-curve and robustness: the electrical average power of the last
 # complete cycle or set, which is the mechanical one where no winch is modelled (exactly the same number)
@@ -86,6 +89,79 @@ class PhaseRecord:
 
     def to_dict(self):
         return asdict(self)
+
+
+PHASE_FIELDS = tuple(f.name for f in fields(PhaseRecord))
+
+
+class PhaseRecords(Sequence):
+    """The phases as run: a sequence of ``PhaseRecord`` kept as columns, one list per field.
+
+    ``column(name)`` reads a field of every phase without making a record (what a sweep's row and an
+    optimiser's score read); indexing or iterating makes the records, once. Equal to a list of the same
+    records (and to another table of them).
+
+    Parameters
+    ----------
+    columns : dict of list or callable
+        Every field of ``PhaseRecord``, in its order, one value per phase: a list, or a function of no arguments
+        that makes it at the first read (a column that few callers read is made only for them).
+    """
+
+    __slots__ = ("_columns", "_records")
+
+    def __init__(self, columns):
+        if tuple(columns) != PHASE_FIELDS:
+            raise ValueError("PhaseRecords: expected a column for every PhaseRecord field, in field order")
+        self._columns = dict(columns)
+        self._records = None
+
+    @classmethod
+    def of(cls, records):
+        """The table of a list of ``PhaseRecord``."""
+        records = list(records)
+        table = cls({name: [getattr(r, name) for r in records] for name in PHASE_FIELDS})
+        table._records = records
+        return table
+
+    def column(self, name):
+        """The field ``name`` of every phase, in order (a list: do not change it)."""
+        values = self._columns[name]
+        if callable(values):
+            values = self._columns[name] = values()
+        return values
+
+    def _made(self):
+        if self._records is None:
+            self._records = [frozen_record(PhaseRecord, dict(zip(PHASE_FIELDS, row)))
+                             for row in zip(*(self.column(name) for name in PHASE_FIELDS))]
+        return self._records
+
+    def __len__(self):
+        return len(self.column("outcome"))
+
+    def __getitem__(self, i):
+        return self._made()[i]
+
+    def __iter__(self):
+        return iter(self._made())
+
+    def __eq__(self, other):
+        if isinstance(other, PhaseRecords):
+            return all(self.column(k) == other.column(k) for k in PHASE_FIELDS)
+        if isinstance(other, list):
+            return self._made() == other
+        return NotImplemented
+
+    def __repr__(self):
+        return repr(self._made())
+
+    def __getstate__(self):
+        return {name: self.column(name) for name in PHASE_FIELDS}
+
+    def __setstate__(self, columns):
+        self._columns = columns
+        self._records = None
 
 
 @dataclass(frozen=True)
@@ -173,7 +249,8 @@ class Result:
     completed : bool
         True when every phase reached its end condition.
     failure : Failure or None
-    phases : list of PhaseRecord
+    phases : PhaseRecords
+        A sequence of ``PhaseRecord`` (``column(name)``: one field of every phase).
     segments : list of SegmentRecord
         Cycles (rigid boom, half cycle) or sets (CLRS/RRS).
     metric : str
@@ -203,7 +280,7 @@ class Result:
     metric: str
     completed: bool
     failure: Optional[Failure]
-    phases: List[PhaseRecord]
+    phases: Sequence
     segments: List[SegmentRecord]
     loyd_limit_W: float
     loyd_alpha_deg: float
@@ -264,18 +341,18 @@ class Result:
         run; None without a slack tether."""
         if not self.effects.get("slack"):
             return None
-        return {"slack_s": float(sum(p.slack_s for p in self.phases)), "snaps": int(sum(p.snaps for p in self.phases)),
-                "snap_loss_J": float(sum(p.snap_loss_J for p in self.phases)),
-                "line_loss_J": float(sum(p.line_loss_J for p in self.phases))}
+        col = self.phases.column
+        return {"slack_s": float(sum(col("slack_s"))), "snaps": int(sum(col("snaps"))),
+                "snap_loss_J": float(sum(col("snap_loss_J"))), "line_loss_J": float(sum(col("line_loss_J")))}
 
     @property
     def winch(self):
         """Time at a limit [s], the largest demand over the limit [-] and the losses [J]; None without a winch model."""
         if not self.effects.get("winch"):
             return None
-        return {"limit_s": float(sum(p.winch_limit_s for p in self.phases)),
-                "demand_max": float(max((p.winch_demand_max for p in self.phases), default=0.0)),
-                "loss_J": float(sum(p.winch_loss_J for p in self.phases))}
+        col = self.phases.column
+        return {"limit_s": float(sum(col("winch_limit_s"))), "demand_max": float(max(col("winch_demand_max"), default=0.0)),
+                "loss_J": float(sum(col("winch_loss_J")))}
 
     @property
     def net_power_metric(self):
@@ -373,7 +450,7 @@ class Result:
         if self.timeseries is None:
             raise ValueError("this result was run with record=False and has no time series")
         frame = pd.DataFrame(self.timeseries)
-        names = [p.name for p in self.phases]
+        names = self.phases.column("name")
         frame.insert(frame.columns.get_loc("phase") + 1, "phase_name",
                      [names[i] if 0 <= i < len(names) else "" for i in frame["phase"]])
         frame.attrs.update(self.metadata())

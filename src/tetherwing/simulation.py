@@ -16,8 +16,7 @@ from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SP
                              LAW_ALPHA, OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_BETA, S_ELECTRICAL, S_LIMIT_TIME,
                              S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, S_WIND_SEEN,
                              STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
-from .records import frozen_record
-from .results import METRICS, Failure, PhaseRecord, Result, SegmentRecord, TensionSummary, UpperBound
+from .results import METRICS, Failure, PhaseRecords, Result, SegmentRecord, TensionSummary, UpperBound
 from .sampling import DENSE_POINTS, check_dt, resample
 
 
@@ -118,7 +117,7 @@ def run_scenario(scenario, *, engine=None, metric="accurate", record=True, sampl
         duration, samples = period
         cap, repeats = max(1, MAX_TILED_SAMPLES // max(samples, 1)), 1
         while repeats < cap:
-            t_end = result.phases[-1].t_end_s if result.phases else 0.0
+            t_end = result.phases.column("t_end_s")[-1] if result.phases else 0.0
             need = math.ceil(t_end / duration * (1 - 1e-12))
             if need <= repeats:
                 break
@@ -136,7 +135,7 @@ def _note_held_wind(result, wind, scenario):
     times = getattr(history, "t_s", None)
     if times is None or not result.phases or getattr(history, "label", "") in ("steps",):
         return
-    end, t_end = float(times[-1]), float(result.phases[-1].t_end_s)
+    end, t_end = float(times[-1]), float(result.phases.column("t_end_s")[-1])
     if t_end > end * (1 + 1e-12) + 1e-12:
         result.wind += (f"; held at its last value from {end:g} s to the run's end at {t_end:.6g} s"
                         + (" (the repeats it would take exceed the samples a series may hold)"
@@ -152,30 +151,33 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
     phases = _phase_records(schedule.phases[:n], codes, _columns(out, plan), system.kind)
     failure = None if ended is None else _failure(ended, schedule.phases[ended], codes[ended], out, plan)
     segments = []
+    col = phases.column
+    outcome, t_start, t_end = col("outcome"), col("t_start_s"), col("t_end_s")
+    energy, energy_thesis, electrical = col("energy_J"), col("energy_thesis_J"), col("electrical_energy_J")
     for seg in schedule.segments:
-        if seg.first >= len(phases):
+        if seg.first >= n:
             break
-        done = seg.last < len(phases) and all(p.outcome == "completed" for p in phases[seg.first:seg.last + 1])
-        part = phases[seg.first:seg.last + 1]
-        t0, t1 = part[0].t_start_s, part[-1].t_end_s
-        e = float(sum(p.energy_J for p in part))
-        e_th = float(sum(p.energy_thesis_J for p in part))
-        e_el = float(sum(p.electrical_energy_J for p in part))
+        done = seg.last < n and all(o == "completed" for o in outcome[seg.first:seg.last + 1])
+        part = slice(seg.first, seg.last + 1)
+        t0, t1 = t_start[seg.first], t_end[part][-1]
+        e = float(sum(energy[part]))
+        e_th = float(sum(energy_thesis[part]))
+        e_el = float(sum(electrical[part]))
         dur = t1 - t0
         ok = done and dur > 0
         drum = _drum_energy(system, plan, out, seg.first), _drum_energy(system, plan, out, seg.last + 1)
         segments.append(SegmentRecord(seg.kind, seg.index, done, t0, t1, dur, e, e_th, e / dur if ok else None,
                                       e_th / dur if ok else None, e_el, e_el / dur if ok else None, *drum))
     alpha, c_l, c_d = system.wing.loyd_point()
-    t_run = phases[-1].t_end_s if phases else 0.0
-    loyd_wind = _loyd_wind(system, plan, out, len(phases), t_run)
+    t_run = t_end[-1] if n else 0.0
+    loyd_wind = _loyd_wind(system, plan, out, n, t_run)
     tension = None
     if system.kind == SYSTEM_TETHER:  # the boom's phases carry no tension
-        lows = [p.tension_min_N for p in phases if math.isfinite(p.tension_min_N)]
-        highs = [p.tension_max_N for p in phases if math.isfinite(p.tension_max_N)]
+        lows = [v for v in col("tension_min_N") if math.isfinite(v)]
+        highs = [v for v in col("tension_max_N") if math.isfinite(v)]
         if lows:
             tmin, tmax = float(min(lows)), float(max(highs))
-            neg = float(sum(p.negative_tension_s for p in phases))
+            neg = float(sum(col("negative_tension_s")))
             tension = TensionSummary(tmin, tmax, neg, tmin if tmin < 0 else None)
     solver = {"engine": engine, "rtol": plan.run.rtol, "atol": plan.run.atol,
               "steps": int(out.n_steps.sum()), "rhs_evaluations": int(out.n_rhs.sum()),
@@ -286,45 +288,48 @@ def _columns(out, plan):
 
 
 def _phase_records(phases, codes, cols, system_kind):
-    """The PhaseRecord of each phase run, in one pass over the engine's columns (``_columns``): a sweep point
-    makes 39, each without PhaseRecord's __init__ (``records.frozen_record``: every field, in its order), and a
-    law's or an end condition's description once however many phases share it."""
+    """The phases run as a ``PhaseRecords``: every PhaseRecord field as a column, made in one pass per field over the
+    engine's columns (``_columns``); a sweep point reads a few columns and makes no record. A law's or an end
+    condition's description is made once however many phases share it."""
+    n = len(phases)
     tether = system_kind == SYSTEM_TETHER
     ch = cols["changes"]
-    said = {}
+    t0, t1 = cols["t_start"][:n], cols["t_end"][:n]
+    y_end = cols["y_end"][:n]
+    none = [None] * n
 
-    def described(obj):
-        key = id(obj)
-        if key not in said:
-            said[key] = obj.describe()
-        return said[key]
+    def described(what):
+        objs = [getattr(ph, what) for ph in phases]
+        said = {id(o): o for o in objs}
+        said = {k: o.describe() for k, o in said.items()}
+        return [said[id(o)] for o in objs]
 
-    records = []
-    for i, ph in enumerate(phases):
-        beta = ph.bridle.fixed_beta_rad
-        y = cols["y_end"][i]
-        demand = cols["demand"][i]
-        t0, t1 = cols["t_start"][i], cols["t_end"][i]
-        records.append(frozen_record(PhaseRecord, {
-            "index": i, "name": ph.name, "cycle": ph.cycle, "set": ph.set, "bridle": described(ph.bridle),
-            "beta_deg": None if beta is None else math.degrees(beta), "reel_speed_m_s": float(ph.reel_speed_m_s),
-            "end_condition": described(ph.end), "outcome": OUTCOMES[codes[i]][0],
-            "t_start_s": t0, "t_end_s": t1, "duration_s": t1 - t0,
-            "energy_J": cols["energy"][i], "energy_thesis_J": cols["energy_thesis"][i],
-            "tension_min_N": cols["tension_min"][i] if tether else None,
-            "tension_max_N": cols["tension_max"][i] if tether else None,
-            "negative_tension_s": cols["negative_s"][i],
-            "alpha_max_deg": math.degrees(cols["alpha_max"][i]),
-            "theta_end_deg": math.degrees(y[Y_THETA]), "theta_dot_end_rad_s": y[Y_THETA_DOT],
-            "length_end_m": y[Y_LENGTH],
-            "steps": int(cols["steps"][i]), "rhs_evaluations": int(cols["rhs"][i]),
-            "electrical_energy_J": ch["electrical"][i], "winch_loss_J": ch["winch_loss"][i],
-            "slack_s": ch["slack"][i], "snaps": int(round(ch["snaps"][i])), "snap_loss_J": ch["snap_loss"][i],
-            "winch_limit_s": ch["limit"][i],
-            "winch_demand_max": demand if math.isfinite(demand) else 0.0,
-            "line_loss_J": ch["line_loss"][i],
-        }))
-    return records
+    # the columns a sweep's row, an optimiser's score and the segments read are made here; the others where read
+    return PhaseRecords({
+        "index": lambda: list(range(n)), "name": lambda: [ph.name for ph in phases],
+        "cycle": lambda: [ph.cycle for ph in phases], "set": lambda: [ph.set for ph in phases],
+        "bridle": lambda: described("bridle"),
+        "beta_deg": lambda: [None if b is None else math.degrees(b) for b in (ph.bridle.fixed_beta_rad for ph in phases)],
+        "reel_speed_m_s": lambda: [float(ph.reel_speed_m_s) for ph in phases],
+        "end_condition": lambda: described("end"),
+        "outcome": [OUTCOMES[c][0] for c in codes[:n]],
+        "t_start_s": t0, "t_end_s": t1, "duration_s": [b - a for a, b in zip(t0, t1)],
+        "energy_J": cols["energy"][:n], "energy_thesis_J": cols["energy_thesis"][:n],
+        "tension_min_N": cols["tension_min"][:n] if tether else none,
+        "tension_max_N": cols["tension_max"][:n] if tether else none,
+        "negative_tension_s": cols["negative_s"][:n],
+        "alpha_max_deg": lambda: [math.degrees(a) for a in cols["alpha_max"][:n]],
+        "theta_end_deg": lambda: [math.degrees(y[Y_THETA]) for y in y_end],
+        "theta_dot_end_rad_s": lambda: [y[Y_THETA_DOT] for y in y_end],
+        "length_end_m": lambda: [y[Y_LENGTH] for y in y_end],
+        "steps": lambda: [int(v) for v in cols["steps"][:n]],
+        "rhs_evaluations": lambda: [int(v) for v in cols["rhs"][:n]],
+        "electrical_energy_J": ch["electrical"][:n], "winch_loss_J": ch["winch_loss"][:n],
+        "slack_s": ch["slack"][:n], "snaps": [int(round(v)) for v in ch["snaps"][:n]],
+        "snap_loss_J": ch["snap_loss"][:n], "winch_limit_s": ch["limit"][:n],
+        "winch_demand_max": lambda: [d if math.isfinite(d) else 0.0 for d in cols["demand"][:n]],
+        "line_loss_J": ch["line_loss"][:n],
+    })
 
 
 def _failure(i, ph, code, out, plan):

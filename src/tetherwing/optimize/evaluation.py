@@ -54,7 +54,7 @@ def score_point(x):
               {st["objective"], *[c.name for c in st["constraints"]], "average_power_W", "loyd_ratio"}}
     obj = values[st["objective"]]
     margins = {str(c): c.margin(values[c.name]) for c in st["constraints"]}
-    done = sum(p.outcome == "completed" for p in res.phases) / max(len(sc.build().schedule.phases), 1)
+    done = sum(o == "completed" for o in res.phases.column("outcome")) / max(len(sc.build().schedule.phases), 1)
     score, feasible = score_of(res.completed, obj, st["sense"], st["constraints"], margins.values(), done)
     rec.update(score=score, objective=None if obj is None else float(obj), feasible=feasible,
                completed=bool(res.completed), margins=margins,

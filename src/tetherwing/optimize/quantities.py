@@ -12,7 +12,7 @@ from ..errors import InputError, named, shown
 def _lengths(result, scenario):
     start = scenario.get("tether.initial_length_m") if scenario.system == "tethered-wing" else scenario.get("length_m")
     # l' is constant inside a phase, so the length's extremes are at phase ends
-    return [start] + [p.length_end_m for p in result.phases]
+    return [start] + result.phases.column("length_end_m")
 
 
 def _seg(result, attr):
@@ -43,13 +43,13 @@ QUANTITIES = {
                            "time with T < 0"),
     "length_min_m": ("m", lambda r, s: min(_lengths(r, s)), "shortest tether length over the run"),
     "length_max_m": ("m", lambda r, s: max(_lengths(r, s)), "longest tether length over the run"),
-    "reel_speed_max_m_s": ("m s⁻¹", lambda r, s: max(abs(p.reel_speed_m_s) for p in r.phases),
+    "reel_speed_max_m_s": ("m s⁻¹", lambda r, s: max(abs(v) for v in r.phases.column("reel_speed_m_s")),
                            "largest reel speed magnitude"),
-    "alpha_max_deg": ("deg", lambda r, s: max(p.alpha_max_deg for p in r.phases),
+    "alpha_max_deg": ("deg", lambda r, s: max(r.phases.column("alpha_max_deg")),
                       "largest |angle of attack| at the solver's steps"),
-    "slack_s": ("s", lambda r, s: sum(p.slack_s for p in r.phases), "time the tether was slack"),
-    "snaps": ("-", lambda r, s: sum(p.snaps for p in r.phases), "times the tether snapped taut"),
-    "winch_limit_s": ("s", lambda r, s: sum(p.winch_limit_s for p in r.phases), "time the winch spent at a limit"),
+    "slack_s": ("s", lambda r, s: sum(r.phases.column("slack_s")), "time the tether was slack"),
+    "snaps": ("-", lambda r, s: sum(r.phases.column("snaps")), "times the tether snapped taut"),
+    "winch_limit_s": ("s", lambda r, s: sum(r.phases.column("winch_limit_s")), "time the winch spent at a limit"),
 }
 
 

@@ -45,6 +45,7 @@ def result_row(result):
     f = result.failure
     last = result.last_complete_segment()
     ten = result.tension
+    col = result.phases.column  # the phases' columns: a row makes no phase record
     return {
         "completed": bool(result.completed),
         "failure_reason": "" if f is None else f.reason,
@@ -60,16 +61,16 @@ def result_row(result):
         "segment_energy_J": float("nan") if last is None else last.energy_J,
         "segment_durations_s": [float(s.duration_s) for s in result.segments],
         "segment_powers_W": [_nan(s.average_power_accurate_W) for s in result.segments],
-        "phase_energies_J": [float(p.energy_J) for p in result.phases],
-        "phase_durations_s": [float(p.duration_s) for p in result.phases],
+        "phase_energies_J": [float(v) for v in col("energy_J")],
+        "phase_durations_s": [float(v) for v in col("duration_s")],
         "tension_min_N": float("nan") if ten is None else ten.min_N,
         "tension_max_N": float("nan") if ten is None else ten.max_N,
         "negative_tension_s": float("nan") if ten is None else ten.negative_duration_s,
         "average_power_electrical_W": _nan(result.average_power("electrical")),
-        "slack_s": float(sum(p.slack_s for p in result.phases)),
-        "snaps": int(sum(p.snaps for p in result.phases)),
-        "snap_loss_J": float(sum(p.snap_loss_J for p in result.phases)),
-        "winch_limit_s": float(sum(p.winch_limit_s for p in result.phases)),
+        "slack_s": float(sum(col("slack_s"))),
+        "snaps": int(sum(col("snaps"))),
+        "snap_loss_J": float(sum(col("snap_loss_J"))),
+        "winch_limit_s": float(sum(col("winch_limit_s"))),
         "steps": int(result.solver["steps"]),
         "rhs_evaluations": int(result.solver["rhs_evaluations"]),
     }
