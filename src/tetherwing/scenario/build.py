@@ -48,7 +48,7 @@ def _effects(d):
 
 def turbulence_period(scenario):
     """(period [s], samples a period) of the scenario's turbulent series; None where the wind is not turbulent."""
-    w = resolved(scenario.data)["wind"]
+    w = scenario.data["wind"]  # model, duration_s and dt_s are never derived: no need to resolve
     if w["model"] != "turbulence":
         return None
     return float(w["duration_s"]), int(round(w["duration_s"] / w["dt_s"]))
@@ -91,9 +91,10 @@ def _wind(w, base_dir, repeats=1):
     return Wind(w["speed_m_s"], w["density_kg_m3"], WIND_MODELS[w["model"]].history(w, base_dir, repeats))
 
 
-def build(scenario, wind_repeats=1) -> Built:
-    """The model objects of a scenario; ``wind_repeats`` repeats a turbulent series (``simulation.run_scenario``)."""
-    d = resolved(scenario.data)
+def build(scenario, wind_repeats=1, resolved_data=None) -> Built:
+    """The model objects of a scenario; ``wind_repeats`` repeats a turbulent series (``simulation.run_scenario``);
+    ``resolved_data``: ``resolved(scenario.data)`` where the caller has it (read, not changed)."""
+    d = resolved(scenario.data) if resolved_data is None else resolved_data
     polar = _polar(d, scenario.base_dir)
     w = d["wing"]
     wing = Wing(mass_kg=w["mass_kg"], span_m=w["span_m"], chord_m=w["chord_m"], polar=polar,

@@ -34,7 +34,8 @@ def _phase_count(d):
 
 
 def _check_reel_speeds(d):
-    """Each phase's reel speed is given once (as a speed or a reeling factor) and lands in range."""
+    """Each phase's reel speed is given once (as a speed or a reeling factor) and lands in range; returns
+    ``resolved(d)``."""
     sched = d.get("schedule", {})
     for k in range(1, 6):
         speed, factor = sched.get(f"reel_speed{k}_m_s"), sched.get(f"reeling_factor{k}")
@@ -44,7 +45,7 @@ def _check_reel_speeds(d):
         if factor is not None and abs(factor * d["wind"]["speed_m_s"]) > 1000.0:
             raise InputError(f"schedule.reeling_factor{k} = {factor:g} at wind.speed_m_s = "
                              f"{d['wind']['speed_m_s']:g} is a reel speed beyond [-1000, 1000] [m s⁻¹]")
-    resolved(d)  # a phase with neither raises here, naming both keys
+    return resolved(d)  # a phase with neither raises here, naming both keys
 
 
 def _law_keys(section, values, law_name, laws, keys, required):
@@ -128,13 +129,15 @@ def _check_replay(sched):
 
 
 def check_consistency(d):
-    """Raise InputError for combinations no run can satisfy, or that would take unreasonable memory or time."""
+    """Raise InputError for combinations no run can satisfy, or that would take unreasonable memory or time.
+
+    Returns ``resolved(d)`` where the checks computed it (a tethered wing's), else None: the builder takes it
+    instead of computing it again."""
     check_wind(d["wind"])
     for effect in effects_for(d["system"]):
         effect.check(d, WIND_MODELS[d["wind"]["model"]])
     _check_bridle(d)
-    if d["system"] == "tethered-wing":
-        _check_reel_speeds(d)
+    full = _check_reel_speeds(d) if d["system"] == "tethered-wing" else None
     sched = d["schedule"]
     kind = sched["kind"]
     n_phases, formula = _phase_count(d)
@@ -142,7 +145,7 @@ def check_consistency(d):
         raise InputError(f"schedule: {formula} = {n_phases} phases; at most {MAX_PHASES} phases per run")
     if d["system"] == "rigid-boom" and kind == "replay":
         _check_replay(sched)
-        return
+        return full
     if d["system"] == "rigid-boom":
         b = d["bridle"]
         nodes = b["table_theta_points"] * b["table_theta_dot_points"]
@@ -158,7 +161,7 @@ def check_consistency(d):
             raise InputError(f"start.theta_deg = {start:g} cannot be reached by construction: the lead-in runs to "
                              f"theta = 0 with the deploy bridle angle, so the start must be negative (in [-180, "
                              f"-{ANGLE_GAP_DEG:g}])")
-        return
+        return full
     tether = d["tether"]
     if not tether["min_length_m"] < tether["initial_length_m"]:
         raise InputError(f"tether.min_length_m = {tether['min_length_m']:g} must be smaller than "
@@ -168,7 +171,7 @@ def check_consistency(d):
         if sched["length_gain_per_s"] > 0.0 and d["winch"]["reel_out_control"] != "speed":
             raise InputError("schedule.length_gain_per_s > 0 needs winch.reel_out_control: speed (the length "
                              "feedback is a speed command; a generator or tension law would ignore it)")
-        return
+        return full
     if kind == "half-cycle":
         if sched["theta_dot_target_rad_s"] == d["start"]["theta_dot_rad_s"]:
             raise InputError("schedule.theta_dot_target_rad_s equals start.theta_dot_rad_s: the reel-in phase "
@@ -176,10 +179,11 @@ def check_consistency(d):
         if sched["theta_dot_final_rad_s"] == sched["theta_dot_target_rad_s"]:
             raise InputError("schedule.theta_dot_final_rad_s equals schedule.theta_dot_target_rad_s: the "
                              "reel-out phase would end before it starts")
-        return
+        return full
     th0 = d["start"]["theta_deg"]
-    full = resolved(d)["schedule"]
-    sw, end, sw2, end2 = (full[k] for k in ("theta_switch_deg", "theta_end_deg", "theta_switch2_deg", "theta_end2_deg"))
+    full_sched = full["schedule"]
+    sw, end, sw2, end2 = (full_sched[k] for k in ("theta_switch_deg", "theta_end_deg", "theta_switch2_deg",
+                                                  "theta_end2_deg"))
     if abs(end - th0) < ANGLE_GAP_DEG:
         raise InputError(f"schedule.theta_end_deg = {end:g} is start.theta_deg = {th0:g}: the deploy stroke has no "
                          f"length (they must differ by at least {ANGLE_GAP_DEG:g} deg)")
@@ -191,7 +195,7 @@ def check_consistency(d):
     if (sw - end2) * (end - th0) <= 0:
         raise InputError(f"schedule.theta_end2_deg = {end2:g} cannot be reached by construction: the next cycle's "
                          f"phase 1 must run from it towards theta_switch_deg = {sw:g} in the deploy direction")
-    if full["reel_speed5_m_s"] == 0.0:
+    if full_sched["reel_speed5_m_s"] == 0.0:
         raise InputError("schedule.reel_speed5_m_s: the retraction phase needs a non-zero reel speed to reach "
                          "its length (a finite number in [-1000, 0) or (0, 1000] [m s⁻¹])")
     how = sched["retraction_end"]
@@ -202,11 +206,12 @@ def check_consistency(d):
         if sched["retraction_length_m"] is not None:
             raise InputError("schedule.retraction_length_m is read by retraction_end: length or balance only; set "
                              "the end or remove the key")
-        return
+        return full
     if sched["retraction_duration_s"] is not None:
         raise InputError("schedule.retraction_duration_s is read by retraction_end: duration only; set the end "
                          "(schedule.retraction_end: duration) or remove the key")
-    target = full["retraction_length_m"]
+    target = full_sched["retraction_length_m"]
     if target <= tether["min_length_m"]:
         raise InputError(f"schedule.retraction_length_m = {target:g} must exceed tether.min_length_m = "
                          f"{tether['min_length_m']:g}")
+    return full

@@ -253,11 +253,11 @@ class Scenario:
             _, name, f = index[full]
             data[name][f.key] = _checked(data[name], full, f, changed[full])
         from .checks import check_consistency
-        check_consistency(data)
+        full = check_consistency(data)
         new = type(self).__new__(type(self))
         new.origin, new.base_dir, new.data = self.origin, self.base_dir, data
         from .build import build
-        new._built = build(new)
+        new._built = build(new, resolved_data=full)  # the checks' resolved data: computed once a point
         return new
 
     def with_reeling_factors(self) -> "Scenario":
