@@ -1,8 +1,8 @@
 """DOP853 in compiled code: one step, its error norm, its dense output, and the first step size.
 
 The same method, error norm and step-size controller as scipy's ``DOP853`` (tableau in
-``engines.dop853_tableau``), for a state of any size (the plan's), with the work arrays of
-``work.Work`` so that a step allocates nothing. Stage s is evaluated at t + C[s] h.
+``engines.dop853_tableau``; its sums written out in ``dop853_sums``), for a state of any size (the plan's),
+with the work arrays of ``work.Work`` so that a step allocates nothing. Stage s is evaluated at t + C[s] h.
 """
 
 import math
@@ -10,18 +10,9 @@ import math
 import numpy as np
 
 from ...physics import rhs, rhs_at
-from ...physics.jit import inlined, kernel
-from ..dop853_tableau import A, B, C, D, E3, E5, N_STAGES, N_STAGES_EXTENDED
-
-
-@inlined
-def stage_state(s, y, h, K, ytmp):
-    """ytmp = y + h sum_j A[s, j] K[j]: the state at which stage s is evaluated."""
-    for i in range(y.shape[0]):
-        acc = 0.0
-        for j in range(s):
-            acc += A[s, j] * K[j, i]
-        ytmp[i] = y[i] + h * acc
+from ...physics.jit import kernel
+from ..dop853_tableau import C, N_STAGES, N_STAGES_EXTENDED
+from .dop853_sums import dense_stage, dense_sums, error_sums, new_state, step_stage
 
 
 @kernel
@@ -39,14 +30,10 @@ def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
     # new state's derivative into K[13] (FSAL) with its outputs in aux1
     for s in range(1, N_STAGES + 1):
         if s < N_STAGES:
-            stage_state(s, y, h, K, work.ytmp)
+            step_stage(s, y, h, K, work.ytmp)
             at, point, aux = t + C[s] * h, work.ytmp, work.aux
         else:
-            for i in range(n):
-                acc = 0.0
-                for j in range(N_STAGES):
-                    acc += B[j] * K[j, i]
-                y_new[i] = y[i] + h * acc
+            new_state(y, h, K, y_new)
             at, point, aux = t + h, y_new, work.aux1
         rhs(at, point, model, phase, piece, K[s], aux)
     for i in range(n):
@@ -54,11 +41,7 @@ def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
     e5 = 0.0
     e3 = 0.0
     for i in range(n_controlled):
-        s5 = 0.0
-        s3 = 0.0
-        for j in range(N_STAGES + 1):
-            s5 += E5[j] * K[j, i]
-            s3 += E3[j] * K[j, i]
+        s5, s3 = error_sums(K, i)
         scale = atol + max(abs(y[i]), abs(y_new[i])) * rtol
         e5 += (s5 / scale) ** 2
         e3 += (s3 / scale) ** 2
@@ -73,7 +56,7 @@ def dense_setup(t, h, y, model, phase, piece, work):
     K = work.K
     F = work.F
     for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
-        stage_state(s, y, h, K, work.ytmp)
+        dense_stage(s, y, h, K, work.ytmp)
         rhs_at(t + C[s] * h, work.ytmp, model, phase, piece, K[s], work.aux)  # called: only where events need it
     f = K[0]
     f_new = work.f1
@@ -83,11 +66,7 @@ def dense_setup(t, h, y, model, phase, piece, work):
         F[0, i] = dy
         F[1, i] = h * f[i] - dy
         F[2, i] = 2.0 * dy - h * (f_new[i] + f[i])
-        for r in range(4):
-            acc = 0.0
-            for j in range(N_STAGES_EXTENDED):
-                acc += D[r, j] * K[j, i]
-            F[3 + r, i] = h * acc
+        dense_sums(K, i, h, F)
 
 
 @kernel
