@@ -58,15 +58,13 @@ def test_two_workers_give_the_one_worker_rows_from_one_pool(monkeypatch):
     is set up in the workers at its first point there: the rows are those of one worker, bit for bit."""
     import importlib
     driver = importlib.import_module("tetherwing.optimize.driver")
-    module = importlib.import_module("tetherwing.optimize.power_curve")
     started = []
 
     def counted(workers, *args):
         started.append(workers)
         return pool_of(workers, *args)
 
-    pool_of = module.worker_pool
-    monkeypatch.setattr(module, "worker_pool", counted)
+    pool_of = driver.worker_pool
     monkeypatch.setattr(driver, "worker_pool", counted)
     bounds = {"beta1_deg": (55.0, 75.0), "reel_speed2_m_s": (3.0, 7.0)}
     one = power_curve(RRS, [9.0, 10.0, 11.0], bounds=bounds, budget=16)

@@ -99,7 +99,7 @@ class PhaseRecords(Sequence):
 
     ``column(name)`` reads a field of every phase without making a record (what a sweep's row and an
     optimiser's score read); indexing or iterating makes the records, once. Equal to a list of the same
-    records (and to another table of them).
+    records, and to another ``PhaseRecords`` of them.
 
     Parameters
     ----------
@@ -118,7 +118,7 @@ class PhaseRecords(Sequence):
 
     @classmethod
     def of(cls, records):
-        """The table of a list of ``PhaseRecord``."""
+        """The ``PhaseRecords`` of a list of ``PhaseRecord``."""
         records = list(records)
         table = cls({name: [getattr(r, name) for r in records] for name in PHASE_FIELDS})
         table._records = records

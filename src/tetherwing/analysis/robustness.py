@@ -20,7 +20,7 @@ from ..io import STDOUT
 from ..scenario import as_scenario
 from ..simulation import run_scenario
 from ..sweep import sweep
-from ..sweep.runner import check_sweep_output
+from ..sweep.runner import check_executor, check_sweep_output
 
 MAX_SEEDS = 100_000
 
@@ -73,7 +73,8 @@ def _stats(frame, steady, objective):
 
 
 def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, lateral=False, workers=1, out=None,
-               resume=False, engine=None, progress=False, extra_files=(), objective=DEFAULT_OBJECTIVE):
+               resume=False, engine=None, progress=False, extra_files=(), objective=DEFAULT_OBJECTIVE,
+               executor="local", scheduler=None):
     """Fly ``scenario`` in ``seeds`` turbulent winds of the given intensity and compare with the steady wind.
 
     Parameters
@@ -86,8 +87,9 @@ def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, l
         sigma_u / V [-], in [0, 1].
     seeds : int
         Realisations, seeds ``first_seed`` .. ``first_seed + seeds - 1``.
-    out, resume, workers, engine, progress
-        As for ``tetherwing.sweep``; ``resume`` needs ``out``.
+    out, resume, workers, engine, progress, executor, scheduler
+        As for ``tetherwing.sweep`` (``executor="dask"`` and a scheduler: the seeds on a Dask cluster);
+        ``resume`` needs ``out``.
     extra_files : sequence of (path, role)
         Files the caller writes beside ``out`` afterwards (the command's histogram), checked with it
         before any work.
@@ -119,6 +121,7 @@ def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, l
         ti = math.nan
     if not (math.isfinite(ti) and 0.0 <= ti <= 1.0):
         raise InputError(f"--turbulence-intensity: expected a finite number in [0, 1], got {shown(turbulence_intensity)}")
+    check_executor(executor, scheduler)
     if resume and out is None:
         raise InputError("--resume needs --out FILE (the rows to continue)")
     if out is not None:
@@ -132,5 +135,5 @@ def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, l
                                        "wind.directions_deg": None, "wind.file": "", "wind.gust_m_s": None,
                                        "wind.direction_change_deg": None})
     frame = sweep(turbulent, {"wind.seed": (first_seed, first_seed + seeds - 1, seeds)}, workers=workers, out=out,
-                  resume=resume, engine=engine, progress=progress)
+                  resume=resume, engine=engine, progress=progress, executor=executor, scheduler=scheduler)
     return Robustness(steady, ti, _stats(frame, steady, objective), frame, objective)

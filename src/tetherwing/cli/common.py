@@ -44,6 +44,14 @@ def add_reeling_factors(parser):
                              "(Scenario.with_reeling_factors)")
 
 
+def add_executor(parser, what="points"):
+    """The ``--executor`` and ``--scheduler`` options of the commands that run many scenarios (``what``)."""
+    from ..sweep.runner import EXECUTORS  # the command's own module imports the runner anyway
+    parser.add_argument("--executor", choices=EXECUTORS, default="local",
+                        help=f"the {what} on local processes (--workers) or on a Dask cluster")
+    parser.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address for --executor dask")
+
+
 def report_stream(*outputs):
     """Where the human-readable report goes: standard error when one of ``outputs`` is standard output."""
     return sys.stderr if STDOUT in outputs else sys.stdout

@@ -9,7 +9,7 @@ from ..errors import InputError
 from ..optimize import METHODS, QUANTITIES, optimize, scenario_path
 from ..optimize.quantities import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..sweep.spec import vary_flag
-from .common import EXIT_INCOMPLETE, EXIT_OK, add_reeling_factors, load_with_overrides
+from .common import EXIT_INCOMPLETE, EXIT_OK, add_executor, add_reeling_factors, load_with_overrides
 from .commands import command_help
 from .exit_codes import epilog
 
@@ -31,6 +31,7 @@ def add_parser(sub):
     p.add_argument("--polish", action="store_true", help="finish with a Nelder-Mead polish from the best point")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1)
+    add_executor(p, "evaluations")
     p.add_argument("--out", metavar="FILE", help="scenario file of the optimum (.yaml); history next to it")
     p.add_argument("--resume", action="store_true", help="replay the evaluations saved next to --out")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
@@ -66,7 +67,8 @@ def main(args):
         res = optimize(scenario, _bounds(args.vary), objective=args.objective,
                        sense="min" if args.minimize else "max", constraints=args.constraint, method=args.method,
                        budget=args.budget, seed=args.seed, workers=args.workers, out=args.out, resume=args.resume,
-                       polish=args.polish, engine=args.engine, progress=not args.quiet)
+                       polish=args.polish, engine=args.engine, progress=not args.quiet, executor=args.executor,
+                       scheduler=args.scheduler)
     b = res.best
     if not res.feasible:
         why = "completed" if not any(r["completed"] for r in res.history) else "completed and met every constraint"

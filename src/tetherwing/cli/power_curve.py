@@ -17,7 +17,7 @@ from ..optimize.quantities import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..power_curve import (annual_energy, curve_summary, parse_rayleigh, parse_weibull, power_curve_document,
                            read_histogram, write_power_curve_yaml)
 from ..sweep.store import _pandas, write_table
-from .common import EXIT_INCOMPLETE, EXIT_OK, add_reeling_factors, load_with_overrides
+from .common import EXIT_INCOMPLETE, EXIT_OK, add_executor, add_reeling_factors, load_with_overrides
 from .optimize import _bounds
 from .commands import command_help
 from .exit_codes import epilog
@@ -46,6 +46,7 @@ def add_parser(sub):
     p.add_argument("--budget", type=int, default=120, help="evaluations per speed (default 120)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1)
+    add_executor(p, "evaluations")
     p.add_argument("--out", metavar="FILE", help="table .csv or .parquet; next to it .awesio.yaml, .png, "
                                                  ".scenarios/ and the checkpoint .points.jsonl")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint next to --out")
@@ -148,7 +149,8 @@ def main(args):
     if args.rated_power is not None:
         constraints.append(f"{args.objective}<={args.rated_power!r}")
     run = dict(bounds=bounds, objective=args.objective, constraints=constraints, budget=args.budget, seed=args.seed,
-               workers=args.workers, resume=args.resume, engine=args.engine, progress=not args.quiet)
+               workers=args.workers, resume=args.resume, engine=args.engine, progress=not args.quiet,
+               executor=args.executor, scheduler=args.scheduler)
     if args.out is not None and args.out in ("", STDOUT):
         raise InputError("--out: expected a .csv or .parquet file name (the curve has files beside it)")
     out = Path(args.out) if args.out is not None else None
@@ -250,7 +252,8 @@ def main_ocp(args):
         return 2
     for flag, given in (("--vary", args.vary), ("--constraint", args.constraint),
                         ("--rated-power", args.rated_power is not None), ("--engine", args.engine is not None),
-                        ("--workers", args.workers != 1), ("--budget", args.budget != 120)):
+                        ("--workers", args.workers != 1), ("--budget", args.budget != 120),
+                        ("--executor", args.executor != "local"), ("--scheduler", args.scheduler is not None)):
         if given:
             raise InputError(f"{flag}: an option of --method schedule (the ocp method optimises every control "
                              "itself under its bounds)")

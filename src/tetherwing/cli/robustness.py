@@ -8,7 +8,7 @@ from ..analysis.robustness import POWER_COLUMNS, robustness
 from ..results import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..engines import ENGINES
 from ..io import atomic_save_figure
-from .common import EXIT_OK, add_reeling_factors, load_with_overrides
+from .common import EXIT_OK, add_executor, add_reeling_factors, load_with_overrides
 from .commands import command_help
 from .exit_codes import epilog
 
@@ -27,6 +27,7 @@ def add_parser(sub):
     p.add_argument("--objective", default=DEFAULT_OBJECTIVE, choices=POWER_COLUMNS,
                    help=f"the average power summarised ({DEFAULT_OBJECTIVE_HELP})")
     p.add_argument("--workers", type=int, default=1)
+    add_executor(p, "seeds")
     p.add_argument("--out", metavar="FILE", help="rows .csv or .parquet (resumable), histogram .png next to it")
     p.add_argument("--resume", action="store_true")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
@@ -42,7 +43,7 @@ def main(args):
     res = robustness(scenario, turbulence_intensity=args.turbulence_intensity, seeds=args.seeds,
                      first_seed=args.first_seed, lateral=args.lateral, workers=args.workers, out=args.out,
                      resume=args.resume, engine=args.engine, progress=not args.quiet, extra_files=figure,
-                     objective=args.objective)
+                     objective=args.objective, executor=args.executor, scheduler=args.scheduler)
     s = res.summary
     steady = "-" if res.steady_power_W is None else f"{res.steady_power_W:.6g} W"
     print(f"{scenario.name}: steady wind {steady}; turbulence intensity {res.turbulence_intensity:g}, "

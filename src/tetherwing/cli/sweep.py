@@ -10,9 +10,9 @@ from ..engines import ENGINES
 
 from ..errors import InputError
 from ..io import atomic_save_figure, check_output_file
-from ..sweep import EXECUTORS, make_spec, parse_vary, read_table, run_sweep
+from ..sweep import make_spec, parse_vary, read_table, run_sweep
 from ..sweep.store import csv_text
-from .common import EXIT_OK, add_reeling_factors, load_with_overrides
+from .common import EXIT_OK, add_executor, add_reeling_factors, load_with_overrides
 from .commands import command_help
 from .exit_codes import epilog
 
@@ -34,8 +34,7 @@ def add_parsers(sub):
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="fixed overrides of the base")
     add_reeling_factors(p)
     p.add_argument("--engine", default=None, choices=sorted(ENGINES), help="integration engine (overrides solver.engine)")
-    p.add_argument("--executor", choices=EXECUTORS, default="local", help="local processes or a Dask cluster")
-    p.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address for --executor dask")
+    add_executor(p)
     p.add_argument("--chunk", type=int, default=16, help="points per task (default 16)")
     p.add_argument("--quiet", action="store_true", help="no progress display")
     p.set_defaults(func=sweep_main)

@@ -17,7 +17,8 @@ from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constra
 
 
 def optimize(scenario, bounds, *, objective=DEFAULT_OBJECTIVE, sense="max", constraints=(), method="de", budget=400,
-             seed=0, workers=1, out=None, resume=False, polish=False, engine=None, progress=False):
+             seed=0, workers=1, out=None, resume=False, polish=False, engine=None, progress=False, executor="local",
+             scheduler=None):
     """Find the parameters that maximise (or minimise) ``objective`` within ``bounds``.
 
     Parameters
@@ -38,6 +39,9 @@ def optimize(scenario, bounds, *, objective=DEFAULT_OBJECTIVE, sense="max", cons
         Evaluations for the method (``polish`` adds up to a quarter more).
     seed : int
         Makes the run reproducible.
+    workers, executor, scheduler
+        The evaluations on ``workers`` local processes, or (``executor="dask"``) on the Dask cluster of
+        ``scheduler`` (an address or a cluster object). The result is the same.
     out : str or Path, optional
         Scenario file of the optimum (YAML); next to it ``.json`` (summary), ``.history.csv``,
         ``.history.png`` and ``.evals.jsonl`` (every evaluation, the checkpoint ``resume`` reads).
@@ -69,7 +73,8 @@ def optimize(scenario, bounds, *, objective=DEFAULT_OBJECTIVE, sense="max", cons
         raise InputError("--out: empty path; expected a scenario file name (.yaml)")
     out = Path(out) if out is not None else None
     run = dict(objective=objective, sense=sense, constraints=cons, method=method, budget=budget, seed=seed,
-               workers=workers, resume=resume, polish=polish, engine=engine, progress=progress)
+               workers=workers, resume=resume, polish=polish, engine=engine, progress=progress, executor=executor,
+               scheduler=scheduler)
     if out is None:
         res = optimize_scenario(sc, keys, lower, upper, checkpoint=None, **run)
     else:

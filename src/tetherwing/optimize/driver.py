@@ -11,6 +11,7 @@ import numpy as np
 from ..errors import SEED_MAX, InputError, max_workers, require_int_in, shown
 from ..progress import progress_bar
 from ..sweep.spec import Axis, check_axes
+from ..sweep.runner import check_executor, dask_client
 from ..sweep.workers import worker_pool
 from .evaluation import Checkpoint, identity, score_problem
 from .quantities import DEFAULT_OBJECTIVE
@@ -57,6 +58,29 @@ class Optimum:
                 "evaluations": self.evaluations, "computed": self.computed}
 
 
+class DaskPool:
+    """A worker pool on a Dask cluster, as ``Evaluator`` uses one (``map``, ``shutdown``): ``scheduler`` an address
+    or a cluster object (``sweep.runner.dask_client``); ``workers`` its threads."""
+
+    def __init__(self, scheduler):
+        self.client = dask_client(scheduler)
+        self.workers = max(1, sum(self.client.nthreads().values()))
+
+    def map(self, fn, *iterables):
+        return self.client.gather(self.client.map(fn, *iterables, pure=False))
+
+    def shutdown(self):
+        self.client.close()
+
+
+def executor_pool(executor, scheduler, workers):
+    """The pool of a many-problem caller (a power curve): a ``DaskPool`` for ``executor="dask"``, a local
+    ``worker_pool`` for more than one worker, else None (this process); ``check_executor`` first."""
+    if executor == "dask":
+        return DaskPool(scheduler)
+    return worker_pool(workers) if workers > 1 else None
+
+
 class Evaluator:
     """Scores batches of points: from the checkpoint when known, else on the worker pool.
 
@@ -74,9 +98,10 @@ class Evaluator:
         self.budget = budget
         self.bar = progress_bar(total=budget, desc="optimize", unit="evaluation", enabled=progress)
         self.init_args = tuple(init_args)
-        self.pool, self.own_pool, self.workers = pool, False, workers
+        self.pool, self.own_pool = pool, False
         if pool is None and workers > 1:
             self.pool, self.own_pool = worker_pool(workers), True
+        self.workers = getattr(self.pool, "workers", workers)  # a Dask pool's: the cluster's threads
 
     def close(self):
         self.bar.close()
@@ -183,12 +208,14 @@ def _nelder_mead(evaluator, lower, upper, x0, budget):
 
 def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTIVE, sense="max", constraints=(),
                       method="de", budget=400, seed=0, workers=1, checkpoint=None, resume=False, polish=False,
-                      engine=None, progress=False, de_x0=False, pool=None):
+                      engine=None, progress=False, de_x0=False, pool=None, executor="local", scheduler=None):
     """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum.
 
     ``de_x0`` seeds differential evolution's population with the scenario's own values of the keys;
-    ``pool`` (a ``worker_pool(workers)``) is used, and left open, instead of a pool of this optimisation's own.
+    ``pool`` (a ``worker_pool(workers)`` or a ``DaskPool``) is used, and left open, instead of a pool of this
+    optimisation's own; without it, ``executor="dask"`` and ``scheduler`` evaluate on a Dask cluster.
     """
+    check_executor(executor, scheduler)
     if method not in METHODS:
         raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {shown(method, METHODS)}")
     require_int_in("--budget", budget, 4, MAX_BUDGET)
@@ -198,16 +225,24 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTI
         raise InputError(f"sense: expected max or min, got {shown(sense, ('max', 'min'))}")
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
           for k, lo, hi in zip(keys, lower, upper)]
-    cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),
-                    keys=keys)
+    own = DaskPool(scheduler) if pool is None and executor == "dask" else None  # connected before any file
+    try:
+        cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),
+                        keys=keys)
+    except BaseException:
+        if own is not None:
+            own.shutdown()
+        raise
     init_args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, list(keys), objective, sense,
                  list(constraints), engine)
-    ev = Evaluator(init_args, workers, cp, progress, budget, pool)
+    ev = Evaluator(init_args, workers, cp, progress, budget, pool if pool is not None else own)
     try:
         run_method(method, ev, lower, upper, x0, budget, seed, polish, de_x0)
     finally:
         ev.close()
         cp.close()
+        if own is not None:
+            own.shutdown()
     best = ev.best()
     return Optimum(list(keys), list(lower), list(upper), method, seed, objective, sense, [str(c) for c in constraints],
                    best, len(ev.history), ev.computed, ev.history)

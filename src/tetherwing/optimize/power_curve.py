@@ -22,8 +22,8 @@ from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 from ..progress import progress_bar
 from ..scenario import Scenario, as_scenario
 from ..simulation import run_scenario
-from ..sweep.workers import worker_pool
-from .driver import bound_axes, optimize_scenario
+from ..sweep.runner import check_executor
+from .driver import bound_axes, executor_pool, optimize_scenario
 from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constraint
 
 MAX_SPEEDS = 1000
@@ -223,7 +223,8 @@ def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget
 
 
 def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIVE, constraints=(), budget=120,
-                seed=0, workers=1, checkpoint=None, resume=False, engine=None, progress=False):
+                seed=0, workers=1, checkpoint=None, resume=False, engine=None, progress=False, executor="local",
+                scheduler=None):
     """The power curve of ``scenario`` at ``speeds_m_s`` [m s⁻¹] (see the module docstring).
 
     Parameters
@@ -241,6 +242,9 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     constraints : sequence of str or Constraint
     budget : int
         Evaluations of the differential evolution per speed (the polish adds up to a quarter).
+    workers, executor, scheduler
+        The evaluations on ``workers`` local processes, or (``executor="dask"``) on the Dask cluster of
+        ``scheduler`` (an address or a cluster object); one pool for every speed. The rows are the same.
     checkpoint : Path, optional
         JSON-lines file of finished speeds; ``resume`` continues from it.
 
@@ -266,6 +270,7 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
         raise InputError(f"--objective {named(objective, QUANTITIES)}: expected a power quantity [W]: "
                          + ", ".join(k for k, v in QUANTITIES.items() if v[0] == "W"))
     require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")  # before the pool starts
+    check_executor(executor, scheduler)
     cons = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
     keys, box = [], []
     if bounds:
@@ -281,7 +286,7 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     bar = progress_bar(total=len(speeds), desc="power curve", unit="speed", enabled=progress,
                        initial=sum(v in points.done for v in speeds))
     # one pool for every speed: its workers start once, not once per speed
-    pool = worker_pool(workers) if keys and workers > 1 and any(v not in points.done for v in speeds) else None
+    pool = executor_pool(executor, scheduler, workers) if keys and any(v not in points.done for v in speeds) else None
     try:
         for speed in speeds:
             rec = points.done.get(speed)

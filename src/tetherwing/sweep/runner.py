@@ -63,10 +63,7 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
     ``executor``. The DataFrame's ``attrs["computed"]`` is the number of points computed by this
     call (the rest were on disk).
     """
-    if executor not in EXECUTORS:
-        raise InputError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {shown(executor, EXECUTORS)}")
-    if scheduler is not None and executor != "dask":
-        raise InputError("--scheduler: a scheduler is for --executor dask; add it, or leave out --scheduler")
+    check_executor(executor, scheduler)
     require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
     require_int_in("--chunk", chunk, 1, MAX_POINTS)
     total = spec.count()
@@ -82,6 +79,35 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
     with exclusive(out):
         store = Store(out, spec.digest(), total, resume)
         return _run(scenario, spec, store, total, columns, workers, executor, scheduler, chunk, progress)
+
+
+def check_executor(executor, scheduler):
+    """Refuse, before any work, an executor that is not one of ``EXECUTORS``, a scheduler without Dask, and Dask
+    without a scheduler or without its extra installed."""
+    if executor not in EXECUTORS:
+        raise InputError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {shown(executor, EXECUTORS)}")
+    if scheduler is not None and executor != "dask":
+        raise InputError("--scheduler: a scheduler is for --executor dask; add it, or leave out --scheduler")
+    if executor != "dask":
+        return
+    try:
+        import distributed  # noqa: F401
+    except ImportError:
+        raise InputError("--executor dask needs the distributed extra: pip install 'tetherwing[distributed]'") \
+            from None
+    if not scheduler:
+        raise InputError("--executor dask needs --scheduler ADDRESS (e.g. tcp://127.0.0.1:8786)")
+
+
+def dask_client(scheduler):
+    """A ``distributed.Client`` of ``scheduler`` (an address, or a cluster object); a one-line InputError where
+    it cannot connect (``check_executor`` first)."""
+    from distributed import Client
+    address = getattr(scheduler, "scheduler_address", scheduler)
+    try:
+        return Client(address, timeout=30)
+    except (OSError, ValueError, TypeError) as exc:
+        raise InputError(f"--scheduler {shown(address)}: cannot connect: {type(exc).__name__}") from None
 
 
 def side_files(out):
@@ -142,18 +168,8 @@ def _run(scenario, spec, store, total, columns, workers, executor, scheduler, ch
 
 
 def _run_dask(batches, args, scheduler, take):
-    try:
-        from distributed import Client, wait
-    except ImportError:
-        raise InputError("--executor dask needs the distributed extra: pip install 'tetherwing[distributed]'") \
-            from None
-    if not scheduler:
-        raise InputError("--executor dask needs --scheduler ADDRESS (e.g. tcp://127.0.0.1:8786)")
-    address = getattr(scheduler, "scheduler_address", scheduler)  # an address, or a cluster object
-    try:
-        client = Client(address, timeout=30)
-    except (OSError, ValueError, TypeError) as exc:
-        raise InputError(f"--scheduler {shown(address)}: cannot connect: {type(exc).__name__}") from None
+    from distributed import wait
+    client = dask_client(scheduler)
     try:
         threads = max(1, sum(client.nthreads().values()))
         _pipeline(lambda batch: client.submit(evaluate_chunk, *args, batch, pure=False), wait, batches, take,

@@ -1,0 +1,67 @@
+"""Every many-run command runs on local processes or on Dask, with the same results (optimize, power-curve,
+robustness; the sweep's own test is in test_sweep.py), and refuses a wrong executor in one line before any work.
+
+Truth: the results do not depend on where an evaluation runs (each is the same deterministic run).
+"""
+
+import json
+
+import pytest
+
+import tetherwing as tw
+from conftest import require
+from tetherwing.analysis.robustness import robustness
+from tetherwing.cli.main import main
+from tetherwing.optimize.power_curve import power_curve
+
+HALF = tw.load_preset("half-cycle")
+
+
+@pytest.mark.slow
+def test_dask_gives_the_local_results():
+    try:
+        import distributed
+    except ImportError:
+        distributed = None
+    require(distributed is not None, "dask.distributed (extra tetherwing[distributed])")
+    bounds = {"beta2_deg": (85.0, 105.0)}
+    local = [tw.optimize(HALF, bounds, budget=12, seed=1, workers=2),
+             power_curve(HALF, [4.0, 5.0], bounds=bounds, budget=8, workers=2),
+             robustness(HALF, turbulence_intensity=0.05, seeds=4, workers=2)]
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl:
+        on = dict(executor="dask", scheduler=cl.scheduler_address)
+        dask = [tw.optimize(HALF, bounds, budget=12, seed=1, **on),
+                power_curve(HALF, [4.0, 5.0], bounds=bounds, budget=8, **on),
+                robustness(HALF, turbulence_intensity=0.05, seeds=4, **on)]
+    assert dask[0].history == local[0].history and dask[0].best == local[0].best
+    assert json.dumps(dask[1].rows) == json.dumps(local[1].rows)
+    assert dask[2].frame.drop(columns="failure_message").equals(local[2].frame.drop(columns="failure_message"))
+    assert dask[2].summary == local[2].summary
+
+
+@pytest.mark.parametrize("command", [
+    ["robustness", "half-cycle", "--seeds", "3"],
+    ["power-curve", "half-cycle", "--wind", "4:5:2", "--vary", "beta2_deg=85:105"],
+    ["optimize", "half-cycle", "--vary", "beta2_deg=85:105", "--budget", "8"],
+    ["sweep", "half-cycle", "--vary", "beta1_deg=0:30:2"],
+])
+@pytest.mark.parametrize("options, message", [
+    (["--executor", "dask"], "--executor dask needs --scheduler ADDRESS"),
+    (["--scheduler", "tcp://127.0.0.1:8786"], "--scheduler: a scheduler is for --executor dask"),
+])
+def test_a_wrong_executor_is_one_line_and_exit_2_before_any_work(command, options, message, capsys, tmp_path,
+                                                                  monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    calls = []
+    monkeypatch.setattr("tetherwing.simulation.simulate", lambda *a, **k: calls.append(1))
+    assert main([*command, *options, "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0]
+    assert calls == [] and list(tmp_path.iterdir()) == []
+
+
+def test_power_curve_by_the_ocp_method_refuses_an_executor(capsys):
+    assert main(["power-curve", "half-cycle", "--wind", "4:5:2", "--method", "ocp", "--executor", "dask",
+                 "--scheduler", "tcp://127.0.0.1:8786", "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "--executor: an option of --method schedule" in err or "needs CasADi and IPOPT" in err  # without the extra
