@@ -142,3 +142,10 @@ def test_no_rate_limited_follower_beats_half_the_deficit(seed):
         b[k] = b[k - 1] + np.clip(ahead[k] - b[k - 1], -limit * dt, limit * dt)
     assert deficit > 0.0  # the commands outrun the limit somewhere
     assert np.max(np.abs(b - command)) >= deficit / 2 - 1e-12
+
+
+def test_the_rate_deficit_refuses_times_that_do_not_increase():
+    import numpy as np
+    from tetherwing.control.tracking import rate_deficit
+    with pytest.raises(ValueError, match="increase strictly"):
+        rate_deficit(np.array([0.0, 1.0, 1.0, 2.0]), np.array([0.0, 0.0, 1.0, 1.0]), 0.5)

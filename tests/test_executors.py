@@ -65,3 +65,21 @@ def test_power_curve_by_the_ocp_method_refuses_an_executor(capsys):
                  "--scheduler", "tcp://127.0.0.1:8786", "--quiet"]) == 2
     err = capsys.readouterr().err
     assert "--executor: an option of --method schedule" in err or "needs CasADi and IPOPT" in err  # without the extra
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("command", [
+    ["power-curve", "half-cycle", "--wind", "4:5:2", "--vary", "beta2_deg=85:105", "--out", "c.csv"],
+    ["sweep", "half-cycle", "--vary", "beta1_deg=0:30:2", "--out", "s.parquet"],
+])
+def test_a_scheduler_out_of_reach_is_one_line_and_leaves_no_file(command, capsys, tmp_path, monkeypatch):
+    try:
+        import distributed  # noqa: F401
+    except ImportError:
+        distributed = None
+    require(distributed is not None, "dask.distributed (extra tetherwing[distributed])")
+    monkeypatch.chdir(tmp_path)
+    assert main([*command, "--executor", "dask", "--scheduler", "tcp://127.0.0.1:1", "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "cannot connect" in err[0]
+    assert list(tmp_path.iterdir()) == []

@@ -250,7 +250,8 @@ class Result:
         True when every phase reached its end condition.
     failure : Failure or None
     phases : PhaseRecords
-        A sequence of ``PhaseRecord`` (``column(name)``: one field of every phase).
+        A sequence of ``PhaseRecord`` (``column(name)``: one field of every phase); a list given is made one.
+        (``dataclasses.asdict`` leaves it as it is: ``to_dict`` is the JSON-ready form.)
     segments : list of SegmentRecord
         Cycles (rigid boom, half cycle) or sets (CLRS/RRS).
     metric : str
@@ -296,6 +297,10 @@ class Result:
     sample_dt_s: Optional[float] = None
     upper_bound: Optional[UpperBound] = None
     alpha_tracking: Optional[Dict[str, float]] = None
+
+    def __post_init__(self):
+        if not isinstance(self.phases, PhaseRecords):  # a list of PhaseRecord, as a caller may give it
+            self.phases = PhaseRecords.of(self.phases)
 
     # -- headline numbers ----------------------------------------------------
     @property

@@ -116,7 +116,7 @@ def rate_deficit(t, beta_rad, rate_limit):
     Parameters
     ----------
     t : ndarray
-        Increasing sample times of one phase [s] (the command continuous between them).
+        Strictly increasing sample times of one phase [s] (the command continuous between them).
     beta_rad : ndarray
         The commanded bridle angle at each sample [rad] (unwrapped, or small steps).
     rate_limit : float
@@ -140,9 +140,9 @@ def rate_deficit(t, beta_rad, rate_limit):
     """
     t = np.asarray(t, float)
     dt = np.diff(t)
-    keep = dt > 0.0
-    rate = np.diff(np.asarray(beta_rad, float))[keep] / dt[keep]
-    dt = dt[keep]
+    if not np.all(dt > 0.0):  # a repeated time would hide a step of the command between its two samples
+        raise ValueError("rate_deficit: the sample times must increase strictly")
+    rate = np.diff(np.asarray(beta_rad, float)) / dt
     if rate.size == 0:
         return 0.0, 0.0, 0.0
     best = 0.0

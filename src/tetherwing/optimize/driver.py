@@ -64,7 +64,11 @@ class DaskPool:
 
     def __init__(self, scheduler):
         self.client = dask_client(scheduler)
-        self.workers = max(1, sum(self.client.nthreads().values()))
+        try:
+            self.workers = max(1, sum(self.client.nthreads().values()))
+        except BaseException:
+            self.client.close()
+            raise
 
     def map(self, fn, *iterables):
         return self.client.gather(self.client.map(fn, *iterables, pure=False))

@@ -6,6 +6,7 @@ import hashlib
 import json
 import math
 import os
+import threading
 from pathlib import Path
 
 from ..errors import InputError
@@ -25,13 +26,29 @@ FEASIBLE_MAX = 1e14
 INFEASIBLE = 1e15
 FAILED = 1e18
 
-_STATE = {}
+# the problems set up in this process, the latest last: (their _problem arguments, their state). A worker of a
+# pool that outlives one problem (a power curve's speeds) or a Dask worker's threads (tasks of several clients at
+# once) each read the state of their own problem; none is shared through a global that another one overwrites
+_PROBLEMS = []
+_PROBLEMS_KEPT = 4
+_LOCK = threading.Lock()
 
 
-def _init(data, base_dir, keys, objective, sense, constraints, engine):
-    _STATE.update(base=Scenario(data, base_dir=base_dir, origin="optimisation base"), keys=keys,
-                  objective=objective, sense=sense, constraints=constraints, engine=engine,
-                  args=(data, base_dir, keys, objective, sense, constraints, engine))
+def _problem(init_args):
+    """The state of the problem ``init_args`` (data, base_dir, keys, objective, sense, constraints, engine): set
+    up once per process, kept among the last few."""
+    init_args = tuple(init_args)
+    with _LOCK:
+        for args, state in _PROBLEMS:
+            if args == init_args:
+                return state
+    data, base_dir, keys, objective, sense, constraints, engine = init_args
+    state = {"base": Scenario(data, base_dir=base_dir, origin="optimisation base"), "keys": keys,
+             "objective": objective, "sense": sense, "constraints": constraints, "engine": engine}
+    with _LOCK:
+        _PROBLEMS.append((init_args, state))
+        del _PROBLEMS[:-_PROBLEMS_KEPT]
+    return state
 
 
 def rounded_updates(scenario, keys, values):
@@ -39,9 +56,9 @@ def rounded_updates(scenario, keys, values):
     return {k: (int(round(v)) if scenario.field(k).type == "int" else v) for k, v in zip(keys, values)}
 
 
-def score_point(x):
-    """Run the base scenario at parameters x; returns a JSON-ready record (score, objective, margins)."""
-    st = _STATE
+def score_point(x, st):
+    """Run the base scenario of the problem ``st`` (``_problem``) at parameters x; returns a JSON-ready record
+    (score, objective, margins)."""
     rec = {"x": [float(v) for v in x]}
     updates = rounded_updates(st["base"], st["keys"], rec["x"])
     try:
@@ -95,16 +112,11 @@ def score_of(completed, objective, sense, constraints, margins, done):
     return float(min(max(score, -FEASIBLE_MAX), FEASIBLE_MAX)), True
 
 
-def score_many(xs):
-    return [score_point(x) for x in xs]
-
-
 def score_problem(init_args, xs):
-    """``score_many`` of the problem ``init_args`` (``_init``'s arguments), set up in this process where it is
-    not already: a pool that outlives one problem (a power curve's speeds) scores each of them in turn."""
-    if _STATE.get("args") != tuple(init_args):
-        _init(*init_args)
-    return score_many(xs)
+    """The records of the points ``xs`` of the problem ``init_args`` (``_problem``), set up in this process where
+    it is not already: a pool that outlives one problem (a power curve's speeds) scores each of them in turn."""
+    st = _problem(init_args)
+    return [score_point(x, st) for x in xs]
 
 
 class Checkpoint:

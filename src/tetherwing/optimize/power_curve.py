@@ -280,14 +280,17 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
         keys, box = [a.key for a in axes], [(a.lo, a.hi) for a in axes]
     identity = {"scenario": scenario.data, "speeds": speeds, "keys": keys, "bounds": box, "objective": objective,
                 "constraints": [str(c) for c in cons], "budget": budget, "seed": seed, "engine": engine}
-    points = _Points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)), resume,
-                     speeds, keys)
-    rows, scenarios, x_start = [], {}, None
-    bar = progress_bar(total=len(speeds), desc="power curve", unit="speed", enabled=progress,
-                       initial=sum(v in points.done for v in speeds))
-    # one pool for every speed: its workers start once, not once per speed
-    pool = executor_pool(executor, scheduler, workers) if keys and any(v not in points.done for v in speeds) else None
+    # one pool for every speed: its workers start once, not once per speed; made (a cluster connected) before the
+    # checkpoint is written, so that a scheduler out of reach leaves no file (a local pool starts its workers at
+    # its first task)
+    pool = executor_pool(executor, scheduler, workers) if keys else None
+    bar = None
     try:
+        points = _Points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)),
+                         resume, speeds, keys)
+        rows, scenarios, x_start = [], {}, None
+        bar = progress_bar(total=len(speeds), desc="power curve", unit="speed", enabled=progress,
+                           initial=sum(v in points.done for v in speeds))
         for speed in speeds:
             rec = points.done.get(speed)
             if rec is None:
@@ -305,5 +308,6 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     finally:
         if pool is not None:
             pool.shutdown()
-        bar.close()
+        if bar is not None:
+            bar.close()
     return PowerCurve(rows, keys, objective, [str(c) for c in cons], scenarios)

@@ -169,9 +169,9 @@ def rate_text(d):
     return text + (f"In {len(short)} of its {len(d['phases'])} tracked phases{which} that is faster "
                    f"than the actuator's {d['rate_limit_deg_s']:g}°/s for {min(above):.2g}-{max(above):.2g} s, a "
                    f"deficit of {min(deficits):.2g}-{max(deficits):.2g}° (`control.tracking.rate_deficit`). A bridle "
-                   "held to that rate errs by at least half the deficit there, whatever its law, on this trajectory: "
-                   f"{min(deficits) / 2:.2g}° or more, so the 1° target is out of reach away from the switches as "
-                   "well.")
+                   "held to that rate that flies this trajectory errs there by at least half the deficit, whatever "
+                   f"its law: {min(deficits) / 2:.2g}° or more, so on it the 1° target is out of reach away from the "
+                   "switches as well (a law that lags flies another trajectory, whose command differs).")
 
 
 def section(data):

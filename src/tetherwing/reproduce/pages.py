@@ -413,13 +413,13 @@ def power_curve_timing():
     s, m, ph = p["speedup"], p["median_s"], p["phases"]
     goal = 3.0
     verdict = "met" if s["median"] >= goal else f"missed {goal / s['median']:.2g}x"
-    return (f"The fixed `power-curve` command (`{p['timed']}`, ≥ 3x faster than before issue 22), timed with "
-            f"`{p['command']}` ({p['date']}, {p['cpus']} CPUs; {p['before']} against {p['after']}, in turn, each run "
-            f"a new process from launch to exit): {m['before']:.2f} s against {m['after']:.2f} s, "
+    return (f"The fixed `power-curve` command (`{p['timed']}`, ≥ 3x faster than before issue 22), timed apart from "
+            f"the run above with `{p['command']}` ({p['date']}, {p['cpus']} CPUs; {p['before']} against {p['after']}, "
+            "in turn, each run a new process from launch to exit): {m['before']:.2f} s against {m['after']:.2f} s, "
             f"{s['median']:.2f}x (pair by pair {s['min']:.2f}-{s['max']:.2f}x), {verdict}. Of one more run of "
             f"{ph['total_s']:.2f} s in a process already started, the search at each speed (differential evolution on the workers) takes "
             f"{ph['search_s']:.2f} s, the Nelder-Mead polish, one evaluation at a time, {ph['polish_s']:.2f} s, the "
-            f"table, the scenarios and the figure {ph['outputs_s']:.2f} s, and the rest (the command's imports, the "
+            f"table, the scenarios and the figure {ph['outputs_s']:.2f} s, and the rest (the command's set-up, the "
             f"workers' start, the runs at the optima) {ph['rest_s']:.2f} s: the polish and the outputs, "
             f"{100 * (ph['polish_s'] + ph['outputs_s']) / ph['total_s']:.0f} % of it, run in one process whatever the "
             "workers.")

@@ -70,15 +70,22 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
     if total > MAX_POINTS:
         raise InputError(f"sweep: {total} points, more than the limit of {MAX_POINTS} per sweep")
     columns = ["point"] + [a.key for a in spec.axes] + list(RESULT_COLUMNS)
-    if out is None:
-        return _run(scenario, spec, None, total, columns, workers, executor, scheduler, chunk, progress)
-    if os.fspath(out) == STDOUT:
+    if out is not None and os.fspath(out) == STDOUT:
         raise InputError("--out -: a sweep's output is resumable and needs a file; leave out --out for CSV on "
                          "standard output")
-    check_sweep_output("--out", out)
-    with exclusive(out):
-        store = Store(out, spec.digest(), total, resume)
-        return _run(scenario, spec, store, total, columns, workers, executor, scheduler, chunk, progress)
+    if out is not None:
+        check_sweep_output("--out", out)
+    # the cluster connected before the lock and the store are made: a scheduler out of reach leaves no file
+    client = dask_client(scheduler) if executor == "dask" else None
+    try:
+        if out is None:
+            return _run(scenario, spec, None, total, columns, workers, client, chunk, progress)
+        with exclusive(out):
+            store = Store(out, spec.digest(), total, resume)
+            return _run(scenario, spec, store, total, columns, workers, client, chunk, progress)
+    finally:
+        if client is not None:
+            client.close()
 
 
 def check_executor(executor, scheduler):
@@ -131,7 +138,7 @@ def check_sweep_output(flag, out, files=()):
     check_outputs(flag, out, side + list(files), dirs)
 
 
-def _run(scenario, spec, store, total, columns, workers, executor, scheduler, chunk, progress):
+def _run(scenario, spec, store, total, columns, workers, client, chunk, progress):
     done = store.done() if store else set()
     todo = ((i, p) for i, p in enumerate(spec.points()) if i not in done)
     bar = progress_bar(total=total, desc="sweep", unit="point", enabled=progress, initial=len(done))
@@ -150,8 +157,8 @@ def _run(scenario, spec, store, total, columns, workers, executor, scheduler, ch
     args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, spec.engine)
     batches = _chunks(todo, chunk)
     with bar:
-        if executor == "dask":
-            _run_dask(batches, args, scheduler, take)
+        if client is not None:
+            _run_dask(batches, args, client, take)
         elif workers == 1:
             for batch in batches:
                 take(evaluate_chunk(*args, batch))
@@ -167,12 +174,7 @@ def _run(scenario, spec, store, total, columns, workers, executor, scheduler, ch
     return frame
 
 
-def _run_dask(batches, args, scheduler, take):
+def _run_dask(batches, args, client, take):
     from distributed import wait
-    client = dask_client(scheduler)
-    try:
-        threads = max(1, sum(client.nthreads().values()))
-        _pipeline(lambda batch: client.submit(evaluate_chunk, *args, batch, pure=False), wait, batches, take,
-                  4 * threads)
-    finally:
-        client.close()
+    threads = max(1, sum(client.nthreads().values()))
+    _pipeline(lambda batch: client.submit(evaluate_chunk, *args, batch, pure=False), wait, batches, take, 4 * threads)

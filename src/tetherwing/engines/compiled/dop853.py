@@ -38,6 +38,12 @@ def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
         rhs(at, point, model, phase, piece, K[s], aux)
     for i in range(n):
         work.f1[i] = K[N_STAGES, i]
+    # a non-finite stage fails the step, as the tableau's loops failed it through 0 * nan where a sum leaves the
+    # stage out (dop853_sums drops zero coefficients; a right-hand side that clamps may turn nan back into a number)
+    for s in range(N_STAGES + 1):
+        for i in range(n):
+            if not np.isfinite(K[s, i]):
+                return np.inf
     e5 = 0.0
     e3 = 0.0
     for i in range(n_controlled):
