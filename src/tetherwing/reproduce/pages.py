@@ -382,8 +382,9 @@ def bench_tables():
                       better_low=False))
     if pp is not None:
         checks.append(row("Python per sweep point ≤ 0.2 ms", pp, _ms(pp), 2e-4,
-                          "updating and checking the scenario, building the plan and assembling the row "
-                          "(the batch path is not built)"))
+                          "updating and checking the scenario, building the plan and assembling the row (a row "
+                          "reads the phases' columns and makes no record; a compiled call for many points is not "
+                          "built)"))
     h = s.get("help")
     if h:
         checks.append(row("`tetherwing --help` ≤ 0.25 s", h["process_s"]["median"], f"{h['process_s']['median']:.2f} s",
