@@ -76,8 +76,8 @@ def _phases():
         setattr(m, n, timed(m, n, phase))
     from tetherwing.cli.main import main
     try:
-        with tempfile.TemporaryDirectory() as where, contextlib.chdir(where), \
-                contextlib.redirect_stdout(open(os.devnull, "w")):
+        with tempfile.TemporaryDirectory() as where, contextlib.chdir(where), open(os.devnull, "w") as quiet, \
+                contextlib.redirect_stdout(quiet):
             t0 = time.perf_counter()
             main(ARGS)
             total = time.perf_counter() - t0

@@ -88,11 +88,10 @@ def executor_pool(executor, scheduler, workers):
 class Evaluator:
     """Scores batches of points: from the checkpoint when known, else on the worker pool.
 
-    ``pool``: a pool of ``workers`` processes (``sweep.workers.worker_pool``) to use and leave open, so that a
-    caller that solves many problems (a power curve's speeds) starts its workers once: each problem is set up in
-    a worker at its first point there (``evaluation.score_problem``). None starts a pool for this problem where
-    ``workers`` > 1. A batch of one point (a Nelder-Mead step) is scored in this process: a worker would
-    only add the round trip.
+    ``pool`` (``executor_pool``; its caller shuts it down): the processes the points are scored on, each
+    problem set up in a worker at its first point there (``evaluation.score_problem``), so that a caller that
+    solves many problems (a power curve's speeds) starts its workers once; None scores them in this process.
+    A batch of one point (a Nelder-Mead step) is scored in this process: a worker would only add the round trip.
     """
 
     def __init__(self, init_args, workers, checkpoint, progress, budget, pool=None):
@@ -102,15 +101,11 @@ class Evaluator:
         self.budget = budget
         self.bar = progress_bar(total=budget, desc="optimize", unit="evaluation", enabled=progress)
         self.init_args = tuple(init_args)
-        self.pool, self.own_pool = pool, False
-        if pool is None and workers > 1:
-            self.pool, self.own_pool = worker_pool(workers), True
-        self.workers = getattr(self.pool, "workers", workers)  # a Dask pool's: the cluster's threads
+        self.pool = pool
+        self.workers = getattr(pool, "workers", workers)  # a Dask pool's: the cluster's threads
 
     def close(self):
         self.bar.close()
-        if self.own_pool:
-            self.pool.shutdown()
 
     def _score(self, pts):
         if self.pool is None or len(pts) == 1:
@@ -216,8 +211,9 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTI
     """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum.
 
     ``de_x0`` seeds differential evolution's population with the scenario's own values of the keys;
-    ``pool`` (a ``worker_pool(workers)`` or a ``DaskPool``) is used, and left open, instead of a pool of this
-    optimisation's own; without it, ``executor="dask"`` and ``scheduler`` evaluate on a Dask cluster.
+    ``pool`` (an ``executor_pool``) is used, and left open, instead of this optimisation's own
+    (``executor_pool(executor, scheduler, workers)``: ``executor="dask"`` and ``scheduler`` evaluate on a Dask
+    cluster).
     """
     check_executor(executor, scheduler)
     if method not in METHODS:
@@ -229,22 +225,19 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTI
         raise InputError(f"sense: expected max or min, got {shown(sense, ('max', 'min'))}")
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
           for k, lo, hi in zip(keys, lower, upper)]
-    own = DaskPool(scheduler) if pool is None and executor == "dask" else None  # connected before any file
+    init_args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, list(keys), objective, sense,
+                 list(constraints), engine)
+    own = executor_pool(executor, scheduler, workers) if pool is None else None  # connected before any file
     try:
         cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),
                         keys=keys)
-    except BaseException:
-        if own is not None:
-            own.shutdown()
-        raise
-    init_args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, list(keys), objective, sense,
-                 list(constraints), engine)
-    ev = Evaluator(init_args, workers, cp, progress, budget, pool if pool is not None else own)
-    try:
-        run_method(method, ev, lower, upper, x0, budget, seed, polish, de_x0)
+        ev = Evaluator(init_args, workers, cp, progress, budget, pool if pool is not None else own)
+        try:
+            run_method(method, ev, lower, upper, x0, budget, seed, polish, de_x0)
+        finally:
+            ev.close()
+            cp.close()
     finally:
-        ev.close()
-        cp.close()
         if own is not None:
             own.shutdown()
     best = ev.best()
