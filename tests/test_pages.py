@@ -4,6 +4,7 @@ A page and its block disagree when a number changed in the code but not in the p
 this fails, and ``python scripts/update_pages.py`` mends it.
 """
 
+import re
 from pathlib import Path
 
 import pytest
@@ -37,3 +38,20 @@ def test_render_replaces_only_the_named_region():
     out = render(text, {"x": "new"})
     assert out == "a\n<!-- generated: x -->\nnew\n<!-- /generated -->\nb\n<!-- generated: y -->\nkeep\n<!-- /generated -->\n"
     assert regions(out) == [("x", "new\n"), ("y", "keep\n")]
+
+
+# a Python replacement field: {name}, {name[...]}, {name.attr}, {name:.2f} (a MyST role such as {math}` is not one)
+PLACEHOLDER = re.compile(r"\{[A-Za-z_]\w*(\.\w+|\[[^\]{}]*\])*(![rsa])?(:[^{}`]*)?\}(?!`)")
+
+
+def test_no_region_holds_an_unformatted_field():
+    """A block's string that lost its f prefix writes its own source text, and the region then matches its block."""
+    for path in pages(ROOT):
+        for name, body in regions(path.read_text(encoding="utf-8")):
+            left = PLACEHOLDER.search(body)
+            assert left is None, f"{path.name}: region {name} holds {left.group(0)!r}"
+
+
+def test_the_placeholder_pattern_finds_a_field_and_passes_a_role():
+    assert PLACEHOLDER.search("took {m['before']:.2f} s") and PLACEHOLDER.search("x {value} y")
+    assert PLACEHOLDER.search("{math}`f(v)` and {doc}`parameters`") is None

@@ -416,7 +416,7 @@ def power_curve_timing():
     verdict = "met" if s["median"] >= goal else f"missed {goal / s['median']:.2g}x"
     return (f"The fixed `power-curve` command (`{p['timed']}`, ≥ 3x faster than before issue 22), timed apart from "
             f"the run above with `{p['command']}` ({p['date']}, {p['cpus']} CPUs; {p['before']} against {p['after']}, "
-            "in turn, each run a new process from launch to exit): {m['before']:.2f} s against {m['after']:.2f} s, "
+            f"in turn, each run a new process from launch to exit): {m['before']:.2f} s against {m['after']:.2f} s, "
             f"{s['median']:.2f}x (pair by pair {s['min']:.2f}-{s['max']:.2f}x), {verdict}. Of one more run of "
             f"{ph['total_s']:.2f} s in a process already started, the search at each speed (differential evolution on the workers) takes "
             f"{ph['search_s']:.2f} s, the Nelder-Mead polish, one evaluation at a time, {ph['polish_s']:.2f} s, the "
