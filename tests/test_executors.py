@@ -60,11 +60,19 @@ def test_a_wrong_executor_is_one_line_and_exit_2_before_any_work(command, option
     assert calls == [] and list(tmp_path.iterdir()) == []
 
 
-def test_power_curve_by_the_ocp_method_refuses_an_executor(capsys):
+@pytest.mark.slow
+def test_power_curve_by_the_ocp_method_takes_a_scheduler_before_any_work(capsys, tmp_path, monkeypatch):
+    """--method ocp solves each speed's starts on the pool (tests/test_ocp_workers.py): a scheduler out of reach is
+    one line and exit 2 before the first simulation and file; without the extra, the command says so instead."""
+    monkeypatch.chdir(tmp_path)
+    calls = []
+    monkeypatch.setattr("tetherwing.simulation.simulate", lambda *a, **k: calls.append(1))
     assert main(["power-curve", "half-cycle", "--wind", "4:5:2", "--method", "ocp", "--executor", "dask",
-                 "--scheduler", "tcp://127.0.0.1:8786", "--quiet"]) == 2
-    err = capsys.readouterr().err
-    assert "--executor: an option of --method schedule" in err or "needs CasADi and IPOPT" in err  # without the extra
+                 "--scheduler", "tcp://127.0.0.1:9", "--out", "c.csv", "--quiet"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and ("--scheduler" in err[0] and "cannot connect" in err[0] or
+                              "needs CasADi and IPOPT" in err[0] or "needs the distributed extra" in err[0]), err
+    assert calls == [] and list(tmp_path.iterdir()) == []
 
 
 @pytest.mark.slow

@@ -81,7 +81,8 @@ KINDS = {
                         "--beta-rate-max-deg-s": NUM, "--alpha-max-deg": NUM, "--theta-max-deg": NUM,
                         "--stroke-theta-deg": NUM, "--period-guess": NUM, "--starts": NUM, "--seed": NUM,
                         "--max-iterations": NUM, "--time-limit": NUM, "--init": PATH, "--out": PATH, "--plots": PATH,
-                        "--replay": PATH, "--replay-mode": CHOICE},
+                        "--replay": PATH, "--replay-mode": CHOICE, "--workers": NUM, "--executor": CHOICE,
+                        "--scheduler": TEXT},
 }
 HUGE = "x" * 100_000
 BAD_BYTES = "\udcff\udcfe"  # what undecodable bytes of a command line become in Python (surrogate escapes)

@@ -11,11 +11,12 @@ import math
 import re
 import sys
 
-from ..errors import InputError
+from ..errors import InputError, max_workers, require_int_in
 from ..io import STDOUT, check_output_dir, check_output_file, check_side_dir
 from .commands import command_help
 from .exit_codes import epilog
-from .common import EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_OK, load_with_overrides, output_name, report_stream
+from .common import (EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_OK, add_executor, load_with_overrides, output_name,
+                     report_stream)
 
 REPLAY_MODES = ("open-loop", "tracking")  # --replay-mode: as written (ocp.replay), or ocp.replay.TRACKING_MODE
 
@@ -97,6 +98,9 @@ def add_parser(sub):
                    help=f"initial guesses to solve from, in [1, {MAX_STARTS}] (default 3): the guess, a continuation "
                         "in T_min where the tension is bounded, the guess at other periods, perturbed guesses")
     p.add_argument("--seed", type=int, default=0, help="seed of the perturbed guesses (default 0)")
+    p.add_argument("--workers", type=int, default=1, metavar="N",
+                   help="solve the starts on N local processes (default 1); the result is the same")
+    add_executor(p, "starts")
     p.add_argument("--max-iterations", type=int, default=500, metavar="N", help="IPOPT iterations per solve "
                                                                                 "(default 500)")
     p.add_argument("--time-limit", type=float, default=600.0, metavar="S",
@@ -287,6 +291,10 @@ def main(args):
               file=sys.stderr)
         return EXIT_BAD_INPUT
     settings = settings_of(args)
+    require_int_in("--workers", args.workers, 1, max_workers(), " (twice the CPUs)")
+    from ..sweep.runner import check_executor
+
+    check_executor(args.executor, args.scheduler)
     scenario = load_with_overrides(args.scenario, args.set)
     if args.out is not None:
         check_output_file("--out", args.out, stdout_ok=True)
@@ -312,7 +320,8 @@ def main(args):
     if not args.quiet:
         print(f"optimal-control {scenario.name}: solving from {settings.starts} start(s)", file=report, flush=True)
     try:
-        result = solve_periodic(scenario, settings, init=init, progress=progress)
+        result = solve_periodic(scenario, settings, init=init, progress=progress, workers=args.workers,
+                                executor=args.executor, scheduler=args.scheduler)
     except InputError as exc:
         raise InputError(flag_names(str(exc))) from None
     from ..ocp.solution import full_period, notes, placing, to_data

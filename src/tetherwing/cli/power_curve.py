@@ -45,8 +45,10 @@ def add_parser(sub):
     dist.add_argument("--wind-histogram", metavar="FILE", help="annual energy in a histogram (CSV: speed_m_s, hours)")
     p.add_argument("--budget", type=int, default=120, help="evaluations per speed (default 120)")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--workers", type=int, default=1)
-    add_executor(p, "evaluations")
+    p.add_argument("--workers", type=int, default=1, metavar="N",
+                   help="local processes for the evaluations at each speed (--method ocp: its starts; default 1); "
+                        "one pool for every speed, the same curve")
+    add_executor(p, "evaluations (--method ocp: the starts)")
     p.add_argument("--out", metavar="FILE", help="table .csv or .parquet; next to it .awesio.yaml, .png, "
                                                  ".scenarios/ and the checkpoint .points.jsonl")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint next to --out")
@@ -252,14 +254,17 @@ def main_ocp(args):
         return 2
     for flag, given in (("--vary", args.vary), ("--constraint", args.constraint),
                         ("--rated-power", args.rated_power is not None), ("--engine", args.engine is not None),
-                        ("--workers", args.workers != 1), ("--budget", args.budget != 120),
-                        ("--executor", args.executor != "local"), ("--scheduler", args.scheduler is not None)):
+                        ("--budget", args.budget != 120)):
         if given:
             raise InputError(f"{flag}: an option of --method schedule (the ocp method optimises every control "
                              "itself under its bounds)")
     from .optimal_control import flag_names
 
     settings = _ocp_settings(args)
+    require_int_in("--workers", args.workers, 1, max_workers(), " (twice the CPUs)")
+    from ..sweep.runner import check_executor
+
+    check_executor(args.executor, args.scheduler)
     scenario = load_with_overrides(args.scenario, args.set, reeling_factors=args.reeling_factors)
     speeds = wind_speeds(args.wind)
     distribution = _distribution(args)
@@ -280,7 +285,8 @@ def main_ocp(args):
             print(f"  {row['wind_speed_m_s']:g} m/s: {row['verdict']}, {_fmt(row['power_W'])} W, "
                   f"{row['iterations']} iterations, {row['seconds']:.1f} s", file=sys.stderr, flush=True)
 
-    run = dict(scale_bounds=args.scale_bounds, resume=args.resume, progress=progress)
+    run = dict(scale_bounds=args.scale_bounds, resume=args.resume, progress=progress, workers=args.workers,
+               executor=args.executor, scheduler=args.scheduler)
     try:
         if out is not None:
             with exclusive(out):

@@ -237,7 +237,7 @@ def _order(speeds, anchor):
 
 
 def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, checkpoint=None, resume=False,
-                    progress=None):
+                    progress=None, workers=1, executor="local", scheduler=None):
     """The optimal power curve of ``scenario`` at ``speeds_m_s`` [m s⁻¹] (see the module docstring; needs CasADi).
 
     Parameters
@@ -254,6 +254,9 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
         JSON-lines file of finished speeds; ``resume`` continues from it.
     progress : callable, optional
         Called with each finished row.
+    workers, executor, scheduler
+        Each speed's starts on ``workers`` local processes, or (``executor="dask"``) on the Dask cluster of
+        ``scheduler``: one pool for every speed; the curve is the same.
 
     Returns
     -------
@@ -268,68 +271,87 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
             or any(b <= a for a, b in zip(speeds, speeds[1:])):
         raise InputError(f"--wind: expected 1 to {MAX_SPEEDS} increasing speeds in [0.01, 200] [m s⁻¹] for the ocp "
                          "method")
+    from ..errors import max_workers, require_int_in
+    from ..sweep.runner import check_executor
+
+    require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
+    check_executor(executor, scheduler)
     settings = check(settings or OcpSettings())
-    reference = prepare(scenario, settings)
-    if scale_bounds and not ideal_model(reference):
-        raise InputError("--scale-bounds: the bounds scale with the wind only on the thesis's system (no tether drag "
-                         "or mass, added mass or winch: their limits and constants do not scale); leave it out")
-    base = fixed_settings(reference)
-    v_ref = float(scenario.get("wind.speed_m_s"))
-    identity = json.loads(json.dumps({"format": FORMAT, "scenario": scenario.data, "speeds": speeds,
-                                      "settings": base.to_dict(), "scale_bounds": bool(scale_bounds)}, default=str))
-    points = _Checkpoint(Path(checkpoint) if checkpoint else None, identity, resume, speeds)
-    anchor = int(np.argmin([abs(v - v_ref) for v in speeds]))
-    periods = {}  # speed -> full period of its optimum, for the neighbours' warm starts
-    for speed, rec in points.done.items():
-        if rec.get("solution") is not None:
-            periods[speed] = {k: np.asarray(v, dtype=float) for k, v in rec["solution"]["full_period"].items()}
-    def solve_at(i, neighbour):
-        speed = speeds[i]
-        at_speed = scenario.with_updates({"wind.speed_m_s": speed})
-        s = scaled_settings(base, speed / v_ref) if scale_bounds else base
-        init = None
-        if neighbour is not None:
-            init = ({"full_period": scaled_period(periods[neighbour], speed / neighbour)},
-                    f"the optimum at {neighbour:g} m/s scaled to {speed:g} m/s")
-        try:
-            result = solve_periodic(at_speed, s, init=init, compare=False)
-        except InputError as exc:
-            row = {"wind_speed_m_s": speed, "feasible": False, "verdict": "invalid", "reason": str(exc),
-                   **{k: math.nan for k in NUMERIC}, "iterations": 0, "seconds": 0.0, "best_start": "",
-                   "starts_converged": 0}
-            return row, None
-        row = _row(speed, result)
-        if result.best is None:
-            return row, None
-        periods[speed] = full_period(result)
-        return row, json.loads(json.dumps(to_data(result), allow_nan=False))
+    # one pool for every speed, made (a cluster connected) before any work and before the checkpoint is written, so
+    # that a scheduler out of reach leaves no file
+    pool = None
+    if settings.starts > 1 and (workers > 1 or executor == "dask"):
+        from ..sweep.pools import executor_pool
 
-    def nearest_solved(speed):
-        return min(periods, key=lambda v: abs(v - speed)) if periods else None
+        pool = executor_pool(executor, scheduler, workers)
+    try:
+        reference = prepare(scenario, settings)
+        if scale_bounds and not ideal_model(reference):
+            raise InputError("--scale-bounds: the bounds scale with the wind only on the thesis's system (no tether "
+                             "drag or mass, added mass or winch: their limits and constants do not scale); leave it "
+                             "out")
+        base = fixed_settings(reference)
+        v_ref = float(scenario.get("wind.speed_m_s"))
+        identity = json.loads(json.dumps({"format": FORMAT, "scenario": scenario.data, "speeds": speeds,
+                                          "settings": base.to_dict(), "scale_bounds": bool(scale_bounds)},
+                                         default=str))
+        points = _Checkpoint(Path(checkpoint) if checkpoint else None, identity, resume, speeds)
+        anchor = int(np.argmin([abs(v - v_ref) for v in speeds]))
+        periods = {}  # speed -> full period of its optimum, for the neighbours' warm starts
+        for speed, rec in points.done.items():
+            if rec.get("solution") is not None:
+                periods[speed] = {k: np.asarray(v, dtype=float) for k, v in rec["solution"]["full_period"].items()}
 
-    for i in _order(speeds, anchor):
-        if speeds[i] in points.done:
-            continue
-        # the nearest speed solved so far: the neighbour the march comes from (past a failed one, the last good)
-        row, solution = solve_at(i, nearest_solved(speeds[i]) if i != anchor else None)
-        points.put({"row": _json_row(row), "solution": solution})
-        if progress is not None:
-            progress(row)
-    # speeds that failed before any neighbour was solved (the anchor, say) are tried again from the nearest optimum
-    retried = set()
-    while True:
-        todo = [i for i, v in enumerate(speeds) if points.done[v].get("solution") is None and v not in retried
-                and points.done[v]["row"].get("verdict") != "invalid" and nearest_solved(v) is not None]
-        if not todo:
-            break
-        i = min(todo, key=lambda j: abs(speeds[j] - nearest_solved(speeds[j])))
-        retried.add(speeds[i])
-        row, solution = solve_at(i, nearest_solved(speeds[i]))
-        row["retried"] = True
-        if solution is not None or not points.done[speeds[i]]["row"]["feasible"]:
+        def solve_at(i, neighbour):
+            speed = speeds[i]
+            at_speed = scenario.with_updates({"wind.speed_m_s": speed})
+            s = scaled_settings(base, speed / v_ref) if scale_bounds else base
+            init = None
+            if neighbour is not None:
+                init = ({"full_period": scaled_period(periods[neighbour], speed / neighbour)},
+                        f"the optimum at {neighbour:g} m/s scaled to {speed:g} m/s")
+            try:
+                result = solve_periodic(at_speed, s, init=init, compare=False, pool=pool)
+            except InputError as exc:
+                row = {"wind_speed_m_s": speed, "feasible": False, "verdict": "invalid", "reason": str(exc),
+                       **{k: math.nan for k in NUMERIC}, "iterations": 0, "seconds": 0.0, "best_start": "",
+                       "starts_converged": 0}
+                return row, None
+            row = _row(speed, result)
+            if result.best is None:
+                return row, None
+            periods[speed] = full_period(result)
+            return row, json.loads(json.dumps(to_data(result), allow_nan=False))
+
+        def nearest_solved(speed):
+            return min(periods, key=lambda v: abs(v - speed)) if periods else None
+
+        for i in _order(speeds, anchor):
+            if speeds[i] in points.done:
+                continue
+            # the nearest speed solved so far: the neighbour the march comes from (past a failed one, the last good)
+            row, solution = solve_at(i, nearest_solved(speeds[i]) if i != anchor else None)
             points.put({"row": _json_row(row), "solution": solution})
             if progress is not None:
                 progress(row)
+        # speeds that failed before any neighbour was solved (the anchor, say): tried again from the nearest optimum
+        retried = set()
+        while True:
+            todo = [i for i, v in enumerate(speeds) if points.done[v].get("solution") is None and v not in retried
+                    and points.done[v]["row"].get("verdict") != "invalid" and nearest_solved(v) is not None]
+            if not todo:
+                break
+            i = min(todo, key=lambda j: abs(speeds[j] - nearest_solved(speeds[j])))
+            retried.add(speeds[i])
+            row, solution = solve_at(i, nearest_solved(speeds[i]))
+            row["retried"] = True
+            if solution is not None or not points.done[speeds[i]]["row"]["feasible"]:
+                points.put({"row": _json_row(row), "solution": solution})
+                if progress is not None:
+                    progress(row)
+    finally:
+        if pool is not None:
+            pool.shutdown()
     rows = [_float_row(points.done[v]["row"]) for v in speeds]
     solutions = {v: points.done[v]["solution"] for v in speeds if points.done[v].get("solution") is not None}
     objective = "electrical" if reference.form.electrical else "mechanical"

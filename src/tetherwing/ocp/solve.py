@@ -198,6 +198,9 @@ class Solver:
     def __init__(self, problem):
         import casadi as ca
 
+        from .backend import single_threaded_blas
+
+        single_threaded_blas()  # the same solve on every machine and executor
         s = problem.settings
         self.problem = problem
         trans = problem.trans
@@ -355,31 +358,10 @@ class OcpResult:
         return min(powers), max(powers), len(powers)
 
 
-def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=None, compare=True):
-    """Solve the periodic optimal-control problem of ``scenario`` from several starts.
-
-    Parameters
-    ----------
-    scenario : Scenario
-    settings : OcpSettings, optional
-    init : (dict, str), optional
-        A previous solution (its JSON data, and its origin for messages) to start from first.
-    thesis : Result, optional
-        The scenario's simulated run, if already at hand.
-    progress : callable, optional
-        Called with each ``StartRecord`` as it finishes.
-    compare : bool
-        Run the schedules that place the optimum (``placing.compare_schedules``) after the solve.
-
-    Returns
-    -------
-    OcpResult
-    """
-    problem = prepare(scenario, settings, init, thesis)
-    solver = Solver(problem)
-    s = problem.settings
-    trans, phys = problem.trans, problem.phys
-    stroke_theta = -trans.theta0 if s.beta_control == "stroke" else None
+def start_plan(problem):
+    """The starts of ``problem`` in the order they are solved: [(kind, ``guess.Start``)], kind one of ``guess``,
+    ``half`` (the half-period optimum unfolded), ``continuation`` (in T_min); ``settings.starts`` of them."""
+    s, phys = problem.settings, problem.phys
     seeds = [c for c in (problem.init_cycle, problem.cycle) if c is not None]
     if problem.init_cycle is not None and problem.init_cycle is problem.cycle:
         seeds = [problem.cycle]
@@ -395,18 +377,107 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
                                            "continuation in T_min from the tension-free optimum")))
     for st in variants(first, s.starts + 8, s.seed, problem.period_guess_s, problem.bounds.reel_speed_max_m_s)[1:]:
         plan.append(("guess", st))
-    records = []
-    for kind, st in plan[:s.starts]:
-        w0 = trans.pack(guess_grid(trans, st, phys, stroke_theta))
-        if kind == "continuation":
-            rec = _continuation(solver, w0, st.label)
-        elif kind == "half":
-            rec = _from_half_period(solver, st)
+    return plan[:s.starts]
+
+
+def run_start(solver, kind, st):
+    """The ``StartRecord`` of one start of ``start_plan`` solved on ``solver``."""
+    problem = solver.problem
+    trans = problem.trans
+    stroke_theta = -trans.theta0 if problem.settings.beta_control == "stroke" else None
+    w0 = trans.pack(guess_grid(trans, st, problem.phys, stroke_theta))
+    if kind == "continuation":
+        return _continuation(solver, w0, st.label)
+    if kind == "half":
+        return _from_half_period(solver, st)
+    return _record(solver, st.label, *solver.run(w0))
+
+
+# the problems a worker process has built, the latest last: (their arguments' digest, their solver)
+_WORKER_SOLVERS = []
+_WORKER_SOLVERS_KEPT = 2
+
+
+def solve_start(args, index):
+    """Start ``index`` of the problem ``args`` = (scenario data, base_dir, settings, init), solved in this process
+    (a worker's task): (its ``StartRecord``, the seconds this process took to set IPOPT up for the problem). The
+    problem is built here from the same input as in the caller (the same simulation, polar and transcription, so
+    the same NLP and start) and kept for the problem's next starts."""
+    import hashlib
+    import pickle
+
+    from ..scenario import Scenario
+
+    key = hashlib.sha256(pickle.dumps(args)).hexdigest()
+    solver = next((sv for k, sv in _WORKER_SOLVERS if k == key), None)
+    if solver is None:
+        data, base_dir, settings, init = args
+        solver = Solver(prepare(Scenario(data, base_dir=base_dir, origin="optimal-control scenario"), settings, init))
+        _WORKER_SOLVERS.append((key, solver))
+        del _WORKER_SOLVERS[:-_WORKER_SOLVERS_KEPT]
+    kind, st = start_plan(solver.problem)[index]
+    return run_start(solver, kind, st), solver.setup_seconds
+
+
+def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=None, compare=True, workers=1,
+                   executor="local", scheduler=None, pool=None):
+    """Solve the periodic optimal-control problem of ``scenario`` from several starts.
+
+    Parameters
+    ----------
+    scenario : Scenario
+    settings : OcpSettings, optional
+    init : (dict, str), optional
+        A previous solution (its JSON data, and its origin for messages) to start from first.
+    thesis : Result, optional
+        The scenario's simulated run, if already at hand.
+    progress : callable, optional
+        Called with each ``StartRecord`` as it finishes.
+    compare : bool
+        Run the schedules that place the optimum (``placing.compare_schedules``) after the solve.
+    workers, executor, scheduler
+        The starts on ``workers`` local processes, or (``executor="dask"``) on the Dask cluster of ``scheduler``;
+        the records are the same as in this process. ``pool`` (a ``sweep.pools.executor_pool``, left open)
+        instead of a pool of the call's own.
+
+    Returns
+    -------
+    OcpResult
+    """
+    from ..errors import max_workers, require_int_in
+    from ..sweep.runner import check_executor
+
+    require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
+    check_executor(executor, scheduler)
+    own = None
+    if pool is None and check(settings or OcpSettings()).starts > 1 and (workers > 1 or executor == "dask"):
+        from ..sweep.pools import executor_pool
+
+        own = pool = executor_pool(executor, scheduler, workers)  # a cluster connected before any work
+    try:
+        problem = prepare(scenario, settings, init, thesis)
+        plan = start_plan(problem)
+        if pool is None or len(plan) == 1:
+            solver = Solver(problem)
+            setup_seconds = solver.setup_seconds
+            records = []
+            for kind, st in plan:
+                records.append(run_start(solver, kind, st))
+                if progress is not None:
+                    progress(records[-1])
         else:
-            rec = _record(solver, st.label, *solver.run(w0))
-        records.append(rec)
-        if progress is not None:
-            progress(rec)
+            # each start in a worker, which builds the same problem from the same input (``solve_start``): the
+            # records are the ones this process would find, in the plan's order
+            args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, settings, init)
+            records, setup_seconds = [], None
+            for rec, seconds in pool.map(solve_start, [args] * len(plan), range(len(plan))):
+                records.append(rec)
+                setup_seconds = seconds if setup_seconds is None else setup_seconds
+                if progress is not None:
+                    progress(rec)
+    finally:
+        if own is not None:
+            own.shutdown()
     converged = [k for k, r in enumerate(records) if r.converged and r.average_power_W is not None]
     best = max(converged, key=lambda k: records[k].average_power_W) if converged else None
     comparisons = []
@@ -415,4 +486,4 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
 
         comparisons = compare_schedules(problem)
     return OcpResult(problem=problem, starts=records, best=best, verdict=overall([r.verdict for r in records]),
-                     setup_seconds=solver.setup_seconds, comparisons=comparisons)
+                     setup_seconds=setup_seconds, comparisons=comparisons)

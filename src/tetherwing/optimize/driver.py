@@ -11,8 +11,8 @@ import numpy as np
 from ..errors import SEED_MAX, InputError, max_workers, require_int_in, shown
 from ..progress import progress_bar
 from ..sweep.spec import Axis, check_axes
-from ..sweep.runner import check_executor, dask_client
-from ..sweep.workers import worker_pool
+from ..sweep.pools import executor_pool
+from ..sweep.runner import check_executor
 from .evaluation import Checkpoint, identity, score_problem
 from .quantities import DEFAULT_OBJECTIVE
 
@@ -56,33 +56,6 @@ class Optimum:
                 "parameters": self.parameters, "value": self.value, "feasible": self.best["feasible"],
                 "margins": self.best["margins"], "values": self.best.get("values", {}),
                 "evaluations": self.evaluations, "computed": self.computed}
-
-
-class DaskPool:
-    """A worker pool on a Dask cluster, as ``Evaluator`` uses one (``map``, ``shutdown``): ``scheduler`` an address
-    or a cluster object (``sweep.runner.dask_client``); ``workers`` its threads."""
-
-    def __init__(self, scheduler):
-        self.client = dask_client(scheduler)
-        try:
-            self.workers = max(1, sum(self.client.nthreads().values()))
-        except BaseException:
-            self.client.close()
-            raise
-
-    def map(self, fn, *iterables):
-        return self.client.gather(self.client.map(fn, *iterables, pure=False))
-
-    def shutdown(self):
-        self.client.close()
-
-
-def executor_pool(executor, scheduler, workers):
-    """The pool of a many-problem caller (a power curve): a ``DaskPool`` for ``executor="dask"``, a local
-    ``worker_pool`` for more than one worker, else None (this process); ``check_executor`` first."""
-    if executor == "dask":
-        return DaskPool(scheduler)
-    return worker_pool(workers) if workers > 1 else None
 
 
 class Evaluator:

@@ -22,8 +22,9 @@ from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 from ..progress import progress_bar
 from ..scenario import Scenario, as_scenario
 from ..simulation import run_scenario
+from ..sweep.pools import executor_pool
 from ..sweep.runner import check_executor
-from .driver import bound_axes, executor_pool, optimize_scenario
+from .driver import bound_axes, optimize_scenario
 from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constraint
 
 MAX_SPEEDS = 1000
