@@ -57,14 +57,15 @@ def test_bad_options_one_line_exit_2(capsys, argv, words):
 
 def test_boom_refuses_tether_bounds(capsys):
     require_ocp()
-    code, _, err = run(capsys, "optimal-control", "boom-fixed", "--reel-speed-max", "10")
+    code, out, err = run(capsys, "optimal-control", "boom-fixed", "--reel-speed-max", "10")
     assert code == 2 and len(err.strip().splitlines()) == 1 and "--reel-speed-max" in err and "boom" in err
+    assert out == ""
 
 
 def test_unsupported_effects_one_line(capsys):
     require_ocp()
-    code, _, err = run(capsys, "optimal-control", "rrs", "--set", "wind.model=eog")
-    assert code == 2 and len(err.strip().splitlines()) == 1 and "varying wind" in err
+    code, out, err = run(capsys, "optimal-control", "rrs", "--set", "wind.model=eog")
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "varying wind" in err and out == ""
 
 
 def test_outputs_checked_before_the_work(capsys, tmp_path):
@@ -190,7 +191,7 @@ def test_tension_bound_without_a_reel_acceleration_bound_is_one_line(capsys):
     code, out, err = run(capsys, "optimal-control", "rrs", "--intervals", "20", "--starts", "1")
     lines = err.strip().splitlines()
     assert code == 2 and len(lines) == 1 and "--reel-accel-max" in lines[0] and "--tension-min" in lines[0]
-    assert "start 1" not in out
+    assert out == ""  # not even the report's first line: the problem is checked before it is printed
     code, out, _ = run(capsys, "optimal-control", "rrs", "--intervals", "20", "--starts", "1", "--max-iterations", "1",
                        "--quiet", "--reel-accel-max", "10")
     assert "note:" not in out and "|l''| <= 10 m/s^2" in out

@@ -316,12 +316,14 @@ def main(args):
             print(_start_line(len(result_starts) + 1, rec), file=report, flush=True)
         result_starts.append(rec)
 
+    def prepared(problem):  # after the problem's checks: a refused one prints its one line and nothing else
+        if not args.quiet:
+            print(f"optimal-control {scenario.name}: solving from {settings.starts} start(s)", file=report, flush=True)
+
     result_starts = []
-    if not args.quiet:
-        print(f"optimal-control {scenario.name}: solving from {settings.starts} start(s)", file=report, flush=True)
     try:
         result = solve_periodic(scenario, settings, init=init, progress=progress, workers=args.workers,
-                                executor=args.executor, scheduler=args.scheduler)
+                                executor=args.executor, scheduler=args.scheduler, prepared=prepared)
     except InputError as exc:
         raise InputError(flag_names(str(exc))) from None
     from ..ocp.solution import full_period, notes, placing, to_data

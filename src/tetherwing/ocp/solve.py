@@ -420,7 +420,7 @@ def solve_start(args, index):
 
 
 def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=None, compare=True, workers=1,
-                   executor="local", scheduler=None, pool=None):
+                   executor="local", scheduler=None, pool=None, prepared=None):
     """Solve the periodic optimal-control problem of ``scenario`` from several starts.
 
     Parameters
@@ -433,6 +433,9 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
         The scenario's simulated run, if already at hand.
     progress : callable, optional
         Called with each ``StartRecord`` as it finishes.
+    prepared : callable, optional
+        Called with the ``Problem`` once it is built and checked, before the first start (a report's first line:
+        a problem refused raises before it).
     compare : bool
         Run the schedules that place the optimum (``placing.compare_schedules``) after the solve.
     workers, executor, scheduler
@@ -457,6 +460,8 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
     try:
         problem = prepare(scenario, settings, init, thesis)
         plan = start_plan(problem)
+        if prepared is not None:
+            prepared(problem)
         if pool is None or len(plan) == 1:
             solver = Solver(problem)
             setup_seconds = solver.setup_seconds
