@@ -60,34 +60,32 @@ def test_a_wrong_executor_is_one_line_and_exit_2_before_any_work(command, option
     assert calls == [] and list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.slow
-def test_power_curve_by_the_ocp_method_takes_a_scheduler_before_any_work(capsys, tmp_path, monkeypatch):
-    """--method ocp solves each speed's starts on the pool (tests/test_ocp_workers.py): a scheduler out of reach is
-    one line and exit 2 before the first simulation and file; without the extra, the command says so instead."""
-    monkeypatch.chdir(tmp_path)
-    calls = []
-    monkeypatch.setattr("tetherwing.simulation.simulate", lambda *a, **k: calls.append(1))
-    assert main(["power-curve", "half-cycle", "--wind", "4:5:2", "--method", "ocp", "--executor", "dask",
-                 "--scheduler", "tcp://127.0.0.1:9", "--out", "c.csv", "--quiet"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and ("--scheduler" in err[0] and "cannot connect" in err[0] or
-                              "needs CasADi and IPOPT" in err[0] or "needs the distributed extra" in err[0]), err
-    assert calls == [] and list(tmp_path.iterdir()) == []
+OUT_OF_REACH_COMMANDS = [
+    ["power-curve", "half-cycle", "--wind", "4:5:2", "--vary", "beta2_deg=85:105", "--out", "new/sub/c.csv"],
+    ["power-curve", "half-cycle", "--wind", "4:5:2", "--method", "ocp", "--starts", "1", "--out", "new/sub/c.csv"],
+    ["optimize", "half-cycle", "--vary", "beta2_deg=85:105", "--budget", "8", "--out", "new/sub/o.yaml"],
+    ["robustness", "half-cycle", "--seeds", "3", "--out", "new/sub/r.parquet"],
+    ["sweep", "half-cycle", "--vary", "beta1_deg=0:30:2", "--out", "new/sub/s.parquet"],
+]
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("command", [
-    ["power-curve", "half-cycle", "--wind", "4:5:2", "--vary", "beta2_deg=85:105", "--out", "c.csv"],
-    ["sweep", "half-cycle", "--vary", "beta1_deg=0:30:2", "--out", "s.parquet"],
-])
-def test_a_scheduler_out_of_reach_is_one_line_and_leaves_no_file(command, capsys, tmp_path, monkeypatch):
+@pytest.mark.parametrize("command, address", [(c, "tcp://localhost:notaport") for c in OUT_OF_REACH_COMMANDS]
+                         + [(OUT_OF_REACH_COMMANDS[-1], "tcp://127.0.0.1:1")])
+def test_a_scheduler_out_of_reach_is_one_line_and_leaves_no_file(command, address, capsys, tmp_path, monkeypatch):
+    """Connected before any folder, lock or file (an --out in folders not made yet) and before any simulation;
+    an unparsable address (refused at once) for every command, a refused port (after the client's timeout) for one. The ocp method with one start connects too (it solves nothing on the
+    pool, but a scheduler it cannot reach is refused, not ignored); without the extra it says so instead."""
     try:
         import distributed  # noqa: F401
     except ImportError:
         distributed = None
     require(distributed is not None, "dask.distributed (extra tetherwing[distributed])")
     monkeypatch.chdir(tmp_path)
-    assert main([*command, "--executor", "dask", "--scheduler", "tcp://127.0.0.1:1", "--quiet"]) == 2
+    calls = []
+    monkeypatch.setattr("tetherwing.simulation.simulate", lambda *a, **k: calls.append(1))
+    assert main([*command, "--executor", "dask", "--scheduler", address, "--quiet"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "cannot connect" in err[0]
+    assert len(err) == 1 and ("cannot connect" in err[0] or "needs CasADi and IPOPT" in err[0]), err
+    assert calls == []
     assert list(tmp_path.iterdir()) == []

@@ -40,18 +40,30 @@ def test_render_replaces_only_the_named_region():
     assert regions(out) == [("x", "new\n"), ("y", "keep\n")]
 
 
-# a Python replacement field: {name}, {name[...]}, {name.attr}, {name:.2f} (a MyST role such as {math}` is not one)
-PLACEHOLDER = re.compile(r"\{[A-Za-z_]\w*(\.\w+|\[[^\]{}]*\])*(![rsa])?(:[^{}`]*)?\}(?!`)")
+# a Python replacement field: {name}, {name[...]}, {name.attr}, {name:.2f}; a MyST role ({math}`...`), a bare
+# name followed by a backtick and not inside code (no backtick before it), is not one
+FIELD = re.compile(r"\{[A-Za-z_]\w*(\.\w+|\[[^\]{}]*\])*(![rsa])?(:[^{}`]*)?\}")
+ROLE = re.compile(r"\{[A-Za-z_]\w*\}`")
+
+
+def unformatted(text):
+    """The first replacement field in ``text`` that is not a MyST role, or None."""
+    for m in FIELD.finditer(text):
+        role = ROLE.match(text, m.start()) and (m.start() == 0 or text[m.start() - 1] != "`")
+        if not role:
+            return m.group(0)
+    return None
 
 
 def test_no_region_holds_an_unformatted_field():
     """A block's string that lost its f prefix writes its own source text, and the region then matches its block."""
     for path in pages(ROOT):
         for name, body in regions(path.read_text(encoding="utf-8")):
-            left = PLACEHOLDER.search(body)
-            assert left is None, f"{path.name}: region {name} holds {left.group(0)!r}"
+            left = unformatted(body)
+            assert left is None, f"{path.name}: region {name} holds {left!r}"
 
 
 def test_the_placeholder_pattern_finds_a_field_and_passes_a_role():
-    assert PLACEHOLDER.search("took {m['before']:.2f} s") and PLACEHOLDER.search("x {value} y")
-    assert PLACEHOLDER.search("{math}`f(v)` and {doc}`parameters`") is None
+    assert unformatted("took {m['before']:.2f} s") == "{m['before']:.2f}" and unformatted("x {value} y") == "{value}"
+    assert unformatted("(`{p['timed']}`, 3x") == "{p['timed']}" and unformatted("`{command}` took") == "{command}"
+    assert unformatted("{math}`f(v)` and {doc}`parameters`") is None

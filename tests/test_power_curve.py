@@ -57,15 +57,15 @@ def test_two_workers_give_the_one_worker_rows_from_one_pool(monkeypatch):
     """The curve's speeds share one pool (its workers start once, not once per speed), and each speed's problem
     is set up in the workers at its first point there: the rows are those of one worker, bit for bit."""
     import importlib
-    driver = importlib.import_module("tetherwing.optimize.driver")
+    pools = importlib.import_module("tetherwing.sweep.pools")
     started = []
 
     def counted(workers, *args):
         started.append(workers)
         return pool_of(workers, *args)
 
-    pool_of = driver.worker_pool
-    monkeypatch.setattr(driver, "worker_pool", counted)
+    pool_of = pools.worker_pool
+    monkeypatch.setattr(pools, "worker_pool", counted)
     bounds = {"beta1_deg": (55.0, 75.0), "reel_speed2_m_s": (3.0, 7.0)}
     one = power_curve(RRS, [9.0, 10.0, 11.0], bounds=bounds, budget=16)
     two = power_curve(RRS, [9.0, 10.0, 11.0], bounds=bounds, budget=16, workers=2)

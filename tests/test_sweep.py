@@ -307,3 +307,35 @@ def test_plot_sweep_marks_failures_by_reason_and_draws_no_empty_series():
     assert sorted(x for ln in strip.lines for x in ln.get_xdata()) == [1.0, 2.0, 3.0, 3.0, 4.0, 4.0]
     done = frame.assign(completed=True, failure_reason="", average_power_W=1.0)
     assert len(sweep_figure(done, "a").axes) == 1  # no strip where every point completed
+
+
+def test_workers_read_a_scenarios_files_from_its_folder_wherever_they_start(tmp_path, monkeypatch):
+    """A scenario from a relative path names its polar table relative to its folder; a worker that starts in another
+    folder (a Dask worker) rebuilds it from what it is sent (``Scenario.for_worker``: the folder made absolute) and
+    reads the table; sent the relative folder, it could not."""
+    import shutil
+
+    from tetherwing.scenario import load_scenario
+    import json
+
+    from tetherwing.sweep import rows
+    from tetherwing.sweep.rows import evaluate_chunk
+
+    folder = tmp_path / "sc"
+    folder.mkdir()
+    shutil.copy(Path(tw.__file__).parent / "data" / "naca0015_table_b1.csv", folder / "mypolar.csv")
+    data = dict(tw.load_preset("half-cycle").data)
+    data["polar"] = {**data["polar"], "table": "mypolar.csv"}
+    (folder / "x.yaml").write_text(tw.Scenario(data, base_dir=folder).to_yaml())
+    monkeypatch.chdir(tmp_path)
+    sc = load_scenario("sc/x.yaml")
+    sent = sc.for_worker()  # in the caller, as the sweep, the optimiser and the OCP send it
+    here = evaluate_chunk(*sent, "compiled", [(0, {})])
+    assert not Path(sc.base_dir).is_absolute() and Path(sent[1]).is_absolute()
+    (tmp_path / "elsewhere").mkdir()
+    monkeypatch.chdir(tmp_path / "elsewhere")  # where a worker started elsewhere is: sc/ is not here
+    rows._BASE.clear()  # a new worker: nothing built yet
+    assert json.dumps(evaluate_chunk(*sent, "compiled", [(0, {})])) == json.dumps(here) and here[0]["completed"]
+    rows._BASE.clear()
+    with pytest.raises(tw.InputError, match="mypolar.csv: cannot read"):
+        evaluate_chunk(sc.data, str(sc.base_dir), "compiled", [(0, {})])

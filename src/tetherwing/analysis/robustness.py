@@ -20,6 +20,7 @@ from ..io import STDOUT
 from ..scenario import as_scenario
 from ..simulation import run_scenario
 from ..sweep import sweep
+from ..sweep.pools import connected
 from ..sweep.runner import check_executor, check_sweep_output
 
 MAX_SEEDS = 100_000
@@ -128,12 +129,14 @@ def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, l
         if os.fspath(out) in ("", STDOUT):
             raise InputError("--out: expected a file name ending in .csv or .parquet (the rows, resumable)")
         check_sweep_output("--out", out, extra_files)
-    steady_run = run_scenario(scenario, engine=engine, record=False)
-    steady = steady_run.average_power(_METRIC[objective])
-    turbulent = scenario.with_updates({"wind.model": "turbulence", "wind.turbulence_intensity": ti,
-                                       "wind.lateral": bool(lateral), "wind.times_s": None, "wind.speeds_m_s": None,
-                                       "wind.directions_deg": None, "wind.file": "", "wind.gust_m_s": None,
-                                       "wind.direction_change_deg": None})
-    frame = sweep(turbulent, {"wind.seed": (first_seed, first_seed + seeds - 1, seeds)}, workers=workers, out=out,
-                  resume=resume, engine=engine, progress=progress, executor=executor, scheduler=scheduler)
+    with connected(executor, scheduler) as pool:  # a cluster connected before the steady run and any file
+        steady_run = run_scenario(scenario, engine=engine, record=False)
+        steady = steady_run.average_power(_METRIC[objective])
+        turbulent = scenario.with_updates({"wind.model": "turbulence", "wind.turbulence_intensity": ti,
+                                           "wind.lateral": bool(lateral), "wind.times_s": None,
+                                           "wind.speeds_m_s": None, "wind.directions_deg": None, "wind.file": "",
+                                           "wind.gust_m_s": None, "wind.direction_change_deg": None})
+        frame = sweep(turbulent, {"wind.seed": (first_seed, first_seed + seeds - 1, seeds)}, workers=workers,
+                      out=out, resume=resume, engine=engine, progress=progress, executor=executor,
+                      scheduler=pool.client if pool is not None else scheduler)
     return Robustness(steady, ti, _stats(frame, steady, objective), frame, objective)

@@ -16,6 +16,7 @@ from ..optimize.power_curve import power_curve, wind_speeds
 from ..optimize.quantities import DEFAULT_OBJECTIVE, DEFAULT_OBJECTIVE_HELP
 from ..power_curve import (annual_energy, curve_summary, parse_rayleigh, parse_weibull, power_curve_document,
                            read_histogram, write_power_curve_yaml)
+from ..sweep.pools import connected
 from ..sweep.store import _pandas, write_table
 from .common import EXIT_INCOMPLETE, EXIT_OK, add_executor, add_reeling_factors, load_with_overrides
 from .optimize import _bounds
@@ -161,10 +162,12 @@ def main(args):
             raise InputError(f"--out {args.out}: expected a .csv or .parquet file name")
         check_output_file("--out", out, regular_only=True)
         check_outputs("--out", out, *side_files(out, speeds))
-        with exclusive(out):
-            curve = power_curve(scenario, speeds, checkpoint=out.with_suffix(".points.jsonl"), **run)
-    else:
-        curve = power_curve(scenario, speeds, **run)
+    with connected(args.executor, args.scheduler) as pool:  # before the lock and the folders of --out
+        if out is not None:
+            with exclusive(out):
+                curve = power_curve(scenario, speeds, checkpoint=out.with_suffix(".points.jsonl"), pool=pool, **run)
+        else:
+            curve = power_curve(scenario, speeds, pool=pool, **run)
     summary = curve_summary(curve.speeds_m_s, curve.power_W, args.rated_power)
     aep = None
     if distribution is not None:
@@ -288,11 +291,13 @@ def main_ocp(args):
     run = dict(scale_bounds=args.scale_bounds, resume=args.resume, progress=progress, workers=args.workers,
                executor=args.executor, scheduler=args.scheduler)
     try:
-        if out is not None:
-            with exclusive(out):
-                curve = ocp_power_curve(scenario, speeds, settings, checkpoint=out.with_suffix(".points.jsonl"), **run)
-        else:
-            curve = ocp_power_curve(scenario, speeds, settings, **run)
+        with connected(args.executor, args.scheduler) as pool:  # before the lock and the folders of --out
+            if out is not None:
+                with exclusive(out):
+                    curve = ocp_power_curve(scenario, speeds, settings, checkpoint=out.with_suffix(".points.jsonl"),
+                                            pool=pool, **run)
+            else:
+                curve = ocp_power_curve(scenario, speeds, settings, pool=pool, **run)
     except InputError as exc:
         raise InputError(flag_names(str(exc))) from None
     aep = aep_schedule = None

@@ -237,7 +237,7 @@ def _order(speeds, anchor):
 
 
 def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, checkpoint=None, resume=False,
-                    progress=None, workers=1, executor="local", scheduler=None):
+                    progress=None, workers=1, executor="local", scheduler=None, pool=None):
     """The optimal power curve of ``scenario`` at ``speeds_m_s`` [m s⁻¹] (see the module docstring; needs CasADi).
 
     Parameters
@@ -256,7 +256,8 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
         Called with each finished row.
     workers, executor, scheduler
         Each speed's starts on ``workers`` local processes, or (``executor="dask"``) on the Dask cluster of
-        ``scheduler``: one pool for every speed; the curve is the same.
+        ``scheduler``: one pool for every speed; the curve is the same. ``pool`` (a ``sweep.pools.executor_pool``,
+        left open) instead of one of the curve's own.
 
     Returns
     -------
@@ -279,11 +280,11 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
     settings = check(settings or OcpSettings())
     # one pool for every speed, made (a cluster connected) before any work and before the checkpoint is written, so
     # that a scheduler out of reach leaves no file
-    pool = None
-    if settings.starts > 1 and (workers > 1 or executor == "dask"):
+    own = None
+    if pool is None and (executor == "dask" or workers > 1 and settings.starts > 1):
         from ..sweep.pools import executor_pool
 
-        pool = executor_pool(executor, scheduler, workers)
+        own = pool = executor_pool(executor, scheduler, workers)
     try:
         reference = prepare(scenario, settings)
         if scale_bounds and not ideal_model(reference):
@@ -350,8 +351,8 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
                 if progress is not None:
                     progress(row)
     finally:
-        if pool is not None:
-            pool.shutdown()
+        if own is not None:
+            own.shutdown()
     rows = [_float_row(points.done[v]["row"]) for v in speeds]
     solutions = {v: points.done[v]["solution"] for v in speeds if points.done[v].get("solution") is not None}
     objective = "electrical" if reference.form.electrical else "mechanical"

@@ -19,6 +19,7 @@ status, iterations and time are reported. A start that does not converge is a na
 from __future__ import annotations
 
 import math
+import threading
 import time
 from dataclasses import dataclass, field, replace
 from typing import List, Optional
@@ -200,7 +201,6 @@ class Solver:
 
         from .backend import single_threaded_blas
 
-        single_threaded_blas()  # the same solve on every machine and executor
         s = problem.settings
         self.problem = problem
         trans = problem.trans
@@ -211,6 +211,7 @@ class Solver:
             opts["ipopt.max_wall_time"] = float(s.time_limit_s)
         t0 = time.perf_counter()
         self.nlp = ca.nlpsol("ocp", "ipopt", trans.nlp(), opts)
+        self.blas_pinned = single_threaded_blas()  # the plugin's BLAS now loaded: the same solve everywhere
         self.g = ca.Function("g", [trans.w], [trans.g])
         self.setup_seconds = time.perf_counter() - t0
         self.tension_rows = np.array([k in ("tension", "tension_wing") for k in trans.constraint_kinds])
@@ -393,28 +394,34 @@ def run_start(solver, kind, st):
     return _record(solver, st.label, *solver.run(w0))
 
 
-# the problems a worker process has built, the latest last: (their arguments' digest, their solver)
-_WORKER_SOLVERS = []
+# the problems a worker has built, per thread (a Dask worker runs tasks on several threads, and one CasADi solver
+# cannot run two solves at once: IPOPT releases the GIL), the latest last: (their arguments' digest, their solver)
+_WORKER = threading.local()
 _WORKER_SOLVERS_KEPT = 2
 
 
 def solve_start(args, index):
-    """Start ``index`` of the problem ``args`` = (scenario data, base_dir, settings, init), solved in this process
-    (a worker's task): (its ``StartRecord``, the seconds this process took to set IPOPT up for the problem). The
-    problem is built here from the same input as in the caller (the same simulation, polar and transcription, so
-    the same NLP and start) and kept for the problem's next starts."""
+    """Start ``index`` of the problem ``args`` = (scenario data, base_dir, settings, init, thesis), solved in this
+    process (a worker's task): (its ``StartRecord``, the seconds this process took to set IPOPT up for the problem,
+    now or at an earlier start of it). The problem is built here from the same input as in the caller (the same
+    simulation, or the caller's ``thesis``, polar and transcription, so the same NLP and start) and kept, in this
+    thread, for the problem's next starts."""
     import hashlib
     import pickle
 
     from ..scenario import Scenario
 
     key = hashlib.sha256(pickle.dumps(args)).hexdigest()
-    solver = next((sv for k, sv in _WORKER_SOLVERS if k == key), None)
+    kept = getattr(_WORKER, "solvers", None)
+    if kept is None:
+        kept = _WORKER.solvers = []
+    solver = next((sv for k, sv in kept if k == key), None)
     if solver is None:
-        data, base_dir, settings, init = args
-        solver = Solver(prepare(Scenario(data, base_dir=base_dir, origin="optimal-control scenario"), settings, init))
-        _WORKER_SOLVERS.append((key, solver))
-        del _WORKER_SOLVERS[:-_WORKER_SOLVERS_KEPT]
+        data, base_dir, settings, init, thesis = args
+        scenario = Scenario(data, base_dir=base_dir, origin="optimal-control scenario")
+        solver = Solver(prepare(scenario, settings, init, thesis))
+        kept.append((key, solver))
+        del kept[:-_WORKER_SOLVERS_KEPT]
     kind, st = start_plan(solver.problem)[index]
     return run_start(solver, kind, st), solver.setup_seconds
 
@@ -432,7 +439,8 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
     thesis : Result, optional
         The scenario's simulated run, if already at hand.
     progress : callable, optional
-        Called with each ``StartRecord`` as it finishes.
+        Called with each ``StartRecord`` as it finishes, in the order of the starts (on a Dask cluster once all
+        are done).
     prepared : callable, optional
         Called with the ``Problem`` once it is built and checked, before the first start (a report's first line:
         a problem refused raises before it).
@@ -453,10 +461,11 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
     require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
     check_executor(executor, scheduler)
     own = None
-    if pool is None and check(settings or OcpSettings()).starts > 1 and (workers > 1 or executor == "dask"):
+    # a cluster is connected before any work, even for one start (a scheduler out of reach is refused, not ignored)
+    if pool is None and (executor == "dask" or workers > 1 and check(settings or OcpSettings()).starts > 1):
         from ..sweep.pools import executor_pool
 
-        own = pool = executor_pool(executor, scheduler, workers)  # a cluster connected before any work
+        own = pool = executor_pool(executor, scheduler, workers)
     try:
         problem = prepare(scenario, settings, init, thesis)
         plan = start_plan(problem)
@@ -473,7 +482,7 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
         else:
             # each start in a worker, which builds the same problem from the same input (``solve_start``): the
             # records are the ones this process would find, in the plan's order
-            args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, settings, init)
+            args = (*scenario.for_worker(), settings, init, thesis)
             records, setup_seconds = [], None
             for rec, seconds in pool.map(solve_start, [args] * len(plan), range(len(plan))):
                 records.append(rec)

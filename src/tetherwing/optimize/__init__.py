@@ -10,8 +10,9 @@ from pathlib import Path
 from ..errors import InputError
 from ..io import STDOUT, atomic_save_figure, atomic_write_text, check_output_file, check_outputs, exclusive, lock_path
 from ..scenario import Scenario, as_scenario
+from ..sweep.pools import connected
 from ..sweep.store import _pandas
-from .driver import METHODS, Optimum, bound_axes, optimize_scenario
+from .driver import METHODS, Optimum, bound_axes, check_run, optimize_scenario
 from .evaluation import rounded_updates
 from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constraint, quantity
 
@@ -75,18 +76,22 @@ def optimize(scenario, bounds, *, objective=DEFAULT_OBJECTIVE, sense="max", cons
     run = dict(objective=objective, sense=sense, constraints=cons, method=method, budget=budget, seed=seed,
                workers=workers, resume=resume, polish=polish, engine=engine, progress=progress, executor=executor,
                scheduler=scheduler)
-    if out is None:
-        res = optimize_scenario(sc, keys, lower, upper, checkpoint=None, **run)
-    else:
+    if out is not None:
         if os.fspath(out) == STDOUT:
             raise InputError("--out -: an optimisation writes several files; expected a file name (.yaml)")
         check_output_file("--out", out, regular_only=True)
         if out.suffix not in (".yaml", ".yml"):
             raise InputError(f"--out {out}: expected a scenario file name ending in .yaml or .yml")
         check_outputs("--out", out, side_files(out))
-        with exclusive(out):
-            res = optimize_scenario(sc, keys, lower, upper, checkpoint=out.with_suffix(".evals.jsonl"), **run)
-            write_outputs(sc, res, out)
+    check_run(method, budget, workers, seed, sense)
+    with connected(executor, scheduler) as pool:  # a cluster before the lock and the folders of --out
+        if out is None:
+            res = optimize_scenario(sc, keys, lower, upper, checkpoint=None, pool=pool, **run)
+        else:
+            with exclusive(out):
+                res = optimize_scenario(sc, keys, lower, upper, checkpoint=out.with_suffix(".evals.jsonl"), pool=pool,
+                                        **run)
+                write_outputs(sc, res, out)
     if not res.feasible:
         warnings.warn(f"optimize: no evaluation of {res.evaluations} completed and met every constraint; the "
                       "result is the best infeasible point (Optimum.feasible is False)", RuntimeWarning, stacklevel=2)

@@ -178,6 +178,17 @@ def _nelder_mead(evaluator, lower, upper, x0, budget):
                       "fatol": 1e-12})
 
 
+def check_run(method, budget, workers, seed, sense):
+    """The options of an optimisation checked, each in one line naming it and its range (before any work)."""
+    if method not in METHODS:
+        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {shown(method, METHODS)}")
+    require_int_in("--budget", budget, 4, MAX_BUDGET)
+    require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
+    require_int_in("--seed", seed, 0, SEED_MAX)
+    if sense not in ("max", "min"):
+        raise InputError(f"sense: expected max or min, got {shown(sense, ('max', 'min'))}")
+
+
 def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTIVE, sense="max", constraints=(),
                       method="de", budget=400, seed=0, workers=1, checkpoint=None, resume=False, polish=False,
                       engine=None, progress=False, de_x0=False, pool=None, executor="local", scheduler=None):
@@ -188,18 +199,11 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTI
     (``executor_pool(executor, scheduler, workers)``: ``executor="dask"`` and ``scheduler`` evaluate on a Dask
     cluster).
     """
+    check_run(method, budget, workers, seed, sense)
     check_executor(executor, scheduler)
-    if method not in METHODS:
-        raise InputError(f"--method: expected one of {', '.join(METHODS)}, got {shown(method, METHODS)}")
-    require_int_in("--budget", budget, 4, MAX_BUDGET)
-    require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
-    require_int_in("--seed", seed, 0, SEED_MAX)
-    if sense not in ("max", "min"):
-        raise InputError(f"sense: expected max or min, got {shown(sense, ('max', 'min'))}")
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
           for k, lo, hi in zip(keys, lower, upper)]
-    init_args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, list(keys), objective, sense,
-                 list(constraints), engine)
+    init_args = (*scenario.for_worker(), list(keys), objective, sense, list(constraints), engine)
     own = executor_pool(executor, scheduler, workers) if pool is None else None  # connected before any file
     try:
         cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),

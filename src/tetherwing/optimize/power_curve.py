@@ -225,7 +225,7 @@ def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget
 
 def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIVE, constraints=(), budget=120,
                 seed=0, workers=1, checkpoint=None, resume=False, engine=None, progress=False, executor="local",
-                scheduler=None):
+                scheduler=None, pool=None):
     """The power curve of ``scenario`` at ``speeds_m_s`` [m s⁻¹] (see the module docstring).
 
     Parameters
@@ -246,6 +246,7 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     workers, executor, scheduler
         The evaluations on ``workers`` local processes, or (``executor="dask"``) on the Dask cluster of
         ``scheduler`` (an address or a cluster object); one pool for every speed. The rows are the same.
+        ``pool`` (a ``sweep.pools.executor_pool``, left open) instead of one of the curve's own.
     checkpoint : Path, optional
         JSON-lines file of finished speeds; ``resume`` continues from it.
 
@@ -284,7 +285,8 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     # one pool for every speed: its workers start once, not once per speed; made (a cluster connected) before the
     # checkpoint is written, so that a scheduler out of reach leaves no file (a local pool starts its workers at
     # its first task)
-    pool = executor_pool(executor, scheduler, workers) if keys else None
+    own = executor_pool(executor, scheduler, workers) if keys and pool is None else None
+    pool = pool if pool is not None else own
     bar = None
     try:
         points = _Points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)),
@@ -307,8 +309,8 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
                 if keys:
                     x_start = [updates[k] for k in keys]  # the next speed starts from this optimum
     finally:
-        if pool is not None:
-            pool.shutdown()
+        if own is not None:
+            own.shutdown()
         if bar is not None:
             bar.close()
     return PowerCurve(rows, keys, objective, [str(c) for c in cons], scenarios)

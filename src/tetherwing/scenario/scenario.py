@@ -308,6 +308,12 @@ class Scenario:
         """(system, schedule, initial state, solver options, engine name) for ``simulate``."""
         return self._built
 
+    def for_worker(self):
+        """(data, base_dir) from which a worker process rebuilds this scenario, ``Scenario(data, base_dir=...)``:
+        the folder absolute (a str, or None), as a worker started elsewhere (a Dask worker) resolves the files the
+        scenario names (a polar table) against it."""
+        return self.data, (str(Path(self.base_dir).resolve()) if self.base_dir is not None else None)
+
     def self_contained(self):
         """This scenario with every relative file path it names (``polar.table``, ``wind.file``) made absolute.
 

@@ -3,7 +3,9 @@ optimal-control starts): a local worker pool or a Dask cluster behind one small 
 
 from __future__ import annotations
 
-from .runner import dask_client
+import contextlib
+
+from .runner import check_executor, dask_client
 from .workers import worker_pool
 
 
@@ -32,3 +34,17 @@ def executor_pool(executor, scheduler, workers):
     if executor == "dask":
         return DaskPool(scheduler)
     return worker_pool(workers) if workers > 1 else None
+
+
+@contextlib.contextmanager
+def connected(executor, scheduler):
+    """A ``DaskPool`` for ``executor="dask"``, connected on entry, so that a command connects before it makes any
+    folder, lock or file (a scheduler out of reach leaves none); None for a local executor; closed on exit. A wrong
+    combination (``check_executor``) is refused first."""
+    check_executor(executor, scheduler)
+    pool = DaskPool(scheduler) if executor == "dask" else None
+    try:
+        yield pool
+    finally:
+        if pool is not None:
+            pool.shutdown()

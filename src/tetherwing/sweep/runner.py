@@ -75,8 +75,10 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
                          "standard output")
     if out is not None:
         check_sweep_output("--out", out)
-    # the cluster connected before the lock and the store are made: a scheduler out of reach leaves no file
-    client = dask_client(scheduler) if executor == "dask" else None
+    # the cluster connected before the lock and the store are made: a scheduler out of reach leaves no file; a client
+    # the caller connected (``pools.connected``) is used as it is, and left open
+    given = executor == "dask" and _is_client(scheduler)
+    client = (scheduler if given else dask_client(scheduler)) if executor == "dask" else None
     try:
         if out is None:
             return _run(scenario, spec, None, total, columns, workers, client, chunk, progress)
@@ -84,8 +86,16 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
             store = Store(out, spec.digest(), total, resume)
             return _run(scenario, spec, store, total, columns, workers, client, chunk, progress)
     finally:
-        if client is not None:
+        if client is not None and not given:
             client.close()
+
+
+def _is_client(scheduler):
+    try:
+        from distributed import Client
+    except ImportError:
+        return False
+    return isinstance(scheduler, Client)
 
 
 def check_executor(executor, scheduler):
@@ -108,7 +118,7 @@ def check_executor(executor, scheduler):
 
 def dask_client(scheduler):
     """A ``distributed.Client`` of ``scheduler`` (an address, or a cluster object); a one-line InputError where
-    it cannot connect (``check_executor`` first)."""
+    it cannot connect (``check_executor`` first). A sweep also takes a connected client as its scheduler."""
     from distributed import Client
     address = getattr(scheduler, "scheduler_address", scheduler)
     try:
@@ -154,7 +164,7 @@ def _run(scenario, spec, store, total, columns, workers, client, chunk, progress
         computed += len(new_rows)
         bar.update(len(new_rows))
 
-    args = (scenario.data, str(scenario.base_dir) if scenario.base_dir else None, spec.engine)
+    args = (*scenario.for_worker(), spec.engine)
     batches = _chunks(todo, chunk)
     with bar:
         if client is not None:
