@@ -89,3 +89,40 @@ def test_a_scheduler_out_of_reach_is_one_line_and_leaves_no_file(command, addres
     assert len(err) == 1 and ("cannot connect" in err[0] or "needs CasADi and IPOPT" in err[0]), err
     assert calls == []
     assert list(tmp_path.iterdir()) == []
+
+
+def _die_in_a_worker(*args, **kwargs):
+    """What a command's pool sees when the system kills a worker under a task: the worker ends at once."""
+    import os
+
+    from tetherwing.sweep.workers import worker_pool
+
+    pool = worker_pool(2)
+    try:
+        pool.submit(os._exit, 1).result()
+    finally:
+        pool.shutdown()
+
+
+def test_a_worker_that_dies_is_one_line_and_exit_3(capsys, monkeypatch):
+    """A worker killed under a task (out of memory, a signal) breaks the pool: one stderr line and status 3, not the
+    pool's traceback; the same for a Dask cluster's KilledWorker. Other errors are not taken for it."""
+    monkeypatch.setattr("tetherwing.cli.optimize.optimize", _die_in_a_worker)
+    assert main(["optimize", "half-cycle", "--vary", "beta2_deg=85:105", "--workers", "2", "--quiet"]) == 3
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "a worker process died" in err[0] and "--resume" in err[0], err
+    killed = type("KilledWorker", (Exception,), {"__module__": "distributed.scheduler"})
+
+    def killed_on_dask(*args, **kwargs):
+        raise killed("Attempted to run task on 4 different workers, but all those workers died")
+
+    monkeypatch.setattr("tetherwing.cli.optimize.optimize", killed_on_dask)
+    assert main(["optimize", "half-cycle", "--vary", "beta2_deg=85:105", "--quiet"]) == 3
+    assert "a worker process died" in capsys.readouterr().err
+
+    def another(*args, **kwargs):
+        raise RuntimeError("not a worker's death")
+
+    monkeypatch.setattr("tetherwing.cli.optimize.optimize", another)
+    with pytest.raises(RuntimeError, match="not a worker"):
+        main(["optimize", "half-cycle", "--vary", "beta2_deg=85:105", "--quiet"])

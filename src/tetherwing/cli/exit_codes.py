@@ -20,10 +20,22 @@ def fail(message):
     print(f"tetherwing: error: {printable(bounded(message))}", file=sys.stderr)
     return EXIT_BAD_INPUT
 
+EXIT_WORKER_LOST = 3  # a worker process (local or a Dask worker) died under a task: killed, out of memory
 EXIT_NO_OUTPUT = 120  # Python's own status when its output cannot be written
 
-COMMON = ("2 bad input (one stderr line naming the option or file and what it accepts); 120 the output could not "
-          "be written (a full disk); 130 interrupted")
+COMMON = ("2 bad input (one stderr line naming the option or file and what it accepts); 3 a worker process died "
+          "(killed, out of memory; one stderr line; what was finished is in the checkpoint, for --resume); 120 the "
+          "output could not be written (a full disk); 130 interrupted")
+
+
+def worker_lost(exc):
+    """Whether ``exc`` says that a worker process died under a task: a local pool's ``BrokenProcessPool``, a Dask
+    cluster's ``KilledWorker`` (told by its type's name and module, so that Dask is not imported to ask)."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    kind = type(exc)
+    return isinstance(exc, BrokenProcessPool) or (kind.__name__ == "KilledWorker"
+                                                   and kind.__module__.startswith("distributed"))
 
 EXIT_CODES = {
     "run": "0 the run completed; 1 it ran but did not complete (the verdict says where and why)",

@@ -14,7 +14,7 @@ from importlib import import_module
 from .. import __version__
 from ..errors import InputError
 from .commands import COMMANDS, SIMULATING
-from .exit_codes import EXIT_NO_OUTPUT, fail
+from .exit_codes import EXIT_NO_OUTPUT, EXIT_WORKER_LOST, fail, worker_lost
 
 WRITE_ERRORS = (errno.ENOSPC, errno.EIO, errno.EFBIG, errno.EDQUOT)  # a device that takes no more output
 
@@ -121,6 +121,12 @@ def main(argv=None):
         if exc.errno not in WRITE_ERRORS:
             raise
         return _no_output(exc.errno)
+    except Exception as exc:  # (after OSError) a worker that died under a task: one line, not the pool's traceback
+        if not worker_lost(exc):
+            raise
+        print("tetherwing: error: a worker process died under a task (killed, or out of memory?); with --out, what "
+              "was finished is in its checkpoint: run again with --resume", file=sys.stderr)
+        return EXIT_WORKER_LOST
 
 
 def entry():
