@@ -20,8 +20,8 @@ from ..io import STDOUT
 from ..scenario import as_scenario
 from ..simulation import run_scenario
 from ..sweep import sweep
-from ..sweep.pools import connected
-from ..sweep.runner import check_executor, check_sweep_output
+from ..sweep.pools import check_executor, connected
+from ..sweep.runner import check_sweep_output
 
 MAX_SEEDS = 100_000
 

@@ -46,7 +46,7 @@ def add_reeling_factors(parser):
 
 def add_executor(parser, what="points"):
     """The ``--executor`` and ``--scheduler`` options of the commands that run many scenarios (``what``)."""
-    from ..sweep.runner import EXECUTORS  # the command's own module imports the runner anyway
+    from ..sweep.pools import EXECUTORS  # the command's own module imports the pools anyway
     parser.add_argument("--executor", choices=EXECUTORS, default="local",
                         help=f"the {what} on local processes (--workers) or on a Dask cluster")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address for --executor dask")

@@ -292,7 +292,7 @@ def main(args):
         return EXIT_BAD_INPUT
     settings = settings_of(args)
     require_int_in("--workers", args.workers, 1, max_workers(), " (twice the CPUs)")
-    from ..sweep.runner import check_executor
+    from ..sweep.pools import check_executor
 
     check_executor(args.executor, args.scheduler)
     scenario = load_with_overrides(args.scenario, args.set)

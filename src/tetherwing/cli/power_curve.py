@@ -265,7 +265,7 @@ def main_ocp(args):
 
     settings = _ocp_settings(args)
     require_int_in("--workers", args.workers, 1, max_workers(), " (twice the CPUs)")
-    from ..sweep.runner import check_executor
+    from ..sweep.pools import check_executor
 
     check_executor(args.executor, args.scheduler)
     scenario = load_with_overrides(args.scenario, args.set, reeling_factors=args.reeling_factors)

@@ -273,19 +273,14 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
         raise InputError(f"--wind: expected 1 to {MAX_SPEEDS} increasing speeds in [0.01, 200] [m s⁻¹] for the ocp "
                          "method")
     from ..errors import max_workers, require_int_in
-    from ..sweep.runner import check_executor
+    from ..sweep.pools import check_executor, pool_for
 
     require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
     check_executor(executor, scheduler)
     settings = check(settings or OcpSettings())
     # one pool for every speed, made (a cluster connected) before any work and before the checkpoint is written, so
     # that a scheduler out of reach leaves no file
-    own = None
-    if pool is None and (executor == "dask" or workers > 1 and settings.starts > 1):
-        from ..sweep.pools import executor_pool
-
-        own = pool = executor_pool(executor, scheduler, workers)
-    try:
+    with pool_for(executor, scheduler, workers, pool, wanted=executor == "dask" or settings.starts > 1) as pool:
         reference = prepare(scenario, settings)
         if scale_bounds and not ideal_model(reference):
             raise InputError("--scale-bounds: the bounds scale with the wind only on the thesis's system (no tether "
@@ -350,9 +345,6 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
                 points.put({"row": _json_row(row), "solution": solution})
                 if progress is not None:
                     progress(row)
-    finally:
-        if own is not None:
-            own.shutdown()
     rows = [_float_row(points.done[v]["row"]) for v in speeds]
     solutions = {v: points.done[v]["solution"] for v in speeds if points.done[v].get("solution") is not None}
     objective = "electrical" if reference.form.electrical else "mechanical"

@@ -456,17 +456,13 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
     OcpResult
     """
     from ..errors import max_workers, require_int_in
-    from ..sweep.runner import check_executor
+    from ..sweep.pools import check_executor, pool_for
 
     require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
     check_executor(executor, scheduler)
-    own = None
     # a cluster is connected before any work, even for one start (a scheduler out of reach is refused, not ignored)
-    if pool is None and (executor == "dask" or workers > 1 and check(settings or OcpSettings()).starts > 1):
-        from ..sweep.pools import executor_pool
-
-        own = pool = executor_pool(executor, scheduler, workers)
-    try:
+    wanted = executor == "dask" or check(settings or OcpSettings()).starts > 1
+    with pool_for(executor, scheduler, workers, pool, wanted) as pool:
         problem = prepare(scenario, settings, init, thesis)
         plan = start_plan(problem)
         if prepared is not None:
@@ -489,9 +485,6 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
                 setup_seconds = seconds if setup_seconds is None else setup_seconds
                 if progress is not None:
                     progress(rec)
-    finally:
-        if own is not None:
-            own.shutdown()
     converged = [k for k, r in enumerate(records) if r.converged and r.average_power_W is not None]
     best = max(converged, key=lambda k: records[k].average_power_W) if converged else None
     comparisons = []

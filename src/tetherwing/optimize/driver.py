@@ -11,8 +11,7 @@ import numpy as np
 from ..errors import SEED_MAX, InputError, max_workers, require_int_in, shown
 from ..progress import progress_bar
 from ..sweep.spec import Axis, check_axes
-from ..sweep.pools import executor_pool
-from ..sweep.runner import check_executor
+from ..sweep.pools import check_executor, pool_for
 from .evaluation import Checkpoint, identity, score_problem
 from .quantities import DEFAULT_OBJECTIVE
 
@@ -204,19 +203,15 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTI
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
           for k, lo, hi in zip(keys, lower, upper)]
     init_args = (*scenario.for_worker(), list(keys), objective, sense, list(constraints), engine)
-    own = executor_pool(executor, scheduler, workers) if pool is None else None  # connected before any file
-    try:
+    with pool_for(executor, scheduler, workers, pool) as pool:  # a cluster connected before any file
         cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),
                         keys=keys)
-        ev = Evaluator(init_args, workers, cp, progress, budget, pool if pool is not None else own)
+        ev = Evaluator(init_args, workers, cp, progress, budget, pool)
         try:
             run_method(method, ev, lower, upper, x0, budget, seed, polish, de_x0)
         finally:
             ev.close()
             cp.close()
-    finally:
-        if own is not None:
-            own.shutdown()
     best = ev.best()
     return Optimum(list(keys), list(lower), list(upper), method, seed, objective, sense, [str(c) for c in constraints],
                    best, len(ev.history), ev.computed, ev.history)

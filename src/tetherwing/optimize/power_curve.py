@@ -22,8 +22,7 @@ from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 from ..progress import progress_bar
 from ..scenario import Scenario, as_scenario
 from ..simulation import run_scenario
-from ..sweep.pools import executor_pool
-from ..sweep.runner import check_executor
+from ..sweep.pools import check_executor, pool_for
 from .driver import bound_axes, optimize_scenario
 from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constraint
 
@@ -285,32 +284,24 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     # one pool for every speed: its workers start once, not once per speed; made (a cluster connected) before the
     # checkpoint is written, so that a scheduler out of reach leaves no file (a local pool starts its workers at
     # its first task)
-    own = executor_pool(executor, scheduler, workers) if keys and pool is None else None
-    pool = pool if pool is not None else own
-    bar = None
-    try:
+    with pool_for(executor, scheduler, workers, pool, wanted=bool(keys)) as pool:
         points = _Points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)),
                          resume, speeds, keys)
         rows, scenarios, x_start = [], {}, None
-        bar = progress_bar(total=len(speeds), desc="power curve", unit="speed", enabled=progress,
-                           initial=sum(v in points.done for v in speeds))
-        for speed in speeds:
-            rec = points.done.get(speed)
-            if rec is None:
-                row, updates = _evaluate(speed, scenario, keys, box, x_start, objective, cons, budget, seed, workers,
-                                         engine, pool)
-                rec = {"row": row, "updates": updates}
-                points.put(rec)
-                bar.update(1)
-            row, updates = rec["row"], rec["updates"]
-            rows.append(row)
-            if row["feasible"]:
-                scenarios[speed] = scenario.with_updates({"wind.speed_m_s": speed, **(updates or {})})
-                if keys:
-                    x_start = [updates[k] for k in keys]  # the next speed starts from this optimum
-    finally:
-        if own is not None:
-            own.shutdown()
-        if bar is not None:
-            bar.close()
+        with progress_bar(total=len(speeds), desc="power curve", unit="speed", enabled=progress,
+                          initial=sum(v in points.done for v in speeds)) as bar:
+            for speed in speeds:
+                rec = points.done.get(speed)
+                if rec is None:
+                    row, updates = _evaluate(speed, scenario, keys, box, x_start, objective, cons, budget, seed,
+                                             workers, engine, pool)
+                    rec = {"row": row, "updates": updates}
+                    points.put(rec)
+                    bar.update(1)
+                row, updates = rec["row"], rec["updates"]
+                rows.append(row)
+                if row["feasible"]:
+                    scenarios[speed] = scenario.with_updates({"wind.speed_m_s": speed, **(updates or {})})
+                    if keys:
+                        x_start = [updates[k] for k in keys]  # the next speed starts from this optimum
     return PowerCurve(rows, keys, objective, [str(c) for c in cons], scenarios)

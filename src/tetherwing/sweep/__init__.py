@@ -6,7 +6,8 @@ import numbers
 
 from ..scenario import as_scenario
 from .rows import RESULT_COLUMNS
-from .runner import EXECUTORS, run_sweep
+from .pools import EXECUTORS
+from .runner import run_sweep
 from ..errors import SEED_MAX, InputError, require_int_at_least, require_int_in
 from .spec import MAX_POINTS, Axis, SweepSpec, check_axes, grid_size, parse_vary
 from .store import read_table

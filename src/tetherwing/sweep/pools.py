@@ -1,39 +1,89 @@
-"""The pools of the callers that run many independent tasks (an optimiser's evaluations, a power curve's speeds,
-optimal-control starts): a local worker pool or a Dask cluster behind one small interface (``map``, ``shutdown``)."""
+"""Where many independent tasks run (a sweep's points, an optimiser's evaluations, a power curve's speeds,
+optimal-control starts): this process, local worker processes or a Dask cluster. The executor options are checked
+here (``check_executor``), a cluster is connected here (``dask_client``, ``connected``), and a local pool and a Dask
+one have one small interface (``map``, ``shutdown``)."""
 
 from __future__ import annotations
 
 import contextlib
 
-from .runner import check_executor, dask_client
+from ..errors import InputError, shown
 from .workers import worker_pool
+
+EXECUTORS = ("local", "dask")
+
+
+def check_executor(executor, scheduler):
+    """Refuse, before any work, an executor that is not one of ``EXECUTORS``, a scheduler without Dask, and Dask
+    without a scheduler or without its extra installed."""
+    if executor not in EXECUTORS:
+        raise InputError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {shown(executor, EXECUTORS)}")
+    if scheduler is not None and executor != "dask":
+        raise InputError("--scheduler: a scheduler is for --executor dask; add it, or leave out --scheduler")
+    if executor != "dask":
+        return
+    try:
+        import distributed  # noqa: F401
+    except ImportError:
+        raise InputError("--executor dask needs the distributed extra: pip install 'tetherwing[distributed]'") \
+            from None
+    if not scheduler:
+        raise InputError("--executor dask needs --scheduler ADDRESS (e.g. tcp://127.0.0.1:8786)")
+
+
+def dask_client(scheduler):
+    """A ``distributed.Client`` of ``scheduler`` (an address, or a cluster object); a one-line InputError where
+    it cannot connect (``check_executor`` first)."""
+    from distributed import Client
+    address = getattr(scheduler, "scheduler_address", scheduler)
+    try:
+        return Client(address, timeout=30)
+    except (OSError, ValueError, TypeError) as exc:
+        raise InputError(f"--scheduler {shown(address)}: cannot connect: {type(exc).__name__}") from None
 
 
 class DaskPool:
-    """A worker pool on a Dask cluster, used as a local one is (``map``, ``shutdown``): ``scheduler`` an address
-    or a cluster object (``sweep.runner.dask_client``); ``workers`` its threads."""
+    """A worker pool on a Dask cluster, used as a local one is (``map``, ``shutdown``): ``scheduler`` an address,
+    a cluster object, or a client already connected (kept open at ``shutdown``: its owner closes it); ``workers``
+    the cluster's threads."""
 
     def __init__(self, scheduler):
-        self.client = dask_client(scheduler)
+        from distributed import Client
+
+        self.owned = not isinstance(scheduler, Client)
+        self.client = dask_client(scheduler) if self.owned else scheduler
         try:
             self.workers = max(1, sum(self.client.nthreads().values()))
         except BaseException:
-            self.client.close()
+            self.shutdown()
             raise
 
     def map(self, fn, *iterables):
         return self.client.gather(self.client.map(fn, *iterables, pure=False))
 
     def shutdown(self):
-        self.client.close()
+        if self.owned:
+            self.client.close()
 
 
 def executor_pool(executor, scheduler, workers):
     """The pool of a many-task caller (its caller shuts it down): a ``DaskPool`` for ``executor="dask"``, a local
-    ``worker_pool`` for more than one worker, else None (this process); ``sweep.runner.check_executor`` first."""
+    ``worker_pool`` for more than one worker, else None (this process); ``check_executor`` first."""
     if executor == "dask":
         return DaskPool(scheduler)
     return worker_pool(workers) if workers > 1 else None
+
+
+@contextlib.contextmanager
+def pool_for(executor, scheduler, workers, pool=None, wanted=True):
+    """``pool`` where the caller gives one (left open); else, where ``wanted``, this call's own ``executor_pool``
+    (None for one local worker), shut down on exit; else None."""
+    own = executor_pool(executor, scheduler, workers) if pool is None and wanted else None
+    try:
+        yield pool if pool is not None else own
+    finally:
+        if own is not None:
+            own.shutdown()
 
 
 @contextlib.contextmanager
@@ -42,9 +92,5 @@ def connected(executor, scheduler):
     folder, lock or file (a scheduler out of reach leaves none); None for a local executor; closed on exit. A wrong
     combination (``check_executor``) is refused first."""
     check_executor(executor, scheduler)
-    pool = DaskPool(scheduler) if executor == "dask" else None
-    try:
+    with pool_for(executor, scheduler, 1, wanted=executor == "dask") as pool:
         yield pool
-    finally:
-        if pool is not None:
-            pool.shutdown()

@@ -6,15 +6,15 @@ import os
 from concurrent import futures
 from pathlib import Path
 
-from ..errors import InputError, max_workers, require_int_in, shown
+from ..errors import InputError, max_workers, require_int_in
 from ..io import STDOUT, check_output_file, check_outputs, exclusive, lock_path
 from ..progress import progress_bar
 from .rows import RESULT_COLUMNS, evaluate_chunk
 from .spec import MAX_POINTS, SweepSpec
 from .store import FORMATS, Store, _pandas, sidecar
+from .pools import check_executor, connected
 from .workers import worker_pool
 
-EXECUTORS = ("local", "dask")
 
 
 def _chunks(items, size):
@@ -63,7 +63,7 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
     ``executor``. The DataFrame's ``attrs["computed"]`` is the number of points computed by this
     call (the rest were on disk).
     """
-    check_executor(executor, scheduler)
+    check_executor(executor, scheduler)  # with the other options, before the points are counted
     require_int_in("--workers", workers, 1, max_workers(), " (twice the CPUs)")
     require_int_in("--chunk", chunk, 1, MAX_POINTS)
     total = spec.count()
@@ -75,56 +75,14 @@ def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, e
                          "standard output")
     if out is not None:
         check_sweep_output("--out", out)
-    # the cluster connected before the lock and the store are made: a scheduler out of reach leaves no file; a client
-    # the caller connected (``pools.connected``) is used as it is, and left open
-    given = executor == "dask" and _is_client(scheduler)
-    client = (scheduler if given else dask_client(scheduler)) if executor == "dask" else None
-    try:
+    # the cluster connected before the lock and the store are made: a scheduler out of reach leaves no file
+    with connected(executor, scheduler) as pool:
+        client = None if pool is None else pool.client
         if out is None:
             return _run(scenario, spec, None, total, columns, workers, client, chunk, progress)
         with exclusive(out):
             store = Store(out, spec.digest(), total, resume)
             return _run(scenario, spec, store, total, columns, workers, client, chunk, progress)
-    finally:
-        if client is not None and not given:
-            client.close()
-
-
-def _is_client(scheduler):
-    try:
-        from distributed import Client
-    except ImportError:
-        return False
-    return isinstance(scheduler, Client)
-
-
-def check_executor(executor, scheduler):
-    """Refuse, before any work, an executor that is not one of ``EXECUTORS``, a scheduler without Dask, and Dask
-    without a scheduler or without its extra installed."""
-    if executor not in EXECUTORS:
-        raise InputError(f"--executor: expected one of {', '.join(EXECUTORS)}, got {shown(executor, EXECUTORS)}")
-    if scheduler is not None and executor != "dask":
-        raise InputError("--scheduler: a scheduler is for --executor dask; add it, or leave out --scheduler")
-    if executor != "dask":
-        return
-    try:
-        import distributed  # noqa: F401
-    except ImportError:
-        raise InputError("--executor dask needs the distributed extra: pip install 'tetherwing[distributed]'") \
-            from None
-    if not scheduler:
-        raise InputError("--executor dask needs --scheduler ADDRESS (e.g. tcp://127.0.0.1:8786)")
-
-
-def dask_client(scheduler):
-    """A ``distributed.Client`` of ``scheduler`` (an address, or a cluster object); a one-line InputError where
-    it cannot connect (``check_executor`` first). A sweep also takes a connected client as its scheduler."""
-    from distributed import Client
-    address = getattr(scheduler, "scheduler_address", scheduler)
-    try:
-        return Client(address, timeout=30)
-    except (OSError, ValueError, TypeError) as exc:
-        raise InputError(f"--scheduler {shown(address)}: cannot connect: {type(exc).__name__}") from None
 
 
 def side_files(out):
