@@ -32,3 +32,31 @@ def test_every_phases_tension_extremes_match_the_tight_reference(rrs, engine):
         scale = 5e-9 * max(abs(want.tension_max_N), abs(want.tension_min_N))
         assert got.tension_max_N == pytest.approx(want.tension_max_N, rel=0, abs=scale), got.index
         assert got.tension_min_N == pytest.approx(want.tension_min_N, rel=0, abs=scale), got.index
+
+
+# Truth: the tension samples of the dense output. The compiled engine samples a step for an interior extremum only
+# where the tension does not move one way at both of its ends (``measures.tension_range``); no sample of any preset,
+# on a grid much finer than the steps (slack and snap included), may lie beyond a phase's reported extremes. (A
+# search that never samples inside a step fails this for every tethered-wing preset.)
+SAMPLE_DT_S = 2e-3
+
+
+def _within_reported(res, engine_name):
+    df = res.to_pandas()
+    for ph in res.phases:
+        rows = df[df["phase"] == ph.index]
+        if rows.empty:
+            continue
+        scale = 1e-12 * max(1.0, abs(ph.tension_max_N), abs(ph.tension_min_N))
+        assert rows["tension_N"].max() <= ph.tension_max_N + scale, (engine_name, ph.index)
+        assert rows["tension_N"].min() >= ph.tension_min_N - scale, (engine_name, ph.index)
+
+
+@pytest.mark.parametrize("name", [n for n in tw.preset_names() if tw.load_preset(n).system == "tethered-wing"])
+def test_no_dense_output_sample_lies_beyond_a_phases_tension_extremes(name):
+    sc = tw.load_preset(name)
+    if "sets" in sc.data or "cycles" in sc.data:
+        sc = sc.with_updates({"sets": 1} if "sets" in sc.data else {"cycles": 1})
+    res = tw.run(sc, engine="compiled", sample_dt=SAMPLE_DT_S)
+    _within_reported(res, name)
+

@@ -31,16 +31,23 @@ def _tension_extremum(sign, a, b, x, v_x, t, h, y, model, phase, piece, watch, w
 def tension_range(t, h, t_cut, tension, tension_cut, n_points, y, model, phase, piece, watch, work):
     """Lowest and highest tension [N] inside the step [t, t_cut] (ends excluded), and the evaluations used.
 
-    ``n_points`` equally spaced samples of the dense output, and a probe a hair inside each end (where the
-    tension turns there). An extremum is inside the step where a sample beats its neighbours, or where a probe
-    beats both its end and the sample next to it (T moves away from the end and comes back past it by that
-    sample: the extremum lies between, however close to the end); each is located by Brent's method.
+    A probe a hair inside each end (where the tension turns there), then ``n_points`` equally spaced samples of
+    the dense output, unless the probes show the tension moving one way at both ends (then it turns an even number
+    of times inside, twice within one step only on a plateau flatter than the step's error: every preset's extremes
+    are those of sampling every step, ``scripts/capture_results.py``, ``tests/test_tension_extremes.py``). An extremum is inside the step where a
+    sample beats its neighbours, or where a probe beats both its end and the sample next to it (T moves away from
+    the end and comes back past it by that sample: the extremum lies between, however close to the end); each is
+    located by Brent's method.
     """
     span = t_cut - t
     delta = 1e-6 * span
     probe_a = _tension_at(t + delta, t, h, y, model, phase, piece, work)
     probe_b = _tension_at(t_cut - delta, t, h, y, model, phase, piece, work)
     n = 2
+    if (probe_a > tension and tension_cut > probe_b) or (probe_a < tension and tension_cut < probe_b):
+        # the tension moves one way at both ends: it turns an even number of times inside, and twice within one
+        # step only on a plateau flatter than the step's own error, where the samples would find nothing either
+        return min(tension, tension_cut), max(tension, tension_cut), n
     lo_v, hi_v = tension, tension
     prev2, prev1 = tension, tension  # the two points before the current one, along start, samples, end
     first = last = tension
