@@ -33,8 +33,10 @@ def tension_range(t, h, t_cut, tension, tension_cut, n_points, y, model, phase, 
 
     A probe a hair inside each end (where the tension turns there), then ``n_points`` equally spaced samples of
     the dense output, unless the probes show the tension moving one way at both ends (then it turns an even number
-    of times inside, twice within one step only on a plateau flatter than the step's error: every preset's extremes
-    are those of sampling every step, ``scripts/capture_results.py``, ``tests/test_tension_extremes.py``). An extremum is inside the step where a
+    of times inside, twice within one step only where the step is long against the tension's turns: every
+    tethered-wing preset's extremes at its own tolerance and at rtol 1e-6 and 1e-8 are those of sampling every step,
+    and at rtol 1e-4, where its steps are long, up to 2.1e-5 of the tension lower, against the trajectory's own
+    error there of 6e-3 or more; ``tests/test_tension_extremes.py``). An extremum is inside the step where a
     sample beats its neighbours, or where a probe beats both its end and the sample next to it (T moves away from
     the end and comes back past it by that sample: the extremum lies between, however close to the end); each is
     located by Brent's method.
