@@ -125,3 +125,23 @@ def test_every_effect_declares_its_keys_in_the_schema():
             kind = "boom-cycle" if system == "rigid-boom" else "set"
             keys = keys_of(system, kind)
             assert {f"{effect.section}.{f.key}" for f in effect.fields} <= keys
+
+
+def test_loyds_wind_is_the_effect_that_changes_what_the_wing_meets():
+    """Loyd's wind is asked of the registered effects (``Effect.run_wind_m_s``): a neutral effect never gives one,
+    so the thesis's model keeps the free stream's mean; with shear it is the mean the wing met at its height."""
+    for effect in EFFECTS:
+        assert effect.run_wind_m_s(effect.container(), [-1] * 32, [0.0] * 32, [1.0] * 32, 1.0) is None, effect.name
+    thesis = tw.run("half-cycle", record=False)
+    assert thesis.loyd_wind_m_s == tw.load_preset("half-cycle").get("wind.speed_m_s")
+    sheared = tw.load_preset("rrs-vertical")
+    if sheared.get("wind.shear") == "none":
+        sheared = sheared.with_updates({"wind.shear": "power", "wind.shear_exponent": 1 / 7})
+    res = tw.run(sheared.with_updates({"sets": 1}), record=False)
+    speed = sheared.get("wind.speed_m_s")
+    assert res.loyd_wind_m_s != speed and math.isfinite(res.loyd_wind_m_s)
+    # Loyd's limit goes as V^3 (2/27 rho S V^3 C_L^3 / C_D^2): the sheared run's is the uniform wind's at that mean
+    uniform = tw.run(sheared.with_updates({"sets": 1, "wind.shear": "none", "wind.shear_exponent": None,
+                                           "wind.roughness_length_m": None}), record=False)
+    assert uniform.loyd_wind_m_s == speed
+    assert res.loyd_limit_W == pytest.approx(uniform.loyd_limit_W * (res.loyd_wind_m_s / speed) ** 3, rel=1e-12)

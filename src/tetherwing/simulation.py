@@ -14,7 +14,7 @@ from .engines.signals import aux_at_samples
 from .errors import InputError, shown
 from .physics.layout import (A_ALPHA, A_BETA, A_LIMIT_DEMAND, A_POWER, A_REEL_SPEED, A_SPEED, A_TENSION, AUX_NAMES,
                              LAW_ALPHA, OUTCOME_COMPLETED, OUTCOME_NOT_RUN, OUTCOMES, S_BETA, S_ELECTRICAL, S_LIMIT_TIME,
-                             S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS, S_WIND_SEEN,
+                             S_LINE_LOSS, S_REEL_SPEED, S_SLACK_TIME, S_SNAP_LOSS, S_SNAPS, S_WINCH_LOSS,
                              STATE_NAMES, SYSTEM_TETHER, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .results import METRICS, Failure, PhaseRecords, Result, SegmentRecord, TensionSummary, UpperBound
 from .sampling import DENSE_POINTS, check_dt, resample
@@ -221,13 +221,16 @@ def _drum_energy(system, plan, out, i):
 
 
 def _loyd_wind(system, plan, out, n_run, t_run):
-    """The wind speed Loyd's limit is taken at [m s⁻¹]: the mean over the run of the wind the wing sees. Without shear
-    that is the free stream's time average (V_inf itself for a steady wind); with shear, the integral of V(z(t), t)
-    at the wing's height (the state ``wind_seen_m``) over the run's duration."""
-    k = int(plan.model.slots[S_WIND_SEEN])
-    if k < 0 or n_run == 0 or not t_run > 0.0 or not np.isfinite(out.y_end[n_run - 1][k]):
-        return system.wind.mean_speed(0.0, t_run)
-    return float(out.y_end[n_run - 1][k] - plan.y0[k]) / t_run
+    """The wind speed Loyd's limit is taken at [m s⁻¹]: the mean over the run of the wind the wing met, from the effect
+    that changes it (``Effect.run_wind_m_s``: shear, at the wing's height), else the free stream's time average (V_inf
+    itself for a steady wind)."""
+    if n_run > 0 and t_run > 0.0:
+        for e in EFFECTS:
+            obj = system.effects.get(e.name)
+            v = None if obj is None else e.run_wind_m_s(obj, plan.model.slots, plan.y0, out.y_end[n_run - 1], t_run)
+            if v is not None:
+                return v
+    return system.wind.mean_speed(0.0, t_run)
 
 
 def _upper_bound(system, plan, out, n_run, wind_speed):

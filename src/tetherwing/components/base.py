@@ -5,9 +5,10 @@ scenario keys it adds (``section``, ``fields``: units, ranges, defaults, which a
 values), the systems it applies to, the container it is built into (``build``, from the resolved
 scenario data), whether a built one is neutral, how it fills its slots of the parameter vector
 (``pack``), the optional states it needs (``states``), what it reports in ``Result.effects``
-(``report``) and the cross-key rules it imposes (``check``). The schema, the builder, the systems'
-parameter vector, ``neutral``, the plan's optional states, ``simulation.effects_of`` and the
-scenario checks loop over ``components.EFFECTS``; none of them names an effect.
+(``report``), the mean wind the wing met over a run where it changes it (``run_wind_m_s``, Loyd's
+wind) and the cross-key rules it imposes (``check``). The schema, the builder, the systems'
+parameter vector, ``neutral``, the plan's optional states, ``simulation.effects_of``, Loyd's wind and
+the scenario checks loop over ``components.EFFECTS``; none of them names an effect.
 
 Its equations live in ``physics`` (a term the system's right-hand side adds where it is on), its
 slots in ``physics.layout``. docs/architecture.md, "Add a physical effect".
@@ -50,6 +51,12 @@ class Effect:
     def report(self, obj):
         """{name: on} entries of ``Result.effects``."""
         return {self.name: not self.neutral(obj)}
+
+    def run_wind_m_s(self, obj, slots, y0, y_end, t_run):
+        """The mean wind speed [m s⁻¹] the wing met over a run of ``t_run`` [s] > 0 from the state ``y0`` to ``y_end``
+        (optional states at ``slots``, ``model.slots``), where ``obj`` makes it other than the free stream's; None
+        where it does not (Loyd's limit is then taken at the free stream's mean, ``simulation.assemble``)."""
+        return None
 
     def check(self, d, wind):
         """Raise ``InputError`` for a combination of keys no run can satisfy (resolved data ``d``; ``wind``: the

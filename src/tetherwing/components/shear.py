@@ -7,6 +7,7 @@ wing's right-hand side. docs/realistic.md, "Wind shear".
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Optional
 
@@ -101,6 +102,13 @@ class ShearEffect(Effect):
 
     def report(self, obj):
         return {"shear": not obj.neutral}
+
+    def run_wind_m_s(self, obj, slots, y0, y_end, t_run):
+        # the integral of V(z(t), t) at the wing's height, the state wind_seen_m, over the run's duration
+        k = int(slots[S_WIND_SEEN])
+        if k < 0 or not math.isfinite(y_end[k]):
+            return None
+        return float(y_end[k] - y0[k]) / t_run
 
     def check(self, d, wind):
         w = d["wind"]
