@@ -126,3 +126,55 @@ def test_a_worker_that_dies_is_one_line_and_exit_3(capsys, monkeypatch):
     monkeypatch.setattr("tetherwing.cli.optimize.optimize", another)
     with pytest.raises(RuntimeError, match="not a worker"):
         main(["optimize", "half-cycle", "--vary", "beta2_deg=85:105", "--quiet"])
+
+
+class _Future:
+    def __init__(self, log, k, value):
+        self.log, self.k, self.value = log, k, value
+
+    def result(self):
+        self.log.append(("result", self.k))
+        if isinstance(self.value, Exception):
+            raise self.value
+        return self.value
+
+    def cancel(self):
+        self.log.append(("cancel", self.k))
+
+
+class _Client:
+    """What DaskPool.map asks of a client: map (every task at once), and the futures it returns."""
+
+    def __init__(self, values):
+        self.values, self.log = values, []
+
+    def map(self, fn, *iterables, pure=True):
+        self.log.append(("map", len(self.values)))
+        return [_Future(self.log, k, v) for k, v in enumerate(self.values)]
+
+
+def _dask_pool(client):
+    from tetherwing.sweep.pools import DaskPool
+    pool = DaskPool.__new__(DaskPool)  # a connected client's pool, without a cluster
+    pool.owned, pool.client, pool.workers = False, client, 1
+    return pool
+
+
+def test_a_dask_pools_results_come_in_order_as_each_is_reached():
+    """As a local pool's map: every task submitted at once, each result handed on when it is reached (a caller that
+    reports each start, as optimal-control does, reports it then), not after the last is gathered."""
+    client = _Client([10, 11, 12])
+    results = _dask_pool(client).map(abs, [0, 1, 2])
+    assert client.log == [("map", 3)]  # submitted, nothing waited for yet
+    assert next(results) == 10 and client.log[-1] == ("result", 0)
+    assert list(results) == [11, 12]
+    assert [e for e in client.log if e[0] == "result"] == [("result", 0), ("result", 1), ("result", 2)]
+
+
+def test_a_dask_tasks_error_is_raised_where_it_is_reached_and_the_rest_cancelled():
+    client = _Client([1, ValueError("task 1"), 3])
+    results = _dask_pool(client).map(abs, [0, 1, 2])
+    assert next(results) == 1
+    with pytest.raises(ValueError, match="task 1"):
+        next(results)
+    assert ("cancel", 2) in client.log and ("result", 2) not in client.log

@@ -59,11 +59,24 @@ class DaskPool:
             raise
 
     def map(self, fn, *iterables):
-        return self.client.gather(self.client.map(fn, *iterables, pure=False))
+        """``fn`` over ``iterables`` on the cluster, every task submitted at once; an iterator of the results in
+        order, each as soon as it and those before it are done (as a local pool's ``map``: a caller that reports each
+        result reports it then, not after the last); a task's error is raised where its result is reached."""
+        futures = self.client.map(fn, *iterables, pure=False)
+        return _in_order(futures)
 
     def shutdown(self):
         if self.owned:
             self.client.close()
+
+
+def _in_order(futures):
+    try:
+        for future in futures:
+            yield future.result()
+    finally:
+        for future in futures:  # a caller that stops early (an error) leaves no task running for nothing
+            future.cancel()
 
 
 def executor_pool(executor, scheduler, workers):
