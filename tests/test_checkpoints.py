@@ -151,10 +151,10 @@ def test_checkpoints_that_are_not_regular_files(plant, made, tmp_path, monkeypat
 def test_checkpoint_larger_than_the_limit(made, tmp_path, monkeypatch):
     import importlib
     evaluation = importlib.import_module("tetherwing.optimize.evaluation")  # (tw.optimize is the function)
-    pc = importlib.import_module("tetherwing.optimize.power_curve")
+    points = importlib.import_module("tetherwing.io.speed_points")  # a power curve's checkpoint is read there
     work = _fresh(made, tmp_path)
     monkeypatch.chdir(work)
-    monkeypatch.setattr(pc, "MAX_TABLE_BYTES", 64)
+    monkeypatch.setattr(points, "MAX_TABLE_BYTES", 64)
     monkeypatch.setattr(evaluation, "MAX_TABLE_BYTES", 64)
     for args, name in ((CURVE, "c.points.jsonl"), (OPT, "o.evals.jsonl")):
         code, _, err = invoke(args + ["--resume"])

@@ -20,7 +20,6 @@ tether's drag at the optimum's mean tether length) is the realistic systems' thi
 from __future__ import annotations
 
 import json
-import os
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,7 +28,7 @@ from typing import Dict, List
 import numpy as np
 
 from ..errors import InputError
-from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
+from ..io.speed_points import SpeedPoints, is_number
 
 FORMAT = "tetherwing-ocp-power-curve/1"
 MAX_SPEEDS = 200
@@ -102,59 +101,15 @@ class OcpCurve:
         return [r["schedule_power_W"] for r in self.rows]
 
 
-class _Checkpoint:
-    """One JSON line per finished speed ({"row", "solution"}), after an identity line.
-
-    Read back like any file a user names (bounded, regular files only, never through a link, UTF-8) and validated
-    line by line (``checked_record``): a line that is not a point of this curve is one InputError naming the file
-    and the line. A last line without its newline was cut by an interruption: that speed is computed again.
-    """
-
-    def __init__(self, path, identity, resume, speeds=()):
-        self.path = path
-        self.done = {}
-        if path is None:
-            return
-        if os.path.lexists(path) and resume:
-            what = f"--resume: {path}"
-            text = read_user_text(path, what, MAX_TABLE_BYTES, nofollow=True)
-            lines = text.splitlines()
-            if text and not text.endswith("\n"):
-                lines = lines[:-1]  # a line cut by an interruption: computed again
-            if not lines or _json(lines[0]) != identity:
-                raise InputError(f"{what} was written for another power curve (scenario, speeds, method or "
-                                 "options differ), or is not an optimal power-curve checkpoint; remove it or drop "
-                                 "--resume")
-            for n, line in enumerate(lines[1:], start=2):
-                rec = checked_record(_json(line), speeds)
-                if rec is None:
-                    raise InputError(f"{what}, line {n}: not a point of this optimal power curve (JSON with row: "
-                                     "wind_speed_m_s one of the curve's speeds, feasible, verdict, reason and the "
-                                     "reported numbers; solution: null or a solution with its full period); remove "
-                                     "the file to compute again")
-                self.done[rec["row"]["wind_speed_m_s"]] = rec
-            atomic_write_text(path, "\n".join([json.dumps(identity)] + [json.dumps(r, allow_nan=False)
-                                                                         for r in self.done.values()]) + "\n")
-        else:
-            atomic_write_text(path, json.dumps(identity) + "\n")
-
-    def put(self, rec):
-        self.done[rec["row"]["wind_speed_m_s"]] = rec
-        if self.path is not None:
-            with open_append(self.path) as fh:
-                fh.write(json.dumps(rec, allow_nan=False) + "\n")
-                fh.flush()
-
-
-def _json(line):
-    try:
-        return json.loads(line)
-    except (ValueError, RecursionError):
-        return None
-
-
-def _is_number(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
+def _checkpoint(path, identity, resume, speeds=()):
+    """The curve's checkpoint (``io.speed_points``; {"row", "solution"} per finished speed): a line is a point of this
+    curve by ``checked_record``; no NaN is written."""
+    return SpeedPoints(path, identity, resume, lambda rec: checked_record(rec, speeds),
+                       "was written for another power curve (scenario, speeds, method or options differ), or is not "
+                       "an optimal power-curve checkpoint; remove it or drop --resume",
+                       "not a point of this optimal power curve (JSON with row: wind_speed_m_s one of the curve's "
+                       "speeds, feasible, verdict, reason and the reported numbers; solution: null or a solution with "
+                       "its full period); remove the file to compute again", allow_nan=False)
 
 
 def checked_record(rec, speeds):
@@ -172,7 +127,7 @@ def checked_record(rec, speeds):
     row, solution = rec["row"], rec["solution"]
     texts, counts = ("verdict", "reason", "best_start"), ("iterations", "starts_converged")
     fields = {"wind_speed_m_s", "feasible", "seconds", *texts, *counts, *NUMERIC}
-    if not isinstance(row, dict) or set(row) - {"retried"} != fields or not _is_number(row["wind_speed_m_s"]):
+    if not isinstance(row, dict) or set(row) - {"retried"} != fields or not is_number(row["wind_speed_m_s"]):
         return None
     if not isinstance(row.get("retried", False), bool):
         return None
@@ -181,7 +136,7 @@ def checked_record(rec, speeds):
     if not all(isinstance(row[k], str) for k in texts) or not all(
             isinstance(row[k], int) and not isinstance(row[k], bool) for k in counts):
         return None
-    if not _is_number(row["seconds"]) or not all(row[k] is None or _is_number(row[k]) for k in NUMERIC):
+    if not is_number(row["seconds"]) or not all(row[k] is None or is_number(row[k]) for k in NUMERIC):
         return None
     if solution is not None:
         if not isinstance(solution, dict):
@@ -291,7 +246,7 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
         identity = json.loads(json.dumps({"format": FORMAT, "scenario": scenario.data, "speeds": speeds,
                                           "settings": base.to_dict(), "scale_bounds": bool(scale_bounds)},
                                          default=str))
-        points = _Checkpoint(Path(checkpoint) if checkpoint else None, identity, resume, speeds)
+        points = _checkpoint(Path(checkpoint) if checkpoint else None, identity, resume, speeds)
         anchor = int(np.argmin([abs(v - v_ref) for v in speeds]))
         periods = {}  # speed -> full period of its optimum, for the neighbours' warm starts
         for speed, rec in points.done.items():

@@ -12,13 +12,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, List
 
 from ..errors import InputError, max_workers, named, require_int_in
-from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
+from ..io.speed_points import SpeedPoints, is_number
 from ..progress import progress_bar
 from ..scenario import Scenario, as_scenario
 from ..simulation import run_scenario
@@ -87,58 +86,14 @@ def wind_speeds(text):
     return [start] if n == 1 else [start + (stop - start) * k / (n - 1) for k in range(n)]
 
 
-class _Points:
-    """The checkpoint: the curve's identity on the first line, then one JSON line per finished speed.
-
-    Read back like any file a user names (bounded, regular files only, never through a link, UTF-8)
-    and validated line by line (``checked_point``): a line that is not a point of this curve is one
-    InputError naming the file and the line. A last line without its newline was cut by an
-    interruption: that speed is computed again.
-    """
-
-    def __init__(self, path, identity, resume, speeds=(), keys=()):
-        self.path = path
-        self.done = {}
-        if path is None:
-            return
-        if os.path.lexists(path) and resume:
-            what = f"--resume: {path}"
-            text = read_user_text(path, what, MAX_TABLE_BYTES, nofollow=True)
-            lines = text.splitlines()
-            if text and not text.endswith("\n"):
-                lines = lines[:-1]  # a line cut by an interruption: computed again
-            if not lines or _json(lines[0]) != identity:
-                raise InputError(f"{what} was written for another power curve (scenario, speeds, keys or options "
-                                 "differ), or is not a power-curve checkpoint; remove it or drop --resume")
-            for n, line in enumerate(lines[1:], start=2):
-                rec = checked_point(_json(line), speeds, keys)
-                if rec is None:
-                    raise InputError(f"{what}, line {n}: not a point of this power curve (JSON with row: "
-                                     "wind_speed_m_s one of the curve's speeds, feasible, reason, power_W and the "
-                                     "reported numbers; updates: the varied keys); remove the file to compute again")
-                self.done[rec["row"]["wind_speed_m_s"]] = rec
-            atomic_write_text(path, "\n".join([json.dumps(identity)] + [json.dumps(r) for r in self.done.values()])
-                              + "\n")
-        else:
-            atomic_write_text(path, json.dumps(identity) + "\n")
-
-    def put(self, rec):
-        self.done[rec["row"]["wind_speed_m_s"]] = rec
-        if self.path is not None:
-            with open_append(self.path) as fh:
-                fh.write(json.dumps(rec) + "\n")
-                fh.flush()
-
-
-def _json(line):
-    try:
-        return json.loads(line)
-    except (ValueError, RecursionError):
-        return None
-
-
-def _is_number(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
+def _points(path, identity, resume, speeds=(), keys=()):
+    """The curve's checkpoint (``io.speed_points``): a line is a point of this curve by ``checked_point``."""
+    return SpeedPoints(path, identity, resume, lambda rec: checked_point(rec, speeds, keys),
+                       "was written for another power curve (scenario, speeds, keys or options differ), or is not a "
+                       "power-curve checkpoint; remove it or drop --resume",
+                       "not a point of this power curve (JSON with row: wind_speed_m_s one of the curve's speeds, "
+                       "feasible, reason, power_W and the reported numbers; updates: the varied keys); remove the file "
+                       "to compute again")
 
 
 def checked_point(rec, speeds, keys):
@@ -152,19 +107,19 @@ def checked_point(rec, speeds, keys):
     if not isinstance(rec, dict) or set(rec) != {"row", "updates"}:
         return None
     row, updates = rec["row"], rec["updates"]
-    if not isinstance(row, dict) or not _is_number(row.get("wind_speed_m_s")):
+    if not isinstance(row, dict) or not is_number(row.get("wind_speed_m_s")):
         return None
     if float(row["wind_speed_m_s"]) not in set(speeds):
         return None
     if not isinstance(row.get("feasible"), bool) or not isinstance(row.get("reason"), str):
         return None
     numbers = ("power_W", "loyd_limit_W") + REPORTED + (tuple(keys) if row["feasible"] else ())
-    if not all(_is_number(row.get(name)) for name in numbers):
+    if not all(is_number(row.get(name)) for name in numbers):
         return None
     if set(row) - {"wind_speed_m_s", "feasible", "reason", *numbers, *keys}:
         return None
     if updates is not None and not (isinstance(updates, dict) and set(updates) <= set(keys)
-                                    and all(_is_number(v) for v in updates.values())):
+                                    and all(is_number(v) for v in updates.values())):
         return None
     if row["feasible"] and keys and (updates is None or set(updates) != set(keys)):
         return None
@@ -285,7 +240,7 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     # checkpoint is written, so that a scheduler out of reach leaves no file (a local pool starts its workers at
     # its first task)
     with pool_for(executor, scheduler, workers, pool, wanted=bool(keys)) as pool:
-        points = _Points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)),
+        points = _points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)),
                          resume, speeds, keys)
         rows, scenarios, x_start = [], {}, None
         with progress_bar(total=len(speeds), desc="power curve", unit="speed", enabled=progress,
