@@ -163,6 +163,20 @@ def _kind(mode):
     return kind_of(mode)
 
 
+def _side_stat(flag, out, path, role):
+    """The side file's own ``lstat`` (never its link's target), None where there is none; a link, or a path that
+    cannot be examined, is refused."""
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        return None
+    except OSError as exc:
+        raise InputError(f"{flag} {out}: its {role} {path}: {_strerror(exc)}") from None
+    if stat.S_ISLNK(st.st_mode):
+        raise InputError(f"{flag} {out}: its {role} {path} is a symbolic link; {_LINK}")
+    return st
+
+
 def check_side_file(flag, out, path, role):
     """Refuse, before the work, a side file of output ``out`` that is anything but a regular file or absent.
 
@@ -175,15 +189,8 @@ def check_side_file(flag, out, path, role):
     role : str
         What it is (``"checkpoint"``), for the message.
     """
-    try:
-        st = os.lstat(path)
-    except FileNotFoundError:
-        return
-    except OSError as exc:
-        raise InputError(f"{flag} {out}: its {role} {path}: {_strerror(exc)}") from None
-    if stat.S_ISLNK(st.st_mode):
-        raise InputError(f"{flag} {out}: its {role} {path} is a symbolic link; {_LINK}")
-    if not stat.S_ISREG(st.st_mode):
+    st = _side_stat(flag, out, path, role)
+    if st is not None and not stat.S_ISREG(st.st_mode):
         raise InputError(f"{flag} {out}: its {role} {path} is {_kind(st.st_mode)}; expected a regular file or no "
                          "file of that name")
 
@@ -194,14 +201,9 @@ def check_side_dir(flag, out, path, role, files=(), contents=None):
     ``files`` are the names tetherwing will write into it (each checked as ``check_side_file``);
     ``contents`` a set of suffixes: every entry already in the folder with one of them is checked too.
     """
-    try:
-        st = os.lstat(path)
-    except FileNotFoundError:
+    st = _side_stat(flag, out, path, role)
+    if st is None:
         return
-    except OSError as exc:
-        raise InputError(f"{flag} {out}: its {role} {path}: {_strerror(exc)}") from None
-    if stat.S_ISLNK(st.st_mode):
-        raise InputError(f"{flag} {out}: its {role} {path} is a symbolic link; {_LINK}")
     if not stat.S_ISDIR(st.st_mode):
         raise InputError(f"{flag} {out}: its {role} {path} is {_kind(st.st_mode)}; expected a folder or no file "
                          "of that name")
