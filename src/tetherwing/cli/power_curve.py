@@ -24,6 +24,21 @@ from .commands import command_help
 from .exit_codes import epilog
 
 
+
+def _checked_out(text, sides_of):
+    """``--out`` checked before any work: a .csv or .parquet file (not standard output: the curve has files beside
+    it) that is a regular file or absent, and its side files ``sides_of(path)``; the path, or None where not given."""
+    if text is not None and text in ("", STDOUT):
+        raise InputError("--out: expected a .csv or .parquet file name (the curve has files beside it)")
+    out = Path(text) if text is not None else None
+    if out is not None:
+        if out.suffix not in (".csv", ".parquet"):
+            raise InputError(f"--out {text}: expected a .csv or .parquet file name")
+        check_output_file("--out", out, regular_only=True)
+        check_outputs("--out", out, *sides_of(out))
+    return out
+
+
 def add_parser(sub):
     p = sub.add_parser("power-curve", help=command_help("power-curve"),
                        epilog=epilog("power-curve"),
@@ -154,14 +169,7 @@ def main(args):
     run = dict(bounds=bounds, objective=args.objective, constraints=constraints, budget=args.budget, seed=args.seed,
                workers=args.workers, resume=args.resume, engine=args.engine, progress=not args.quiet,
                executor=args.executor, scheduler=args.scheduler)
-    if args.out is not None and args.out in ("", STDOUT):
-        raise InputError("--out: expected a .csv or .parquet file name (the curve has files beside it)")
-    out = Path(args.out) if args.out is not None else None
-    if out is not None:
-        if out.suffix not in (".csv", ".parquet"):
-            raise InputError(f"--out {args.out}: expected a .csv or .parquet file name")
-        check_output_file("--out", out, regular_only=True)
-        check_outputs("--out", out, *side_files(out, speeds))
+    out = _checked_out(args.out, lambda out: side_files(out, speeds))
     with connected(args.executor, args.scheduler) as pool:  # before the lock and the folders of --out
         if out is not None:
             with exclusive(out):
@@ -273,14 +281,7 @@ def main_ocp(args):
     distribution = _distribution(args)
     if args.resume and not args.out:
         raise InputError("--resume needs --out FILE")
-    if args.out is not None and args.out in ("", STDOUT):
-        raise InputError("--out: expected a .csv or .parquet file name (the curve has files beside it)")
-    out = Path(args.out) if args.out is not None else None
-    if out is not None:
-        if out.suffix not in (".csv", ".parquet"):
-            raise InputError(f"--out {args.out}: expected a .csv or .parquet file name")
-        check_output_file("--out", out, regular_only=True)
-        check_outputs("--out", out, *ocp_side_files(out, speeds))
+    out = _checked_out(args.out, lambda out: ocp_side_files(out, speeds))
     from ..ocp.power_curve import ocp_power_curve
 
     def progress(row):
