@@ -145,3 +145,13 @@ def test_loyds_wind_is_the_effect_that_changes_what_the_wing_meets():
                                            "wind.roughness_length_m": None}), record=False)
     assert uniform.loyd_wind_m_s == speed
     assert res.loyd_limit_W == pytest.approx(uniform.loyd_limit_W * (res.loyd_wind_m_s / speed) ** 3, rel=1e-12)
+
+
+def test_two_effects_that_each_give_loyds_wind_are_a_model_error(monkeypatch):
+    sheared = tw.load_preset("rrs-vertical")
+    if sheared.get("wind.shear") == "none":
+        sheared = sheared.with_updates({"wind.shear": "power", "wind.shear_exponent": 1 / 7})
+    other = next(e for e in EFFECTS if e.name != "shear")
+    monkeypatch.setattr(type(other), "run_wind_m_s", lambda self, obj, slots, y0, y_end, t_run: 5.0)
+    with pytest.raises(RuntimeError, match="more than one effect"):
+        tw.run(sheared.with_updates({"sets": 1}), record=False)

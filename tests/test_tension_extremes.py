@@ -52,11 +52,30 @@ def _within_reported(res, engine_name):
         assert rows["tension_N"].min() >= ph.tension_min_N - scale, (engine_name, ph.index)
 
 
-@pytest.mark.parametrize("name", [n for n in tw.preset_names() if tw.load_preset(n).system == "tethered-wing"])
-def test_no_dense_output_sample_lies_beyond_a_phases_tension_extremes(name):
-    sc = tw.load_preset(name)
-    if "sets" in sc.data or "cycles" in sc.data:
-        sc = sc.with_updates({"sets": 1} if "sets" in sc.data else {"cycles": 1})
+TETHERED = [n for n in tw.preset_names() if tw.load_preset(n).system == "tethered-wing"]
+# where steps cross the polar's corners (split_kinks off), the shortcut is not taken: with it both cases had samples
+# beyond their phases' extremes
+LOOSE = [("rrs-vertical", {"solver.split_kinks": False, "solver.rtol": 1e-6, "solver.atol": 1e-6}),
+         ("rrs", {"solver.split_kinks": False, "solver.rtol": 1e-4, "solver.atol": 1e-4})]
+
+
+@pytest.mark.parametrize("name, updates", [(n, {}) for n in TETHERED] + LOOSE,
+                         ids=[*TETHERED, *(f"{n}-{'-'.join(f'{k}={v}' for k, v in u.items())}" for n, u in LOOSE)])
+def test_no_dense_output_sample_lies_beyond_a_phases_tension_extremes(name, updates):
+    sc = tw.load_preset(name).with_updates(updates)
+    if sc.get("schedule.kind") == "set":
+        sc = sc.with_updates({"schedule.sets": 1})
     res = tw.run(sc, engine="compiled", sample_dt=SAMPLE_DT_S)
     _within_reported(res, name)
 
+
+
+def test_a_loose_tolerance_samples_every_step():
+    """Above ``ONE_WAY_RTOL`` the steps are long against the tension's turns and every step is sampled. Regression
+    value: phase 8's maximum at rtol 1e-3 from e27340e's engine (which sampled every step), 57.55287614893816 N; with
+    the shortcut taken there it came out 38.02 N."""
+    from tetherwing.engines.compiled.measures import ONE_WAY_RTOL
+    assert 1e-3 > ONE_WAY_RTOL
+    sc = tw.load_preset("clrs-tuned-realistic-tuned").with_updates({"solver.rtol": 1e-3, "solver.atol": 1e-3})
+    res = tw.run(sc, engine="compiled", record=False)
+    assert res.phases[8].tension_max_N == pytest.approx(57.55287614893816, rel=1e-12)

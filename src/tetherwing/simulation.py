@@ -225,11 +225,13 @@ def _loyd_wind(system, plan, out, n_run, t_run):
     that changes it (``Effect.run_wind_m_s``: shear, at the wing's height), else the free stream's time average (V_inf
     itself for a steady wind)."""
     if n_run > 0 and t_run > 0.0:
-        for e in EFFECTS:
-            obj = system.effects.get(e.name)
-            v = None if obj is None else e.run_wind_m_s(obj, plan.model.slots, plan.y0, out.y_end[n_run - 1], t_run)
-            if v is not None:
-                return v
+        given = {e.name: e.run_wind_m_s(obj, plan.model.slots, plan.y0, out.y_end[n_run - 1], t_run)
+                 for e in EFFECTS if (obj := system.effects.get(e.name)) is not None}
+        given = {name: v for name, v in given.items() if v is not None}
+        if len(given) > 1:  # a model error, not an input's: two effects cannot each say what the wing met
+            raise RuntimeError(f"Loyd's wind given by more than one effect: {', '.join(sorted(given))}")
+        if given:
+            return next(iter(given.values()))
     return system.wind.mean_speed(0.0, t_run)
 
 

@@ -106,7 +106,7 @@ class ShearEffect(Effect):
     def run_wind_m_s(self, obj, slots, y0, y_end, t_run):
         # the integral of V(z(t), t) at the wing's height, the state wind_seen_m, over the run's duration
         k = int(slots[S_WIND_SEEN])
-        if k < 0 or not math.isfinite(y_end[k]):
+        if obj.neutral or k < 0 or not math.isfinite(y_end[k]):
             return None
         return float(y_end[k] - y0[k]) / t_run
 

@@ -28,8 +28,9 @@ class SolverOptions:
         Interpolated samples recorded inside each step for the time series.
     tension_points : int
         Samples inside each step for the tension extremes; where one beats both step ends the
-        extremum is located on the dense output. The compiled engine leaves them out of a step
-        where the tension moves one way at both ends (a probe a hair inside each end tells).
+        extremum is located on the dense output. The compiled engine leaves them out of a step on
+        one smooth piece where the tension moves one way at both ends (a probe a hair inside each
+        end tells), at rtol up to 1e-6 (``engines.compiled.measures.ONE_WAY_RTOL``).
     split_kinks : bool
         Stop and restart the integration at every kink of the right-hand side
         (polar nodes, bridle-table grid lines), so that the integrator keeps its order.

@@ -27,28 +27,35 @@ def _tension_extremum(sign, a, b, x, v_x, t, h, y, model, phase, piece, watch, w
     return -sign * fx, evals
 
 
+# the loosest tolerance at which a step is short enough against the tension's turns for the shortcut of
+# ``tension_range``: at rtol 1e-3 the steps of clrs-tuned-realistic-tuned are so long that a phase's maximum came out
+# 38.0 N against 57.6 N from sampling every step (its recorded samples reaching 53.2 N)
+ONE_WAY_RTOL = 1e-6
+
+
 @kernel
-def tension_range(t, h, t_cut, tension, tension_cut, n_points, y, model, phase, piece, watch, work):
-    """Lowest and highest tension [N] inside the step [t, t_cut] (ends excluded), and the evaluations used.
+def tension_range(t, h, t_cut, tension, tension_cut, n_points, one_way_ok, y, model, phase, piece, watch, work):
+    """Lowest and highest tension [N] over the step [t, t_cut] (its start ``tension`` and inside it; the caller adds
+    its end ``tension_cut``), and the evaluations used.
 
     A probe a hair inside each end (where the tension turns there), then ``n_points`` equally spaced samples of
-    the dense output, unless the probes show the tension moving one way at both ends (then it turns an even number
-    of times inside, twice within one step only where the step is long against the tension's turns: every
-    tethered-wing preset's extremes at its own tolerance and at rtol 1e-6 and 1e-8 are those of sampling every step,
-    and at rtol 1e-4, where its steps are long, up to 2.1e-5 of the tension lower, against the trajectory's own
-    error there of 6e-3 or more; ``tests/test_tension_extremes.py``). An extremum is inside the step where a
-    sample beats its neighbours, or where a probe beats both its end and the sample next to it (T moves away from
-    the end and comes back past it by that sample: the extremum lies between, however close to the end); each is
-    located by Brent's method.
+    the dense output. The samples are left out where the probes show the tension moving one way at both ends, the
+    step lies on one smooth piece of the right-hand side (``piece`` >= 0: no polar node, where the tension has a
+    corner, inside it) and ``one_way_ok`` (the run's rtol at most ``ONE_WAY_RTOL``): a smooth tension that moves one
+    way at both ends turns an even number of times inside, and twice only in a step long against its turns. Every
+    tethered-wing preset's extremes at its own tolerance and at rtol 1e-6 and 1e-8 (turbulent, gust and slack
+    variants included) are those of sampling every step (``tests/test_tension_extremes.py``). An extremum is inside
+    the step where a sample beats its neighbours, or where a probe beats both its end and the sample next to it (T
+    moves away from the end and comes back past it by that sample: the extremum lies between, however close to the
+    end); each is located by Brent's method.
     """
     span = t_cut - t
     delta = 1e-6 * span
     probe_a = _tension_at(t + delta, t, h, y, model, phase, piece, work)
     probe_b = _tension_at(t_cut - delta, t, h, y, model, phase, piece, work)
     n = 2
-    if (probe_a > tension and tension_cut > probe_b) or (probe_a < tension and tension_cut < probe_b):
-        # the tension moves one way at both ends: it turns an even number of times inside, and twice within one
-        # step only on a plateau flatter than the step's own error, where the samples would find nothing either
+    if one_way_ok and piece >= 0 and ((probe_a > tension and tension_cut > probe_b)
+                                      or (probe_a < tension and tension_cut < probe_b)):
         return min(tension, tension_cut), max(tension, tension_cut), n
     lo_v, hi_v = tension, tension
     prev2, prev1 = tension, tension  # the two points before the current one, along start, samples, end

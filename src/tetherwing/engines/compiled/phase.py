@@ -23,7 +23,7 @@ from ..policy import (N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REV, R_TENSION, a
 from ..rules import current_segment, limit_outcome, rule_before_edge, time_limit
 from .dop853 import dense_eval, dense_setup, finite, initial_step, step
 from .events import EPS, alpha_rate, alpha_rate_from, first_event, locate, residuals
-from .measures import tension_range, thesis_samples
+from .measures import ONE_WAY_RTOL, tension_range, thesis_samples
 from .record import new_buffer, push, trimmed
 from .work import allocate
 from ..plan import phase_spec
@@ -127,6 +127,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
     modes = has_modes(model)
     residuals(t, y, f, work.aux, model, phase, pc, watch, split, work.r0, np.bool_(True))
     watch_tension = model.kind == SYSTEM_TETHER
+    one_way_ok = np.bool_(opts.rtol <= ONE_WAY_RTOL)  # measures.tension_range may leave its samples out
     t_limit = time_limit(t, end_kind, end_value, max_duration)
     # thesis metric: trapezoid on linspace(t_start, thesis_t_final, thesis_samples) before the end, then the end
     th_n = opts.thesis_samples
@@ -244,8 +245,8 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             thesis += area
             n_rhs += ng
         if opts.tension_points > 0:
-            lo, hi, nq = tension_range(t, h_used, t_cut, tension, tension_cut, opts.tension_points, y, model, phase,
-                                       pc, watch, work)
+            lo, hi, nq = tension_range(t, h_used, t_cut, tension, tension_cut, opts.tension_points, one_way_ok, y,
+                                       model, phase, pc, watch, work)
             n_rhs += nq
             t_min = min(t_min, lo)
             t_max = max(t_max, hi)
