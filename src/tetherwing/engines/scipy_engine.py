@@ -465,8 +465,9 @@ class ScipyEngine(Engine):
         # tension extremes: step ends, tension_points samples per step and a probe a hair inside each end; an
         # extremum is inside the step where a sample beats its neighbours or a probe beats its end and the
         # sample next to it, and is found there by a bounded scalar search on the dense output (as the compiled
-        # engine's measures.tension_range does, which leaves the samples out of a step where the probes show the
-        # tension moving one way at both ends; this reference samples every step)
+        # engine's measures.tension_range does, which at tight tolerances leaves the samples out of a step on one
+        # smooth piece where the probes show the tension moving one way at both ends; this reference samples every
+        # step)
         steps = dense.steps
         n = plan.run.tension_points
         frac = np.linspace(0.0, 1.0, n + 2)
