@@ -8,6 +8,7 @@ and short, sampled densely: its search does not lean on the probes).
 """
 
 import dataclasses
+import re
 
 import pytest
 
@@ -79,3 +80,11 @@ def test_a_loose_tolerance_samples_every_step():
     sc = tw.load_preset("clrs-tuned-realistic-tuned").with_updates({"solver.rtol": 1e-3, "solver.atol": 1e-3})
     res = tw.run(sc, engine="compiled", record=False)
     assert res.phases[8].tension_max_N == pytest.approx(57.55287614893816, rel=1e-12)
+
+
+def test_the_solver_options_say_the_shortcuts_tolerance():
+    """``SolverOptions``' docstring (the API docs) names the tolerance the engine uses, not a typed copy of it."""
+    from tetherwing.engines import SolverOptions
+    from tetherwing.engines.compiled.measures import ONE_WAY_RTOL
+    said = re.search(r"at rtol up to ([0-9.e+-]+)", " ".join(SolverOptions.__doc__.split()))
+    assert said is not None and float(said.group(1)) == ONE_WAY_RTOL

@@ -439,8 +439,7 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
     thesis : Result, optional
         The scenario's simulated run, if already at hand.
     progress : callable, optional
-        Called with each ``StartRecord`` as it finishes, in the order of the starts (on a Dask cluster once all
-        are done).
+        Called with each ``StartRecord`` as it finishes, in the order of the starts.
     prepared : callable, optional
         Called with the ``Problem`` once it is built and checked, before the first start (a report's first line:
         a problem refused raises before it).
@@ -469,22 +468,18 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
             prepared(problem)
         if pool is None or len(plan) == 1:
             solver = Solver(problem)
-            setup_seconds = solver.setup_seconds
-            records = []
-            for kind, st in plan:
-                records.append(run_start(solver, kind, st))
-                if progress is not None:
-                    progress(records[-1])
+            solved = ((run_start(solver, kind, st), solver.setup_seconds) for kind, st in plan)
         else:
             # each start in a worker, which builds the same problem from the same input (``solve_start``): the
             # records are the ones this process would find, in the plan's order
             args = (*scenario.for_worker(), settings, init, thesis)
-            records, setup_seconds = [], None
-            for rec, seconds in pool.map(solve_start, [args] * len(plan), range(len(plan))):
-                records.append(rec)
-                setup_seconds = seconds if setup_seconds is None else setup_seconds
-                if progress is not None:
-                    progress(rec)
+            solved = pool.map(solve_start, [args] * len(plan), range(len(plan)))
+        records, setup_seconds = [], None
+        for rec, seconds in solved:  # each as it is solved
+            records.append(rec)
+            setup_seconds = seconds if setup_seconds is None else setup_seconds
+            if progress is not None:
+                progress(rec)
     converged = [k for k, r in enumerate(records) if r.converged and r.average_power_W is not None]
     best = max(converged, key=lambda k: records[k].average_power_W) if converged else None
     comparisons = []

@@ -16,7 +16,6 @@ from .pools import check_executor, connected
 from .workers import worker_pool
 
 
-
 def _chunks(items, size):
     """Lists of up to ``size`` items from the iterator ``items``, drawn as they are needed."""
     batch = []
