@@ -134,7 +134,9 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
             f"evaluations)")
     starts = startup_times(log, cold=not quick)
     through = sweep_throughput(40 if quick else 600, 2, log)
-    through["python_per_point_s"], through["simulation_per_point_s"] = python_per_point(20 if quick else 200, log)
+    python = python_per_point(20 if quick else 200, log)
+    through.update(python_per_point_s=python["batch_s"], python_per_point_alone_s=python["alone_s"],
+                   simulation_per_point_s=python["simulation_s"], python_stages_s=python["stages_s"])
     return {"accuracy": accuracy, "timings": [dict(asdict(t), sim_per_wall=t.sim_per_wall) for t in rows],
             "ratios": ratios, "startup": starts, "sweep": through,
             "tension_max": tension_maximum_errors(log, ("rrs",) if quick else None)}
@@ -145,41 +147,93 @@ def _beta1_points(points):
     return [(k, {"beta1_deg": 60.0 + 10.0 * k / max(points - 1, 1)}) for k in range(points)]
 
 
+# what a sweep point's Python is spent on, each timed where it is called: (label, module, attribute)
+_PYTHON_STAGES = (("updating and checking the scenario", "scenario.scenario", "Scenario.with_updates"),
+                  ("building the plan", "simulation", "build_plan"),
+                  ("assembling the result and its row", "simulation", "assemble"))
+
+
+class _Timers:
+    """Wraps functions (``(label, module, attribute)``, the module under ``tetherwing``) with timers for as long as
+    it is entered: ``spent[label]`` the seconds of their calls, cleared with ``clear``."""
+
+    def __init__(self, stages):
+        import importlib
+        self.stages = [(label, importlib.import_module(f"tetherwing.{module}"), attr) for label, module, attr in stages]
+        self.spent = {label: 0.0 for label, _, _ in stages}
+
+    def clear(self):
+        self.spent = dict.fromkeys(self.spent, 0.0)
+
+    def __enter__(self):
+        self.saved = []
+        for label, module, attr in self.stages:
+            owner, _, name = attr.rpartition(".")
+            holder = getattr(module, owner) if owner else module
+            real = getattr(holder, name)
+            self.saved.append((holder, name, real))
+
+            def timed(*args, _real=real, _label=label, **kw):
+                t0 = time.perf_counter()
+                try:
+                    return _real(*args, **kw)
+                finally:
+                    self.spent[_label] += time.perf_counter() - t0
+            setattr(holder, name, timed)
+        return self
+
+    def __exit__(self, *exc):
+        for holder, name, real in reversed(self.saved):
+            setattr(holder, name, real)
+
+
 def python_per_point(points, log=print):
     """Seconds of Python per point of a sweep of ``rrs`` over beta1 in one process: each point's whole time
     (update and check the scenario, build the plan, run, assemble the row: ``sweep.rows.evaluate_chunk``) minus
-    its compiled run (``run_plan``, timed inside the same point), in chunks of ``CHUNK`` points as a worker
-    evaluates them; the median over the chunks. Returns (Python, compiled run) per point [s]."""
-    from .engines import compiled
+    its compiled run (``run_plan``, timed inside the same point), the median over the chunks. The points run in
+    chunks of ``CHUNK``, a batch each as a worker runs them (``simulation.run_many``), and, alternating chunk by
+    chunk, each point alone (a batch of one, the stages of one point after another).
+
+    Returns
+    -------
+    dict
+        ``batch_s`` and ``alone_s`` [s]: the Python per point each way; ``simulation_s``: the compiled run per point;
+        ``stages_s``: the batch's Python per point in each of ``_PYTHON_STAGES`` (the rest: the engine's call and
+        the row's bookkeeping).
+    """
     from .sweep.rows import evaluate_chunk
     base = load_preset("rrs")
     evaluate_chunk(base.data, None, "compiled", [(0, {})])  # the engine loaded
-    inner = []
-    run_plan = compiled.run_plan
-
-    def timed(*args):
-        t0 = time.perf_counter()
-        out = run_plan(*args)
-        inner.append(time.perf_counter() - t0)
-        return out
-
-    python, simulation = [], []
-    compiled.run_plan = timed
-    try:
-        values = _beta1_points(points)
-        for c in range(0, points, CHUNK):  # in the sweep's chunks, as a worker evaluates them
+    ways = {"batch": [], "alone": []}
+    simulation, stages = [], {label: [] for label, _, _ in _PYTHON_STAGES}
+    values = _beta1_points(points)
+    with _Timers(_PYTHON_STAGES) as timers, _Timers((("run", "engines.compiled", "run_plan"),)) as inner:
+        for c in range(0, points, CHUNK):
             chunk = values[c:c + CHUNK]
-            inner.clear()
-            t0 = time.perf_counter()
-            evaluate_chunk(base.data, None, "compiled", chunk)
-            python.append((time.perf_counter() - t0 - sum(inner)) / len(chunk))
-            simulation.append(sum(inner) / len(chunk))
-    finally:
-        compiled.run_plan = run_plan
-    per, sim = float(np.median(python)), float(np.median(simulation))
-    log(f"Python per sweep point of rrs (median over {len(python)} chunks of {CHUNK} points, the compiled runs taken out): "
-        f"{per * 1e3:.3f} ms; the compiled run per point (the preset's tolerance): {sim * 1e3:.3f} ms")
-    return per, sim
+            for way in ("batch", "alone"):
+                inner.clear()
+                timers.clear()
+                t0 = time.perf_counter()
+                if way == "batch":
+                    evaluate_chunk(base.data, None, "compiled", chunk)
+                else:
+                    for point in chunk:
+                        evaluate_chunk(base.data, None, "compiled", [point])
+                ways[way].append((time.perf_counter() - t0 - inner.spent["run"]) / len(chunk))
+                if way == "batch":
+                    simulation.append(inner.spent["run"] / len(chunk))
+                    for label, t in timers.spent.items():
+                        stages[label].append(t / len(chunk))
+    out = {f"{way}_s": float(np.median(v)) for way, v in ways.items()}
+    out["simulation_s"] = float(np.median(simulation))
+    out["stages_s"] = {label: float(np.median(v)) for label, v in stages.items()}
+    log(f"Python per sweep point of rrs (median over {len(simulation)} chunks of {CHUNK} points, the compiled runs "
+        f"taken out): {out['batch_s'] * 1e3:.3f} ms run as a batch, {out['alone_s'] * 1e3:.3f} ms run one by one "
+        f"({out['alone_s'] / out['batch_s']:.2f}x); the compiled run per point (the preset's tolerance): "
+        f"{out['simulation_s'] * 1e3:.3f} ms")
+    log("  the batch's Python per point: " + "; ".join(f"{label} {t * 1e3:.3f} ms"
+                                                       for label, t in out["stages_s"].items()))
+    return out
 
 
 def tension_maximum_errors(log=print, names=None):

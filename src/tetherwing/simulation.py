@@ -46,18 +46,27 @@ def simulate(system, schedule, initial, *, engine=None, metric="accurate", solve
     -------
     Result
     """
+    return _simulate_many([(system, schedule, initial, solver or SolverOptions(), name)], engine=engine, metric=metric,
+                          record=record, sample_dt=sample_dt)[0]
+
+
+def _simulate_many(runs, *, engine, metric, record, sample_dt):
+    """``simulate`` of each of ``runs`` [(system, schedule, initial, solver, name)], in stages: every plan is built,
+    then the engine runs them one after another, then every result is assembled. Each stage's Python stays warm
+    in the processor's caches, where run by run each stage would find them filled by the compiled run before it;
+    the runs are independent (an engine keeps no state between runs), so the results are those of one run each."""
     if metric not in METRICS:
         raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {shown(metric, METRICS)}")
-    solver = solver or SolverOptions()
     if sample_dt is not None:
         sample_dt = check_dt(sample_dt, "sample_dt")
         record = True  # the inner samples do not change the steps: the dense output is set up for every step
-        solver = dataclasses.replace(solver, dense_points=DENSE_POINTS)
+        runs = [(*r[:3], dataclasses.replace(r[3], dense_points=DENSE_POINTS), r[4]) for r in runs]
     eng = get_engine(engine)
-    plan = build_plan(system, schedule, initial, solver)
-    out = eng.run(plan, record=record)
-    return assemble(system, schedule, plan, out, engine=eng.name, metric=metric, name=name, record=record,
-                    sample_dt=sample_dt)
+    plans = [build_plan(system, schedule, initial, solver) for system, schedule, initial, solver, _ in runs]
+    outs = [eng.run(plan, record=record) for plan in plans]
+    return [assemble(system, schedule, plan, out, engine=eng.name, metric=metric, name=name, record=record,
+                     sample_dt=sample_dt)
+            for (system, schedule, _, _, name), plan, out in zip(runs, plans, outs)]
 
 
 def run_scenario(scenario, *, engine=None, metric="accurate", record=True, sample_dt=None):
@@ -102,31 +111,67 @@ def run_scenario(scenario, *, engine=None, metric="accurate", record=True, sampl
     >>> tw.run(tw.load_preset("rrs").with_updates({"beta1_deg": 60}), record=False).completed
     True
     """
+    return run_many([scenario], engine=engine, metric=metric, record=record, sample_dt=sample_dt)[0]
+
+
+def run_many(scenarios, *, engine=None, metric="accurate", record=False, sample_dt=None):
+    """``run_scenario`` of each scenario, run as a batch: the results are the same, each stage of the runs (plans,
+    compiled runs, results) done for all of them in turn (``_simulate_many``). Every many-run command (``sweep``,
+    ``optimize``, ``power_curve``, ``robustness``) runs its chunks of points this way.
+
+    Parameters
+    ----------
+    scenarios : sequence of Scenario, str, os.PathLike or mapping
+    engine, metric, record, sample_dt
+        As for ``run_scenario`` (``record`` False by default here: a batch is for numbers).
+
+    Returns
+    -------
+    list of Result
+        In the order of ``scenarios``.
+    """
     from .scenario import as_scenario
     from .scenario.build import build, turbulence_period
     from .scenario.wind_models import MAX_TILED_SAMPLES
 
-    scenario = as_scenario(scenario)
+    scenarios = [as_scenario(s) for s in scenarios]
+    builts = [s.build() for s in scenarios]
 
-    built = scenario.build()
-    kw = dict(engine=engine or built.engine, metric=metric, solver=built.solver, record=record, name=scenario.name,
-              sample_dt=sample_dt)
-    result = simulate(built.system, built.schedule, built.initial, **kw)
-    period = turbulence_period(scenario)
-    if period is not None:
-        duration, samples = period
-        cap, repeats = max(1, MAX_TILED_SAMPLES // max(samples, 1)), 1
-        while repeats < cap:
-            t_end = result.phases.column("t_end_s")[-1] if result.phases else 0.0
+    def run(indices):
+        """The results of the scenarios ``indices``, a stage per engine where they name different ones."""
+        by_engine = {}
+        for k in indices:
+            by_engine.setdefault(engine or builts[k].engine, []).append(k)
+        done = {}
+        for name, part in by_engine.items():
+            runs = [(b.system, b.schedule, b.initial, b.solver, scenarios[k].name) for k in part for b in (builts[k],)]
+            done.update(zip(part, _simulate_many(runs, engine=name, metric=metric, record=record, sample_dt=sample_dt)))
+        return [done[k] for k in indices]
+
+    indices = list(range(len(scenarios)))
+    results = run(indices)
+    # a turbulent series, periodic by construction, is repeated end to end as often as the run needs: the run is
+    # made again on the longer series (the same up to the first one's end), doubling, until it suffices or the cap
+    repeats = dict.fromkeys(indices, 1)
+    todo = [k for k in indices if turbulence_period(scenarios[k]) is not None]
+    while todo:
+        again = []
+        for k in todo:
+            duration, samples = turbulence_period(scenarios[k])
+            cap = max(1, MAX_TILED_SAMPLES // max(samples, 1))
+            t_end = results[k].phases.column("t_end_s")[-1] if results[k].phases else 0.0
             need = math.ceil(t_end / duration * (1 - 1e-12))
-            if need <= repeats:
-                break
-            repeats = min(max(need, 2 * repeats), cap)  # doubling: a run that goes on further needs few reruns
-            built = build(scenario, wind_repeats=repeats)
-            result = simulate(built.system, built.schedule, built.initial, **kw)
-    _note_held_wind(result, built.system.wind, scenario)
-    result.scenario = scenario
-    return result
+            if repeats[k] < cap and need > repeats[k]:
+                repeats[k] = min(max(need, 2 * repeats[k]), cap)  # doubling: a run that goes on further needs few
+                builts[k] = build(scenarios[k], wind_repeats=repeats[k])
+                again.append(k)
+        for k, result in zip(again, run(again) if again else ()):
+            results[k] = result
+        todo = again
+    for k, result in enumerate(results):
+        _note_held_wind(result, builts[k].system.wind, scenarios[k])
+        result.scenario = scenarios[k]
+    return results
 
 
 def _note_held_wind(result, wind, scenario):

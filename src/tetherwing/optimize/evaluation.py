@@ -12,7 +12,7 @@ from pathlib import Path
 from ..errors import InputError
 from ..io import MAX_TABLE_BYTES, atomic_write_text, open_append, read_user_text
 from ..scenario import Scenario
-from ..simulation import run_scenario
+from ..simulation import run_many
 from .quantities import QUANTITIES
 
 # Scores, minimised, in three tiers that cannot overlap whatever the run's numbers:
@@ -56,17 +56,26 @@ def rounded_updates(scenario, keys, values):
     return {k: (int(round(v)) if scenario.field(k).type == "int" else v) for k, v in zip(keys, values)}
 
 
-def score_point(x, st):
-    """Run the base scenario of the problem ``st`` (``_problem``) at parameters x; returns a JSON-ready record
-    (score, objective, margins)."""
-    rec = {"x": [float(v) for v in x]}
-    updates = rounded_updates(st["base"], st["keys"], rec["x"])
-    try:
-        sc = st["base"].with_updates(updates)
-    except InputError as exc:
-        rec.update(score=3 * FAILED, objective=None, feasible=False, completed=False, margins={}, note=str(exc))
-        return rec
-    res = run_scenario(sc, engine=st["engine"], record=False)
+def score_points(xs, st):
+    """Run the base scenario of the problem ``st`` (``_problem``) at each of the parameters ``xs``; returns a
+    JSON-ready record (score, objective, margins) for each. The valid points run as one batch
+    (``simulation.run_many``)."""
+    recs, valid = [], []
+    for x in xs:
+        rec = {"x": [float(v) for v in x]}
+        updates = rounded_updates(st["base"], st["keys"], rec["x"])
+        try:
+            valid.append((rec, st["base"].with_updates(updates)))
+        except InputError as exc:
+            rec.update(score=3 * FAILED, objective=None, feasible=False, completed=False, margins={}, note=str(exc))
+        recs.append(rec)
+    for (rec, sc), res in zip(valid, run_many([sc for _, sc in valid], engine=st["engine"])):
+        _scored(rec, sc, res, st)
+    return recs
+
+
+def _scored(rec, sc, res, st):
+    """Fill ``rec`` with the score of the run ``res`` of the scenario ``sc``."""
     values = {name: QUANTITIES[name][1](res, sc) for name in
               {st["objective"], *[c.name for c in st["constraints"]], "average_power_W", "loyd_ratio"}}
     obj = values[st["objective"]]
@@ -77,7 +86,6 @@ def score_point(x, st):
                completed=bool(res.completed), margins=margins,
                values={k: (None if v is None else float(v)) for k, v in values.items()},
                note="" if res.failure is None else res.failure.reason)
-    return rec
 
 
 def score_of(completed, objective, sense, constraints, margins, done):
@@ -116,7 +124,7 @@ def score_problem(init_args, xs):
     """The records of the points ``xs`` of the problem ``init_args`` (``_problem``), set up in this process where
     it is not already: a pool that outlives one problem (a power curve's speeds) scores each of them in turn."""
     st = _problem(init_args)
-    return [score_point(x, st) for x in xs]
+    return score_points(xs, st)
 
 
 class Checkpoint:

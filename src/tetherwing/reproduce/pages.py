@@ -390,10 +390,12 @@ def bench_tables():
     checks.append(row(f"≥ 600 per second for {sw['points']} points, start-up included", *best("per_s"), 600.0,
                       "as above, and the pool's start (not timed apart; threads start none)", better_low=False))
     if pp is not None:
-        checks.append(row("Python per sweep point ≤ 0.2 ms", pp, _ms(pp), 2e-4,
-                          "updating and checking the scenario, building the plan and assembling the row (a row "
-                          "reads the phases' columns and makes no record; a compiled call for many points is not "
-                          "built)"))
+        alone, stages = sw.get("python_per_point_alone_s"), sw.get("python_stages_s") or {}
+        spent = "; ".join(f"{label} {_ms(t)}" for label, t in stages.items())
+        checks.append(row("Python per sweep point ≤ 0.2 ms", pp, _ms(pp) + (
+                          f" (one by one: {_ms(alone)}, {alone / pp:.2f}x)" if alone else ""), 2e-4,
+                          (f"{spent}; " if spent else "") + "each point's scenario, plan and result are still built "
+                          "in Python (the varied values are not written into a plan's arrays)"))
     h = s.get("help")
     if h:
         checks.append(row("`tetherwing --help` ≤ 0.25 s", h["process_s"]["median"], f"{h['process_s']['median']:.2f} s",

@@ -6,7 +6,7 @@ import json
 
 from ..errors import InputError
 from ..scenario import Scenario
-from ..simulation import run_scenario
+from ..simulation import run_many
 
 # columns every row has, in order, after the point index and the varied keys
 RESULT_COLUMNS = (
@@ -88,18 +88,18 @@ def invalid_row(message):
 
 
 def evaluate_chunk(base_data, base_dir, engine, chunk):
-    """Run [(point index, {key: value}), ...] on the base scenario; returns one row per point."""
+    """Run [(point index, {key: value}), ...] on the base scenario; returns one row per point. The points that are
+    valid scenarios are run as one batch (``simulation.run_many``)."""
     base = _base(base_data, base_dir)
-    rows = []
+    rows, valid = [], []
     for index, values in chunk:
         row = {"point": int(index), **values}
         try:
-            scenario = base.with_updates(values)
+            valid.append((row, base.with_updates(values)))
         except InputError as exc:
             row.update(invalid_row(str(exc)))
-            rows.append(row)
-            continue
-        result = run_scenario(scenario, engine=engine, record=False)
-        row.update(result_row(result))
         rows.append(row)
+    results = run_many([scenario for _, scenario in valid], engine=engine)
+    for (row, _), result in zip(valid, results):
+        row.update(result_row(result))
     return rows
