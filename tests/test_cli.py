@@ -69,7 +69,7 @@ def test_text_summary(capsys):
     (["run", "rrs", "--metric", "fast"], "invalid choice"),
     # a wrong word that is part of a choice is named by its length, the choices stay as they are
     (["sweep", "rrs", "--vary", "beta1_deg=60:70:3", "--executor", "thread"],
-     "invalid choice: (6 characters) (choose from 'local', 'threads', 'dask')"),
+     "invalid choice: (6 characters) (choose from 'auto', 'local', 'threads', 'dask')"),
     (["run"], "the following arguments are required"),
     (["sweep", "rrs", "--vary", "beta1_deg=60:70:3", "--workers", "abc"], "--workers: invalid int value"),
     (["no-such-command"], "invalid choice"),

@@ -42,12 +42,13 @@ def test_dask_gives_the_local_results():
     assert dask[2].summary == local[2].summary
 
 
-def test_threads_give_the_results_of_one_process():
+@pytest.mark.parametrize("executor", ["threads", "local"])
+def test_threads_and_processes_give_the_results_of_one_process(executor):
     bounds = {"beta2_deg": (85.0, 105.0)}
     one = [tw.optimize(HALF, bounds, budget=12, seed=1, workers=1),
            power_curve(HALF, [4.0, 5.0], bounds=bounds, budget=8, workers=1),
            robustness(HALF, turbulence_intensity=0.05, seeds=4, workers=1)]
-    on = dict(executor="threads", workers=2)
+    on = dict(executor=executor, workers=2)
     threads = [tw.optimize(HALF, bounds, budget=12, seed=1, **on),
                power_curve(HALF, [4.0, 5.0], bounds=bounds, budget=8, **on),
                robustness(HALF, turbulence_intensity=0.05, seeds=4, **on)]
@@ -55,6 +56,25 @@ def test_threads_give_the_results_of_one_process():
     assert json.dumps(threads[1].rows) == json.dumps(one[1].rows)
     assert threads[2].frame.equals(one[2].frame)
     assert threads[2].summary == one[2].summary
+
+
+@pytest.mark.parametrize("engine, kind", [("compiled", "threads"), ("scipy", "processes"), (None, "threads")])
+def test_the_default_executor_is_threads_for_the_compiled_engine_and_processes_for_another(engine, kind, monkeypatch):
+    """``auto`` (the default): the compiled engine releases the GIL, so its points go to threads of this process; the
+    scipy engine holds it, so its points go to processes. The rows are those of one worker either way."""
+    from tetherwing.sweep import pools
+    made = []
+    real_threads, real_processes = pools.ThreadPool, pools.worker_pool
+    monkeypatch.setattr(pools, "ThreadPool", lambda n: made.append("threads") or real_threads(n))
+    monkeypatch.setattr(pools, "worker_pool", lambda n, *a: made.append("processes") or real_processes(n, *a))
+    base = HALF if engine is None else HALF.with_updates({"solver.engine": engine})
+    vary = {"beta2_deg": (90.0, 100.0, 4)}
+    two = tw.sweep(base, vary, workers=2, chunk=1)
+    assert made == [kind]
+    assert two.equals(tw.sweep(base, vary, workers=1))
+    made.clear()
+    tw.optimize(base, {"beta2_deg": (85.0, 105.0)}, budget=8, seed=1, workers=2)
+    assert made == [kind]
 
 
 def test_the_compiled_run_releases_the_gil():

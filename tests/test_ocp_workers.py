@@ -233,7 +233,7 @@ print(r.starts[0].status, repr(r.starts[0].average_power_W), r.starts[0].iterati
 
 @pytest.mark.slow
 @pytest.mark.parametrize("command, message", [
-    (["optimal-control", "rrs"], "invalid choice: (7 characters) (choose from 'local', 'dask')"),
+    (["optimal-control", "rrs"], "invalid choice: (7 characters) (choose from 'auto', 'local', 'dask')"),
     (["power-curve", "rrs", "--wind", "10:11:2", "--method", "ocp"],
      "--executor threads: the optimal-control starts run on local processes"),
 ])

@@ -68,7 +68,7 @@ def test_two_workers_give_the_one_worker_rows_from_one_pool(monkeypatch):
     monkeypatch.setattr(pools, "worker_pool", counted)
     bounds = {"beta1_deg": (55.0, 75.0), "reel_speed2_m_s": (3.0, 7.0)}
     one = power_curve(RRS, [9.0, 10.0, 11.0], bounds=bounds, budget=16)
-    two = power_curve(RRS, [9.0, 10.0, 11.0], bounds=bounds, budget=16, workers=2)
+    two = power_curve(RRS, [9.0, 10.0, 11.0], bounds=bounds, budget=16, workers=2, executor="local")
     assert started == [2]
     assert json.dumps(one.rows) == json.dumps(two.rows)
     assert all(r["feasible"] for r in two.rows)

@@ -1,7 +1,8 @@
 """Worker pools from a plain script: without an ``if __name__ == "__main__":`` guard, a one-line error at once.
 
-The pools spawn their workers, and a spawned process re-runs the main script; unguarded, the
-script's call would start workers again and the pool would break (BrokenProcessPool).
+The process pools (``executor="local"``, and ``"auto"`` for an engine that holds the GIL) spawn their workers, and a
+spawned process re-runs the main script; unguarded, the script's call would start workers again and the pool would
+break (BrokenProcessPool). Threads (``"auto"`` for the compiled engine) need no guard.
 """
 
 import py_compile
@@ -15,7 +16,7 @@ from tetherwing.errors import MainGuardError
 from tetherwing.sweep.workers import check_main_guard
 
 GUARD = 'put the call under if __name__ == "__main__":'
-SWEEP = 'tw.sweep("boom-fixed", {"beta_deg": (50, 54, 2)}, workers=2, progress=False)'
+SWEEP = 'tw.sweep("boom-fixed", {"beta_deg": (50, 54, 2)}, workers=2, progress=False, executor="local")'
 
 
 def _run(tmp_path, body, name="script.py", compiled_from=None):
@@ -45,12 +46,23 @@ def test_unguarded_sweep_fails_at_once_with_one_line(tmp_path):
 def test_unguarded_call_through_a_function_fails_too(tmp_path):
     r, _ = _run(tmp_path, """
         def main():
-            return tw.optimize("boom-fixed", {"beta_deg": (40, 70)}, workers=2, budget=8)
+            return tw.optimize("boom-fixed", {"beta_deg": (40, 70)}, workers=2, budget=8, engine="scipy")
 
         main()
     """)
     assert r.returncode == 1
     assert "(line 6)" in r.stderr and GUARD in r.stderr and "BrokenProcessPool" not in r.stderr
+
+
+def test_the_default_executor_needs_no_guard_on_the_compiled_engine(tmp_path):
+    """``auto`` runs the compiled engine's points on threads: an unguarded script's sweep and optimisation run."""
+    r, _ = _run(tmp_path, """
+        rows = tw.sweep("boom-fixed", {"beta_deg": (50, 54, 2)}, workers=2)
+        best = tw.optimize("boom-fixed", {"beta_deg": (40, 70)}, workers=2, budget=8)
+        print("rows", len(rows), sorted(rows["completed"].tolist()), best.best["completed"])
+    """)
+    assert r.returncode == 0, r.stderr
+    assert "rows 2 [True, True] True" in r.stdout
 
 
 def test_guarded_script_runs(tmp_path):

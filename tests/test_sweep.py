@@ -57,9 +57,10 @@ def test_random_and_lhs_are_reproducible_and_within_bounds():
     assert sorted(np.floor(c["schedule.beta1_deg"] / 4.0).astype(int)) == [0, 1, 2, 3, 4]
 
 
-def test_one_and_two_workers_identical(tmp_path):
+@pytest.mark.parametrize("executor", ["auto", "local"])
+def test_one_and_two_workers_identical(executor, tmp_path):
     a = tw.sweep(BASE, VARY, workers=1, chunk=2)
-    b = tw.sweep(BASE, VARY, workers=2, chunk=2, out=tmp_path / "b.parquet")
+    b = tw.sweep(BASE, VARY, workers=2, chunk=2, out=tmp_path / "b.parquet", executor=executor)
     pd.testing.assert_frame_equal(a[COMPARE], b[COMPARE])
     c = read_table(tmp_path / "b.parquet")
     pd.testing.assert_frame_equal(b, c)
@@ -150,7 +151,7 @@ def _time_to_exit(pids, give_up_s=30.0):
 def test_killed_sweep_resumes_without_loss_or_duplicates(tmp_path):
     out = tmp_path / "k.parquet"
     args = ["sweep", "half-cycle", "--vary", "beta1_deg=0:40:20", "--vary", "reel_speed2_m_s=0.5:4:6",
-            "--chunk", "2", "--workers", "2", "--out", str(out), "--quiet"]
+            "--chunk", "2", "--workers", "2", "--executor", "local", "--out", str(out), "--quiet"]
     proc = _cli(*args)
     parts = out.with_name(out.name + ".parts")
     deadline = time.time() + 300

@@ -75,7 +75,7 @@ def _stats(frame, steady, objective):
 
 def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, lateral=False, workers=1, out=None,
                resume=False, engine=None, progress=False, extra_files=(), objective=DEFAULT_OBJECTIVE,
-               executor="local", scheduler=None):
+               executor="auto", scheduler=None):
     """Fly ``scenario`` in ``seeds`` turbulent winds of the given intensity and compare with the steady wind.
 
     Parameters
@@ -89,8 +89,9 @@ def robustness(scenario, *, turbulence_intensity=0.1, seeds=200, first_seed=0, l
     seeds : int
         Realisations, seeds ``first_seed`` .. ``first_seed + seeds - 1``.
     out, resume, workers, engine, progress, executor, scheduler
-        As for ``tetherwing.sweep`` (``executor="threads"``: the seeds on threads of this
-        process; ``executor="dask"`` and a scheduler: on a Dask cluster);
+        As for ``tetherwing.sweep`` (``executor="auto"``: threads of this process for the compiled engine,
+        processes for another; ``"local"``: processes; ``"threads"``: threads; ``executor="dask"`` and a
+        scheduler: on a Dask cluster);
         ``resume`` needs ``out``.
     extra_files : sequence of (path, role)
         Files the caller writes beside ``out`` afterwards (the command's histogram), checked with it

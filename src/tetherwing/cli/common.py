@@ -49,10 +49,13 @@ def add_executor(parser, what="points", threads=True):
     ``threads`` the threads executor is not offered: the optimal-control starts)."""
     from ..sweep.pools import EXECUTORS  # the command's own module imports the pools anyway
     choices = EXECUTORS if threads else tuple(e for e in EXECUTORS if e != "threads")
-    on_threads = ("on --workers threads of this process (threads: no start-up; the compiled engine runs them in "
-                  "parallel) " if threads else "")
-    parser.add_argument("--executor", choices=choices, default="local",
-                        help=f"the {what} on --workers local processes (local), {on_threads}or on a Dask cluster")
+    if threads:
+        local = ("on --workers threads of this process for the compiled engine, which runs them in parallel with no "
+                 "start-up, and on processes for another (auto, the default), on local processes (local), on "
+                 "threads (threads)")
+    else:
+        local = "on --workers local processes (auto, the default, or local)"
+    parser.add_argument("--executor", choices=choices, default="auto", help=f"the {what} {local}, or on a Dask cluster")
     parser.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address for --executor dask")
 
 

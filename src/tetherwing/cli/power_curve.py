@@ -62,7 +62,7 @@ def add_parser(sub):
     p.add_argument("--budget", type=int, default=120, help="evaluations per speed (default 120)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1, metavar="N",
-                   help="local workers (processes, or with --executor threads threads; not for --method ocp) for the "
+                   help="local workers (threads or processes, --executor; processes for --method ocp) for the "
                         "evaluations at each speed (--method ocp: its starts; default 1); "
                         "one pool for every speed, the same curve")
     add_executor(p, "evaluations (--method ocp: the starts, not on threads)")

@@ -28,7 +28,7 @@ def add_parsers(sub):
     p.add_argument("--random", type=int, metavar="N", help="N uniform random samples within the --vary bounds")
     p.add_argument("--lhs", type=int, metavar="N", help="N Latin-hypercube samples within the --vary bounds")
     p.add_argument("--seed", type=int, default=0, help="seed of --random/--lhs (default 0)")
-    p.add_argument("--workers", type=int, default=1, help="local workers: processes, or with --executor threads threads (default 1)")
+    p.add_argument("--workers", type=int, default=1, help="local workers: threads or processes (--executor; default 1)")
     p.add_argument("--out", metavar="FILE", help="results file, .parquet or .csv (default: CSV on stdout)")
     p.add_argument("--resume", action="store_true", help="continue an interrupted sweep into --out")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="fixed overrides of the base")

@@ -192,7 +192,7 @@ def _order(speeds, anchor):
 
 
 def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, checkpoint=None, resume=False,
-                    progress=None, workers=1, executor="local", scheduler=None, pool=None):
+                    progress=None, workers=1, executor="auto", scheduler=None, pool=None):
     """The optimal power curve of ``scenario`` at ``speeds_m_s`` [m s⁻¹] (see the module docstring; needs CasADi).
 
     Parameters
@@ -210,7 +210,7 @@ def ocp_power_curve(scenario, speeds_m_s, settings=None, *, scale_bounds=False, 
     progress : callable, optional
         Called with each finished row.
     workers, executor, scheduler
-        Each speed's starts on ``workers`` local processes (not ``"threads"``), or
+        Each speed's starts on ``workers`` local processes (``"auto"`` or ``"local"``; not ``"threads"``), or
         (``executor="dask"``) on the Dask cluster of
         ``scheduler``: one pool for every speed; the curve is the same. ``pool`` (a ``sweep.pools.executor_pool``,
         left open) instead of one of the curve's own.

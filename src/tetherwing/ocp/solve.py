@@ -432,7 +432,7 @@ def solve_start(args, index):
 
 
 def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=None, compare=True, workers=1,
-                   executor="local", scheduler=None, pool=None, prepared=None):
+                   executor="auto", scheduler=None, pool=None, prepared=None):
     """Solve the periodic optimal-control problem of ``scenario`` from several starts.
 
     Parameters
@@ -451,7 +451,8 @@ def solve_periodic(scenario, settings=None, init=None, thesis=None, progress=Non
     compare : bool
         Run the schedules that place the optimum (``placing.compare_schedules``) after the solve.
     workers, executor, scheduler
-        The starts on ``workers`` local processes, or (``executor="dask"``) on the Dask cluster of ``scheduler``
+        The starts on ``workers`` local processes (``"auto"`` or ``"local"``), or (``executor="dask"``) on the Dask
+        cluster of ``scheduler``
         (not ``"threads"``: CasADi's solvers are not run side by side in one process by choice);
         the records are the same as in this process. ``pool`` (a ``sweep.pools.executor_pool``, left open)
         instead of a pool of the call's own.

@@ -18,7 +18,7 @@ from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constra
 
 
 def optimize(scenario, bounds, *, objective=DEFAULT_OBJECTIVE, sense="max", constraints=(), method="de", budget=400,
-             seed=0, workers=1, out=None, resume=False, polish=False, engine=None, progress=False, executor="local",
+             seed=0, workers=1, out=None, resume=False, polish=False, engine=None, progress=False, executor="auto",
              scheduler=None):
     """Find the parameters that maximise (or minimise) ``objective`` within ``bounds``.
 
@@ -41,8 +41,9 @@ def optimize(scenario, bounds, *, objective=DEFAULT_OBJECTIVE, sense="max", cons
     seed : int
         Makes the run reproducible.
     workers, executor, scheduler
-        The evaluations on ``workers`` local processes (``executor="threads"``: threads of this process), or
-        (``executor="dask"``) on the Dask cluster of
+        The evaluations on ``workers`` local workers: threads of this process for the compiled engine and
+        processes for another (``executor="auto"``, ``sweep.pools.local_kind``), processes (``"local"``) or threads
+        (``"threads"``); or (``executor="dask"``) on the Dask cluster of
         ``scheduler`` (an address or a cluster object). The result is the same.
     out : str or Path, optional
         Scenario file of the optimum (YAML); next to it ``.json`` (summary), ``.history.csv``,

@@ -11,7 +11,7 @@ import numpy as np
 from ..errors import SEED_MAX, InputError, max_workers, require_int_in, shown
 from ..progress import progress_bar
 from ..sweep.spec import Axis, check_axes
-from ..sweep.pools import check_executor, pool_for
+from ..sweep.pools import check_executor, on_compiled, pool_for
 from .evaluation import Checkpoint, identity, score_problem
 from .quantities import DEFAULT_OBJECTIVE
 
@@ -190,12 +190,13 @@ def check_run(method, budget, workers, seed, sense):
 
 def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTIVE, sense="max", constraints=(),
                       method="de", budget=400, seed=0, workers=1, checkpoint=None, resume=False, polish=False,
-                      engine=None, progress=False, de_x0=False, pool=None, executor="local", scheduler=None):
+                      engine=None, progress=False, de_x0=False, pool=None, executor="auto", scheduler=None):
     """Optimise ``objective`` of ``scenario`` over ``keys`` within [lower, upper]; returns an Optimum.
 
     ``de_x0`` seeds differential evolution's population with the scenario's own values of the keys;
     ``pool`` (an ``executor_pool``) is used, and left open, instead of this optimisation's own
-    (``executor_pool(executor, scheduler, workers)``: ``executor="threads"`` evaluates on threads of this process,
+    (``executor_pool(executor, scheduler, workers)``: ``executor="auto"`` evaluates on threads of this process for
+    the compiled engine and on processes for another, ``"local"`` on processes, ``"threads"`` on threads,
     ``executor="dask"`` and ``scheduler`` on a Dask cluster).
     """
     check_run(method, budget, workers, seed, sense)
@@ -203,7 +204,8 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTI
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
           for k, lo, hi in zip(keys, lower, upper)]
     init_args = (*scenario.for_worker(), list(keys), objective, sense, list(constraints), engine)
-    with pool_for(executor, scheduler, workers, pool) as pool:  # a cluster connected before any file
+    compiled = on_compiled(engine or scenario.data["solver"]["engine"])
+    with pool_for(executor, scheduler, workers, pool, compiled=compiled) as pool:  # a cluster connected first
         cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),
                         keys=keys)
         ev = Evaluator(init_args, workers, cp, progress, budget, pool)

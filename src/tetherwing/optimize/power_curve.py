@@ -21,7 +21,7 @@ from ..io.speed_points import SpeedPoints, is_number
 from ..progress import progress_bar
 from ..scenario import Scenario, as_scenario
 from ..simulation import run_scenario
-from ..sweep.pools import check_executor, pool_for
+from ..sweep.pools import check_executor, on_compiled, pool_for
 from .driver import bound_axes, optimize_scenario
 from .quantities import DEFAULT_OBJECTIVE, QUANTITIES, Constraint, parse_constraint
 
@@ -178,7 +178,7 @@ def _evaluate(speed, base, keys, bounds, x_start, objective, constraints, budget
 
 
 def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIVE, constraints=(), budget=120,
-                seed=0, workers=1, checkpoint=None, resume=False, engine=None, progress=False, executor="local",
+                seed=0, workers=1, checkpoint=None, resume=False, engine=None, progress=False, executor="auto",
                 scheduler=None, pool=None):
     """The power curve of ``scenario`` at ``speeds_m_s`` [m s⁻¹] (see the module docstring).
 
@@ -198,8 +198,9 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     budget : int
         Evaluations of the differential evolution per speed (the polish adds up to a quarter).
     workers, executor, scheduler
-        The evaluations on ``workers`` local processes (``executor="threads"``: threads of this process), or
-        (``executor="dask"``) on the Dask cluster of
+        The evaluations on ``workers`` local workers: threads of this process for the compiled engine and
+        processes for another (``executor="auto"``, ``sweep.pools.local_kind``), processes (``"local"``) or threads
+        (``"threads"``); or (``executor="dask"``) on the Dask cluster of
         ``scheduler`` (an address or a cluster object); one pool for every speed. The rows are the same.
         ``pool`` (a ``sweep.pools.executor_pool``, left open) instead of one of the curve's own.
     checkpoint : Path, optional
@@ -240,7 +241,8 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     # one pool for every speed: its workers start once, not once per speed; made (a cluster connected) before the
     # checkpoint is written, so that a scheduler out of reach leaves no file (a local pool starts its workers at
     # its first task)
-    with pool_for(executor, scheduler, workers, pool, wanted=bool(keys)) as pool:
+    compiled = on_compiled(engine or scenario.data["solver"]["engine"])
+    with pool_for(executor, scheduler, workers, pool, wanted=bool(keys), compiled=compiled) as pool:
         points = _points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)),
                          resume, speeds, keys)
         rows, scenarios, x_start = [], {}, None

@@ -14,7 +14,7 @@ from .store import read_table
 
 
 def sweep(scenario, vary, *, random=None, lhs=None, seed=0, workers=1, out=None, resume=False, engine=None,
-          executor="local", scheduler=None, chunk=16, progress=False):
+          executor="auto", scheduler=None, chunk=16, progress=False):
     """Run a parameter sweep and return its results as a pandas DataFrame.
 
     Parameters
@@ -28,12 +28,13 @@ def sweep(scenario, vary, *, random=None, lhs=None, seed=0, workers=1, out=None,
     random, lhs : int, optional
         Number of uniform or Latin-hypercube samples within the bounds, from ``seed``.
     workers : int
-        Local workers: processes, or with ``executor="threads"`` threads of this process.
+        Local workers: threads of this process or processes (``executor``).
     out : str or Path, optional
         ``.parquet`` or ``.csv`` file, written incrementally; ``resume`` continues it.
     engine : str, optional
         Engine name (default: the scenario's ``solver.engine``).
     executor, scheduler
+        ``"auto"`` (threads for the compiled engine, processes for another: ``sweep.pools.local_kind``),
         ``"local"`` (worker processes), ``"threads"`` (threads of this process: no start-up, and the compiled
         engine runs them in parallel), or ``"dask"`` and a scheduler address (or cluster) to run on a Dask
         cluster. The rows are the same on each.

@@ -1,8 +1,9 @@
 """Where many independent tasks run (a sweep's points, an optimiser's evaluations, a power curve's speeds,
 optimal-control starts): this process, local worker processes (``local``), threads of this process (``threads``; not
-for the optimal-control starts, ``check_executor(..., threads=False)``) or a Dask cluster. The executor options are checked here (``check_executor``), a cluster is connected here
-(``dask_client``, ``connected``), and the three pools have one small interface (``map``, ``shutdown``; a local
-pool's ``submit`` too).
+for the optimal-control starts, ``check_executor(..., threads=False)``), the faster of the two for the work
+(``auto``, the default: ``local_kind``) or a Dask cluster. The executor options are checked here
+(``check_executor``), a cluster is connected here (``dask_client``, ``connected``), and the pools have one small
+interface (``map``, ``shutdown``; a local pool's ``submit`` too).
 
 Threads run in parallel because the compiled engine releases the GIL while it integrates
 (``physics.jit.released``): they need no process start, import or cache load, and a script needs no
@@ -17,7 +18,27 @@ from concurrent.futures import ThreadPoolExecutor
 from ..errors import InputError, shown
 from .workers import worker_pool
 
-EXECUTORS = ("local", "threads", "dask")
+EXECUTORS = ("auto", "local", "threads", "dask")
+
+
+def local_kind(executor, compiled):
+    """The local pool ``executor`` stands for: ``"threads"`` or ``"local"`` (processes). ``auto`` is threads where the
+    tasks run on the compiled engine (``compiled``: no start-up, and the runs go side by side while the engine holds
+    no GIL; ``tetherwing bench`` times a sweep on both), and processes otherwise (the scipy engine or an engine of
+    one's own, which hold the GIL, and the optimal-control starts)."""
+    if executor == "auto":
+        return "threads" if compiled else "local"
+    return executor
+
+
+def on_compiled(engine):
+    """Whether runs on ``engine`` (a registry name, an Engine class or instance; None: the default) are the compiled
+    engine's, which releases the GIL (``local_kind``). An unknown name is not: its error is the run's to raise."""
+    from ..engines import CompiledEngine, get_engine
+    try:
+        return isinstance(get_engine(engine), CompiledEngine)
+    except InputError:
+        return False
 
 
 def check_executor(executor, scheduler, threads=True):
@@ -102,26 +123,26 @@ class ThreadPool(ThreadPoolExecutor):
         super().shutdown(wait=wait, cancel_futures=cancel_futures)
 
 
-def local_pool(executor, workers):
-    """A local pool of ``workers`` (more than one): threads of this process for ``executor="threads"``, else
-    worker processes (``worker_pool``)."""
-    return ThreadPool(workers) if executor == "threads" else worker_pool(workers)
+def local_pool(executor, workers, compiled=False):
+    """A local pool of ``workers`` (more than one): threads of this process where ``executor`` stands for them
+    (``local_kind``; ``compiled``: the tasks run on the compiled engine), else worker processes (``worker_pool``)."""
+    return ThreadPool(workers) if local_kind(executor, compiled) == "threads" else worker_pool(workers)
 
 
-def executor_pool(executor, scheduler, workers):
+def executor_pool(executor, scheduler, workers, compiled=False):
     """The pool of a many-task caller (its caller shuts it down): a ``DaskPool`` for ``executor="dask"``, a local
-    pool (``local_pool``: processes, or threads for ``executor="threads"``) for more than one worker, else None (this
-    process); ``check_executor`` first."""
+    pool (``local_pool``: processes, or threads where ``executor`` stands for them) for more than one worker, else
+    None (this process); ``check_executor`` first."""
     if executor == "dask":
         return DaskPool(scheduler)
-    return local_pool(executor, workers) if workers > 1 else None
+    return local_pool(executor, workers, compiled) if workers > 1 else None
 
 
 @contextlib.contextmanager
-def pool_for(executor, scheduler, workers, pool=None, wanted=True):
+def pool_for(executor, scheduler, workers, pool=None, wanted=True, compiled=False):
     """``pool`` where the caller gives one (left open); else, where ``wanted``, this call's own ``executor_pool``
-    (None for one local worker), shut down on exit; else None."""
-    own = executor_pool(executor, scheduler, workers) if pool is None and wanted else None
+    (None for one local worker; ``compiled`` as for ``local_pool``), shut down on exit; else None."""
+    own = executor_pool(executor, scheduler, workers, compiled) if pool is None and wanted else None
     try:
         yield pool if pool is not None else own
     finally:

@@ -12,7 +12,7 @@ from ..progress import progress_bar
 from .rows import RESULT_COLUMNS, evaluate_chunk
 from .spec import MAX_POINTS, SweepSpec
 from .store import FORMATS, Store, _pandas, sidecar
-from .pools import check_executor, connected, local_pool
+from .pools import check_executor, connected, local_pool, on_compiled
 
 
 def _chunks(items, size):
@@ -51,7 +51,7 @@ def _pipeline(submit, wait, batches, take, window):
         raise
 
 
-def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, executor="local", scheduler=None,
+def run_sweep(scenario, spec: SweepSpec, *, out=None, resume=False, workers=1, executor="auto", scheduler=None,
               chunk=16, progress=True):
     """Evaluate every point of ``spec`` on ``scenario``; returns a DataFrame sorted by point.
 
@@ -129,7 +129,8 @@ def _run(scenario, spec, store, total, columns, workers, executor, client, chunk
             for batch in batches:
                 take(evaluate_chunk(*args, batch))
         else:
-            with local_pool(executor, workers) as pool:
+            compiled = on_compiled(spec.engine or scenario.data["solver"]["engine"])
+            with local_pool(executor, workers, compiled) as pool:
                 _pipeline(lambda batch: pool.submit(evaluate_chunk, *args, batch), futures.wait, batches, take,
                           2 * workers)
     if store:
