@@ -27,7 +27,7 @@ _PUBLIC = {
     ".models": ("InitialState", "Polar", "RigidBoom", "TetheredWing", "Wind", "Wing"),
     ".results": ("Failure", "PhaseRecord", "Result", "SegmentRecord"),
     ".scenario": ("Scenario", "as_scenario", "load", "load_preset", "load_scenario", "preset_names"),
-    ".simulation": ("run_scenario", "simulate"),
+    ".simulation": ("run_many", "run_scenario", "simulate"),
     ".sweep": ("sweep",),
     ".optimize": ("optimize",),
     ".analysis": ("analyze",),
@@ -73,7 +73,7 @@ __all__ = [
     "PhaseRecord", "Polar", "Result", "RigidBoom", "Scenario", "Schedule", "SegmentRecord", "SolverOptions",
     "StrokePhase", "TetheredWing", "ThetaDotReaches", "ThetaReaches", "TorqueMaxBridle", "Wind", "Wing",
     "boom_cycles", "builtin_polar", "half_cycle", "load", "load_preset", "load_scenario", "preset_names",
-    "analyze", "optimize", "power_curve", "read_polar_csv", "robustness", "reeling_sets", "run", "run_scenario",
+    "analyze", "optimize", "power_curve", "read_polar_csv", "robustness", "reeling_sets", "run", "run_many", "run_scenario",
     "simulate", "sweep",
     "__version__",
 ]

@@ -129,6 +129,13 @@ def run_many(scenarios, *, engine=None, metric="accurate", record=False, sample_
     -------
     list of Result
         In the order of ``scenarios``.
+
+    Examples
+    --------
+    >>> import tetherwing as tw
+    >>> a, b = tw.run_many(["half-cycle", tw.load_preset("half-cycle").with_updates({"beta1_deg": 5})])
+    >>> round(a.average_power_W, 3), round(b.average_power_W, 3)
+    (4.317, 4.293)
     """
     from .scenario import as_scenario
     from .scenario.build import build, turbulence_period
