@@ -13,7 +13,7 @@ import tetherwing as tw
 from tetherwing.plotting import sweep_figure
 
 base = tw.load_preset("rrs").with_updates({"sets": 1})
-rows = tw.sweep(base, {"beta1_deg": (55.0, 75.0, 11)})   # workers=2 in a script: under if __name__ == "__main__":
+rows = tw.sweep(base, {"beta1_deg": (55.0, 75.0, 11)})   # workers=2: threads here; processes need if __name__ == "__main__":
 print(rows[["schedule.beta1_deg", "completed", "failure_reason", "average_power_W", "average_power_thesis_W"]]
       .to_string(index=False))
 

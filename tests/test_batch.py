@@ -93,3 +93,35 @@ def test_an_optimiser_s_batch_scores_each_point_as_alone(constraints):
     assert together == alone
     assert together[0]["feasible"] and together[1]["score"] == 3e18 and not together[3]["completed"]
     assert together[2]["feasible"] == (not constraints)
+
+
+def test_an_engine_that_cannot_be_hashed_runs_as_before():
+    """A custom engine of one's own written as a dataclass (no hash) runs a batch; an engine name that is not a
+    name is the one-line InputError of a single run."""
+    import dataclasses
+
+    from tetherwing.engines import CompiledEngine
+
+    @dataclasses.dataclass
+    class Mine(CompiledEngine):
+        label: str = "mine"
+
+    runs = simulation.run_many(["half-cycle", "half-cycle"], engine=Mine())
+    assert [r.average_power_W for r in runs] == [tw.run("half-cycle", record=False).average_power_W] * 2
+    for bad in (["compiled"], "euler"):
+        with pytest.raises(tw.InputError, match="engine: unknown engine"):
+            simulation.run_many(["half-cycle"], engine=bad)
+
+
+@pytest.mark.parametrize("options, message", [
+    ({"metric": "best"}, "metric: must be one of"), ({"sample_dt": -1.0}, "sample_dt"),
+    ({"engine": "euler"}, "engine: unknown engine")])
+def test_an_empty_batch_refuses_bad_options_too(options, message):
+    with pytest.raises(tw.InputError, match=message):
+        simulation.run_many([], **options)
+
+
+@pytest.mark.parametrize("one", ["rrs", RRS, {"system": "tethered-wing"}])
+def test_one_scenario_is_not_a_batch(one):
+    with pytest.raises(tw.InputError, match=r"run_many: expected a sequence of scenarios \(a list\)"):
+        simulation.run_many(one)

@@ -77,6 +77,20 @@ def test_the_default_executor_is_threads_for_the_compiled_engine_and_processes_f
     assert made == [kind]
 
 
+def test_only_the_compiled_engine_itself_counts_as_compiled():
+    """An engine of one's own (a subclass of the compiled one too: its run may hold the GIL) goes to processes."""
+    from tetherwing.engines import CompiledEngine, ScipyEngine
+    from tetherwing.sweep.pools import local_kind, on_compiled
+
+    class Mine(CompiledEngine):
+        pass
+
+    kinds = {repr(e): local_kind("auto", on_compiled(e))
+             for e in (None, "compiled", CompiledEngine, CompiledEngine(), "scipy", ScipyEngine, Mine, "nope")}
+    assert list(kinds.values()) == ["threads"] * 4 + ["local"] * 4
+    assert local_kind("local", True) == "local" and local_kind("threads", False) == "threads"
+
+
 def test_the_compiled_run_releases_the_gil():
     """A Python thread counts while this one runs a long compiled simulation: where the run held the GIL, the
     counter could not move while it ran (it would stand still for the run's whole ~0.1 s)."""

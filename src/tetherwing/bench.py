@@ -303,7 +303,7 @@ def sweep_throughput(points, workers, log=print):
         return points / (time.perf_counter() - t1)
 
     t0 = time.perf_counter()
-    sweep(base, {"beta1_deg": (60.0, 70.0, points)}, workers=workers, chunk=CHUNK)
+    sweep(base, {"beta1_deg": (60.0, 70.0, points)}, workers=workers, chunk=CHUNK, executor="local")
     rate_total = points / (time.perf_counter() - t0)
     barrier = get_context("spawn").Barrier(workers)
     with worker_pool(workers, _warm_worker, (base.data, barrier)) as pool:

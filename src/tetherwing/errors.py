@@ -12,7 +12,8 @@ class InputError(ValueError):
 class MainGuardError(RuntimeError):
     """Worker processes asked for at the top level of a script that has no ``if __name__ == "__main__":`` guard.
 
-    The pools start their workers with ``spawn``, which re-runs the main script in every worker
+    The process pools (``executor="local"``, and ``"auto"`` for an engine that holds the GIL; threads need no
+    guard) start their workers with ``spawn``, which re-runs the main script in every worker
     before it can work; unguarded, each worker would reach the same call and start workers of its
     own. A RuntimeError, as multiprocessing's own for this mistake, and not an InputError: it is a
     mistake in the calling program, not in a value, and the sweep and the optimiser turn an

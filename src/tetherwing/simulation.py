@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
+from collections.abc import Iterable, Mapping
 
 import numpy as np
 
@@ -141,18 +143,32 @@ def run_many(scenarios, *, engine=None, metric="accurate", record=False, sample_
     from .scenario.build import build, turbulence_period
     from .scenario.wind_models import MAX_TILED_SAMPLES
 
+    if isinstance(scenarios, (str, bytes, os.PathLike, Mapping)) or not isinstance(scenarios, Iterable):
+        raise InputError(f"run_many: expected a sequence of scenarios (a list), got a {type(scenarios).__name__}; "
+                         "for one scenario, tw.run")
     scenarios = [as_scenario(s) for s in scenarios]
+    # the options checked before any work, in simulate's order, for an empty list too
+    if metric not in METRICS:
+        raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {shown(metric, METRICS)}")
+    if sample_dt is not None:
+        check_dt(sample_dt, "sample_dt")
+    given = None if engine is None else get_engine(engine)
     builts = [s.build() for s in scenarios]
 
     def run(indices):
-        """The results of the scenarios ``indices``, a stage per engine where they name different ones."""
-        by_engine = {}
-        for k in indices:
-            by_engine.setdefault(engine or builts[k].engine, []).append(k)
+        """The results of the scenarios ``indices``: one stage for the engine given, else one per engine the
+        scenarios name (their ``solver.engine``, a registry name)."""
+        if given is not None:
+            groups = {None: list(indices)}
+        else:
+            groups = {}
+            for k in indices:
+                groups.setdefault(builts[k].engine, []).append(k)
         done = {}
-        for name, part in by_engine.items():
+        for name, part in groups.items():
             runs = [(b.system, b.schedule, b.initial, b.solver, scenarios[k].name) for k in part for b in (builts[k],)]
-            done.update(zip(part, _simulate_many(runs, engine=name, metric=metric, record=record, sample_dt=sample_dt)))
+            done.update(zip(part, _simulate_many(runs, engine=given if name is None else name, metric=metric,
+                                                 record=record, sample_dt=sample_dt)))
         return [done[k] for k in indices]
 
     indices = list(range(len(scenarios)))

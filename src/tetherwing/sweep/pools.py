@@ -33,10 +33,11 @@ def local_kind(executor, compiled):
 
 def on_compiled(engine):
     """Whether runs on ``engine`` (a registry name, an Engine class or instance; None: the default) are the compiled
-    engine's, which releases the GIL (``local_kind``). An unknown name is not: its error is the run's to raise."""
+    engine's, which releases the GIL (``local_kind``). A subclass of it is an engine of one's own (its ``run`` may
+    hold the GIL), and an unknown name is not: its error is the run's to raise."""
     from ..engines import CompiledEngine, get_engine
     try:
-        return isinstance(get_engine(engine), CompiledEngine)
+        return type(get_engine(engine)) is CompiledEngine
     except InputError:
         return False
 
