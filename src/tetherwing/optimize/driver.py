@@ -204,8 +204,8 @@ def optimize_scenario(scenario, keys, lower, upper, *, objective=DEFAULT_OBJECTI
     x0 = [min(max(float(scenario.get(k) if scenario.get(k) is not None else 0.5 * (lo + hi)), lo), hi)
           for k, lo, hi in zip(keys, lower, upper)]
     init_args = (*scenario.for_worker(), list(keys), objective, sense, list(constraints), engine)
-    compiled = on_compiled(engine or scenario.data["solver"]["engine"])
-    with pool_for(executor, scheduler, workers, pool, compiled=compiled) as pool:  # a cluster connected first
+    compiled = on_compiled(engine, scenario)
+    with pool_for(executor, scheduler, workers, pool, compiled=compiled) as pool:  # a cluster connected before any file
         cp = Checkpoint(checkpoint, resume, identity(scenario.data, keys, objective, sense, constraints, engine),
                         keys=keys)
         ev = Evaluator(init_args, workers, cp, progress, budget, pool)

@@ -241,7 +241,7 @@ def power_curve(scenario, speeds_m_s, *, bounds=None, objective=DEFAULT_OBJECTIV
     # one pool for every speed: its workers start once, not once per speed; made (a cluster connected) before the
     # checkpoint is written, so that a scheduler out of reach leaves no file (a local pool starts its workers at
     # its first task)
-    compiled = on_compiled(engine or scenario.data["solver"]["engine"])
+    compiled = on_compiled(engine, scenario)
     with pool_for(executor, scheduler, workers, pool, wanted=bool(keys), compiled=compiled) as pool:
         points = _points(Path(checkpoint) if checkpoint else None, json.loads(json.dumps(identity, default=str)),
                          resume, speeds, keys)

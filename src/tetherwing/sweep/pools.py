@@ -31,11 +31,14 @@ def local_kind(executor, compiled):
     return executor
 
 
-def on_compiled(engine):
-    """Whether runs on ``engine`` (a registry name, an Engine class or instance; None: the default) are the compiled
-    engine's, which releases the GIL (``local_kind``). A subclass of it is an engine of one's own (its ``run`` may
-    hold the GIL), and an unknown name is not: its error is the run's to raise."""
+def on_compiled(engine, scenario=None):
+    """Whether runs on ``engine`` (a registry name, an Engine class or instance; None: ``scenario``'s
+    ``solver.engine``, or without one the default) are the compiled engine's, which releases the GIL
+    (``local_kind``). A subclass of it is an engine of one's own (its ``run`` may hold the GIL), and an unknown name
+    is not: its error is the run's to raise."""
     from ..engines import CompiledEngine, get_engine
+    if engine is None and scenario is not None:
+        engine = scenario.data["solver"]["engine"]
     try:
         return type(get_engine(engine)) is CompiledEngine
     except InputError:

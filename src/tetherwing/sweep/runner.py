@@ -129,8 +129,7 @@ def _run(scenario, spec, store, total, columns, workers, executor, client, chunk
             for batch in batches:
                 take(evaluate_chunk(*args, batch))
         else:
-            compiled = on_compiled(spec.engine or scenario.data["solver"]["engine"])
-            with local_pool(executor, workers, compiled) as pool:
+            with local_pool(executor, workers, on_compiled(spec.engine, scenario)) as pool:
                 _pipeline(lambda batch: pool.submit(evaluate_chunk, *args, batch), futures.wait, batches, take,
                           2 * workers)
     if store:
