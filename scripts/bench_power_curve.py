@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import contextlib
 import datetime
-import importlib
 import json
 import os
 import statistics
@@ -54,36 +53,18 @@ def _run(src, cache):
 
 def _phases():
     """Seconds of each phase of one run of this tree's command, in this process (the workers are real)."""
-    driver = importlib.import_module("tetherwing.optimize.driver")
-    curve = importlib.import_module("tetherwing.optimize.power_curve")
-    cli = importlib.import_module("tetherwing.cli.power_curve")
-    spent = {"polish": 0.0, "optimisation": 0.0, "outputs": 0.0}
-
-    def timed(module, name, phase):
-        inner = getattr(module, name)
-
-        def wrapper(*a, **k):
-            t0 = time.perf_counter()
-            try:
-                return inner(*a, **k)
-            finally:
-                spent[phase] += time.perf_counter() - t0
-        return wrapper
-
-    saved = [(driver, "_nelder_mead"), (curve, "optimize_scenario"), (cli, "_outputs")]
-    originals = [getattr(m, n) for m, n in saved]
-    for (m, n), phase in zip(saved, ("polish", "optimisation", "outputs")):
-        setattr(m, n, timed(m, n, phase))
+    from tetherwing.bench import Timers
     from tetherwing.cli.main import main
-    try:
-        with tempfile.TemporaryDirectory() as where, contextlib.chdir(where), open(os.devnull, "w") as quiet, \
-                contextlib.redirect_stdout(quiet):
-            t0 = time.perf_counter()
-            main(ARGS)
-            total = time.perf_counter() - t0
-    finally:
-        for (m, n), f in zip(saved, originals):
-            setattr(m, n, f)
+
+    phases = (("polish", "optimize.driver", "_nelder_mead"), ("optimisation", "optimize.power_curve",
+                                                              "optimize_scenario"),
+              ("outputs", "cli.power_curve", "_outputs"))
+    with Timers(phases) as timers, tempfile.TemporaryDirectory() as where, contextlib.chdir(where), \
+            open(os.devnull, "w") as quiet, contextlib.redirect_stdout(quiet):
+        t0 = time.perf_counter()
+        main(ARGS)
+        total = time.perf_counter() - t0
+    spent = timers.spent
     return {"total_s": total, "polish_s": spent["polish"], "search_s": spent["optimisation"] - spent["polish"],
             "outputs_s": spent["outputs"], "rest_s": total - spent["optimisation"] - spent["outputs"]}
 

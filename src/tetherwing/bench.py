@@ -153,7 +153,7 @@ _PYTHON_STAGES = (("updating and checking the scenario", "scenario.scenario", "S
                   ("assembling the result and its row", "simulation", "assemble"))
 
 
-class _Timers:
+class Timers:
     """Wraps functions (``(label, module, attribute)``, the module under ``tetherwing``) with timers for as long as
     it is entered: ``spent[label]`` the seconds of their calls, cleared with ``clear``."""
 
@@ -207,7 +207,7 @@ def python_per_point(points, log=print):
     ways = {"batch": [], "alone": []}
     simulation, stages = [], {label: [] for label, _, _ in _PYTHON_STAGES}
     values = _beta1_points(points)
-    with _Timers(_PYTHON_STAGES) as timers, _Timers((("run", "engines.compiled", "run_plan"),)) as inner:
+    with Timers(_PYTHON_STAGES) as timers, Timers((("run", "engines.compiled", "run_plan"),)) as inner:
         for c in range(0, points, CHUNK):
             chunk = values[c:c + CHUNK]
             for way in ("batch", "alone"):

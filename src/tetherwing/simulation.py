@@ -48,19 +48,25 @@ def simulate(system, schedule, initial, *, engine=None, metric="accurate", solve
     -------
     Result
     """
+    sample_dt = _checked_options(metric, sample_dt)
     return _simulate_many([(system, schedule, initial, solver or SolverOptions(), name)], engine=engine, metric=metric,
                           record=record, sample_dt=sample_dt)[0]
 
 
-def _simulate_many(runs, *, engine, metric, record, sample_dt):
-    """``simulate`` of each of ``runs`` [(system, schedule, initial, solver, name)], in stages: every plan is built,
-    then the engine runs them one after another, then every result is assembled. Each stage's Python stays warm
-    in the processor's caches, where run by run each stage would find them filled by the compiled run before it;
-    the runs are independent (an engine keeps no state between runs), so the results are those of one run each."""
+def _checked_options(metric, sample_dt):
+    """``sample_dt`` checked (``sampling.check_dt``; None stays None), after ``metric``: one line for either."""
     if metric not in METRICS:
         raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {shown(metric, METRICS)}")
+    return None if sample_dt is None else check_dt(sample_dt, "sample_dt")
+
+
+def _simulate_many(runs, *, engine, metric, record, sample_dt):
+    """``simulate`` of each of ``runs`` [(system, schedule, initial, solver, name)] (``metric`` and ``sample_dt``
+    checked: ``_checked_options``), in stages: every plan is built, then the engine runs them one after another,
+    then every result is assembled. Each stage's Python stays warm in the processor's caches, where run by run each
+    stage would find them filled by the compiled run before it; the runs are independent (an engine keeps no state
+    between runs), so the results are those of one run each."""
     if sample_dt is not None:
-        sample_dt = check_dt(sample_dt, "sample_dt")
         record = True  # the inner samples do not change the steps: the dense output is set up for every step
         runs = [(*r[:3], dataclasses.replace(r[3], dense_points=DENSE_POINTS), r[4]) for r in runs]
     eng = get_engine(engine)
@@ -147,11 +153,7 @@ def run_many(scenarios, *, engine=None, metric="accurate", record=False, sample_
         raise InputError(f"run_many: expected a sequence of scenarios (a list), got a {type(scenarios).__name__}; "
                          "for one scenario, tw.run")
     scenarios = [as_scenario(s) for s in scenarios]
-    # the options checked before any work, in simulate's order, for an empty list too
-    if metric not in METRICS:
-        raise InputError(f"metric: must be one of {', '.join(METRICS)}, got {shown(metric, METRICS)}")
-    if sample_dt is not None:
-        check_dt(sample_dt, "sample_dt")
+    sample_dt = _checked_options(metric, sample_dt)  # before any work, in simulate's order, for an empty list too
     given = None if engine is None else get_engine(engine)
     builts = [s.build() for s in scenarios]
 
