@@ -1,8 +1,10 @@
-"""An effect is declared once: its module in ``components`` registers it, and its parameter slots are numbered into
-``physics/layout.py`` from its declaration.
+"""An effect is declared once: its module in ``components`` registers it, its parameter slots and the mode events
+that end a run are numbered into ``physics/layout.py``, and its terms are chained into the hooks of
+``physics/terms.py``, from its declaration.
 
-Truth: the declarations (``Effect.slots``, ``Effect.order``) and the file's text written from them; a package of
-one's own with a declared effect in it.
+Truth: the declarations (``Effect.slots``, ``Effect.order``, ``Effect.terms``, ``Effect.endings``) and the files'
+text written from them; a package of one's own with a declared effect in it; the hooks' source in the right-hand
+sides.
 """
 
 import importlib
@@ -15,16 +17,87 @@ import pytest
 from tetherwing import components
 from tetherwing.components import EFFECTS, Effect, declared
 from tetherwing.components.slots import slots_text, with_slots
-from tetherwing.physics import layout
+from tetherwing.components.terms import HOOKS, Ending, events_text, terms_text, with_events
+from tetherwing.physics import layout, terms
 from tetherwing.scenario import load_preset
 from tetherwing.scenario.presets import preset_names
 
 LAYOUT = Path(layout.__file__)
+TERMS = Path(terms.__file__)
+PHYSICS = LAYOUT.parent
 
 
 def test_the_layout_holds_the_slots_the_declarations_give():
     text = LAYOUT.read_text(encoding="utf-8")
-    assert with_slots(text, EFFECTS) == text, "python scripts/write_effect_slots.py"
+    assert with_slots(text, EFFECTS) == text, "python scripts/write_effects.py"
+
+
+def test_the_layout_holds_the_endings_and_the_terms_file_the_chains_the_declarations_give():
+    text = LAYOUT.read_text(encoding="utf-8")
+    assert with_events(text, EFFECTS, layout.N_RESET_EVENTS, layout.N_BUILT_IN_OUTCOMES) == text, \
+        "python scripts/write_effects.py"
+    assert TERMS.read_text(encoding="utf-8") == terms_text(EFFECTS), "python scripts/write_effects.py"
+
+
+def test_each_ending_is_a_mode_event_after_the_tethers_and_an_outcome_with_its_own_reason():
+    endings = [end for e in EFFECTS for end in e.endings]
+    assert [end.name for end in endings] == ["ground"]
+    assert layout.N_MODE_EVENTS == layout.N_RESET_EVENTS + len(endings)
+    for k, end in enumerate(endings):
+        code = getattr(layout, f"OUTCOME_{end.name.upper()}")
+        assert getattr(layout, f"M_{end.name.upper()}") == layout.N_RESET_EVENTS + k
+        assert code == layout.N_BUILT_IN_OUTCOMES + k and layout.OUTCOMES[code] == (end.name, end.name, None)
+        assert "{goal}" in end.message
+
+
+def test_every_hook_is_called_by_a_right_hand_side_and_no_right_hand_side_names_an_effects_term():
+    sources = {p.name: p.read_text(encoding="utf-8") for p in PHYSICS.glob("*.py") if p.name != "terms.py"}
+    for hook in HOOKS:
+        callers = [name for name, text in sources.items() if re.search(rf"\b{hook.function}\(", text)]
+        assert callers, f"no right-hand side calls {hook.function}"
+    for e in EFFECTS:
+        for _, path in e.terms:
+            function = path.split(".")[1]
+            users = [name for name, text in sources.items()
+                     if re.search(rf"\b{function}\b", text) and name != path.split(".")[0] + ".py"]
+            assert not users, f"{path} is named outside its module and physics/terms.py: {users}"
+
+
+class _Toy(Effect):
+    name, order = "toy", 99
+    terms = (("line", "toy.line_term"), ("stream", "toy.gust"))
+    endings = (Ending("splash", "toy.depth", "toy.wet", "the wing reaches the water", "it splashed before {goal}"),)
+
+
+def test_a_declared_term_and_ending_are_written_into_the_hooks_after_the_registrys():
+    text = terms_text(EFFECTS + (_Toy(),))
+    line = text.split("def line_terms(", 1)[1].split("\n\n\n", 1)[0]
+    calls = re.findall(r"= (\w+)\(", line)
+    assert calls == ["tether_drag__line_drag_term", "gravity__line_weight_term", "toy__line_term"]
+    assert "from .toy import gust as toy__gust" in text
+    assert "return gravity__watches_ground(model) or toy__wet(model)" in text
+    assert "if k == M_SPLASH:\n        return toy__depth(y, model)" in text
+    events = events_text(EFFECTS + (_Toy(),), layout.N_RESET_EVENTS, layout.N_BUILT_IN_OUTCOMES)
+    assert f"M_SPLASH = {layout.N_MODE_EVENTS}  # the wing reaches the water" in events
+    assert f"N_MODE_EVENTS = {layout.N_MODE_EVENTS + 1}" in events
+    assert "ENDINGS = {OUTCOME_GROUND: 'ground', OUTCOME_SPLASH: 'splash'}" in events
+
+
+def test_without_effects_every_hook_passes_on_what_it_carries():
+    text = terms_text(())
+    assert "    f_extra = -0.0\n    w_line = 0.0\n    return f_extra, w_line" in text
+    assert "    c_d = " not in text and "return c_d" in text
+    assert "return False" in text and "return OUTCOME_NOT_RUN" in text
+
+
+@pytest.mark.parametrize("terms_of, match", [((("nowhere", "gravity.wing_weight_term"),), "no hook 'nowhere'"),
+                                             ((("line", "wing_weight_term"),), "'module.function' of physics")])
+def test_a_term_of_an_unknown_hook_or_not_a_module_function_is_a_model_error(terms_of, match):
+    class Bad(Effect):
+        name, order, terms = "bad", 98, terms_of
+
+    with pytest.raises(RuntimeError, match=match):
+        terms_text(EFFECTS + (Bad(),))
 
 
 def test_every_effect_slot_is_declared_once_and_numbered_after_the_thesis():

@@ -21,7 +21,7 @@ from tetherwing.engines import build_plan
 from tetherwing.models import Polar, TetherLine
 from tetherwing.physics import rhs_tuples
 from tetherwing.physics.layout import A_WIND_SPEED, P_TETHER_DIAMETER, Y_LENGTH, Y_THETA, Y_THETA_DOT
-from tetherwing.physics.shear import line_drag_moment
+from tetherwing.physics.tether_drag import line_drag_moment
 
 G = 9.81
 TIGHT = tw.SolverOptions(rtol=1e-12, atol=1e-12)

@@ -424,7 +424,6 @@ def _failure(i, ph, code, out, plan):
         "tether_length": f"{where}: the tether shortened to {plan.min_length:g} m (length <= 0 in the limit) "
                          f"before {goal}",
         "non_finite": f"{where}: the state became non-finite before {goal}",
-        "ground": f"{where}: the wing reached the ground (z = h + r sin theta = 0) before {goal}",
         "unknown_law": f"{where}: its bridle law (code {plan.phases.law[i]}) has no compiled function "
                        "(physics.laws.bridle_command)",
         "solver_failed": f"{where}: the integrator failed before {goal}: {out.message}",
@@ -434,6 +433,8 @@ def _failure(i, ph, code, out, plan):
                         f"{out.message.partition('scipy engine: ')[2]}"
                         if "wall-time budget" in (out.message or "") else
                         f"{where}: {plan.run.max_steps} integration steps did not reach {goal} (solver.max_steps)"),
+        # the effects' mode events that end the run (the ground), each with its declaration's message
+        **{end.name: f"{where}: {end.message.format(goal=goal)}" for e in EFFECTS for end in e.endings},
     }
     return Failure(phase_index=i, phase_name=ph.name, reason=reason, message=messages[reason], t_s=t,
                    theta_deg=math.degrees(y[Y_THETA]), theta_dot_rad_s=float(y[Y_THETA_DOT]),

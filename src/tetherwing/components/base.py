@@ -10,9 +10,11 @@ wind) and the cross-key rules it imposes (``check``). The schema, the builder, t
 parameter vector, ``neutral``, the plan's optional states, ``simulation.effects_of``, Loyd's wind and
 the scenario checks loop over ``components.EFFECTS``; none of them names an effect.
 
-Its equations live in ``physics`` (a term the system's right-hand side adds where it is on); its parameter
-slots are named here (``slots``, with the ``values`` that fill them) and numbered into ``physics/layout.py``
-by ``scripts/write_effect_slots.py``. A module of this package that declares one is registered by being
+Its equations live in ``physics``, as compiled functions of floats; where they act is named here
+(``terms``: the hooks of the right-hand sides each term joins, ``components.terms.HOOKS``; ``endings``:
+mode events that end the run), and so are its parameter slots (``slots``, with the ``values`` that fill
+them). ``scripts/write_effects.py`` numbers the slots and endings into ``physics/layout.py`` and writes
+the hooks' chains of terms into ``physics/terms.py``. A module of this package that declares one is registered by being
 here (``components.EFFECTS``). docs/architecture.md, "Add a physical effect".
 """
 
@@ -27,7 +29,9 @@ class Effect:
     name = ""             # the system's attribute holding its container, and its name in the registry
     order = 0             # its place in the registry (the schema's keys, the reports and the slots follow it)
     slots = ()            # its parameter slots: (name ``P_*``, what it holds [unit]), numbered in the registry's order
-                          # into physics/layout.py by scripts/write_effect_slots.py
+                          # into physics/layout.py by scripts/write_effects.py
+    terms = ()            # where its equations act: (hook, "module.function" of physics), components.terms.HOOKS
+    endings = ()          # its mode events that end the run (components.terms.Ending), numbered into the layout
     section = ""          # the scenario section its keys live in
     fields = ()           # its keys there (fields.Field), in order
     systems = ("rigid-boom", "tethered-wing")  # the systems (labels) it applies to

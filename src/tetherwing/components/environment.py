@@ -13,6 +13,7 @@ from ..errors import InputError
 from ..fields import Field, _f
 from ..physics.layout import SYSTEM_BOOM
 from .base import Effect
+from .terms import Ending
 
 PLANES = ("horizontal", "vertical")
 STANDARD_GRAVITY = 9.81  # [m s⁻²]
@@ -61,6 +62,11 @@ HORIZONTAL_TURNS = {"edc": "wind.model edc (a horizontal change of direction)"}
 class EnvironmentEffect(Effect):
     name = "environment"
     order = 50
+    terms = (("wing_force", "gravity.wing_weight_term"), ("line", "gravity.line_weight_term"),
+             ("boom", "gravity.boom_weight_term"))
+    endings = (Ending("ground", "gravity.ground_residual", "gravity.watches_ground",
+                      "the wing reaches the ground, z = h + r sin theta = 0 (a vertical plane): the run ends",
+                      "the wing reached the ground (z = h + r sin theta = 0) before {goal}"),)
     slots = (
         ("P_VERTICAL", "1: the plane of motion is vertical (theta an elevation, z = h + r sin theta); 0: horizontal"),
         ("P_GRAVITY", "g along -z in the plane [m s-2] (0 in a horizontal plane)"),

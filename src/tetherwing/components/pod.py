@@ -35,6 +35,7 @@ class PodDrag:
 class PodEffect(Effect):
     name = "pod"
     order = 70
+    terms = (("drag_coefficient", "pod.pod_drag_term"),)
     slots = (("P_POD_DRAG", "(C_D A) / S of the pod and bridle, their share of the wing's drag coefficient [-]"),)
     section = "wing"
     container = PodDrag

@@ -72,6 +72,7 @@ def shear_conflict(profile, exponent, roughness, reference_height):
 class ShearEffect(Effect):
     name = "shear"
     order = 60
+    terms = (("stream", "shear.stream_term"),)
     slots = (
         ("P_SHEAR", "SHEAR_NONE, SHEAR_POWER or SHEAR_LOG (physics.shear)"),
         ("P_SHEAR_EXPONENT", "power law: V(z) = V_ref (z / z_ref)^this [-]"),

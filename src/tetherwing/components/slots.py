@@ -1,11 +1,12 @@
 """The effects' parameter slots in ``physics/layout.py``: the region between its ``effect-slots`` marks, written
 from every registered effect's ``slots`` (``Effect.slots``), numbered after the thesis's
-(``layout.N_THESIS_PARAMS``) in the registry's order. ``scripts/write_effect_slots.py`` writes it;
+(``layout.N_THESIS_PARAMS``) in the registry's order. ``scripts/write_effects.py`` writes it;
 ``tests/test_effect_slots.py`` checks that the file holds this text."""
 
 from __future__ import annotations
 
 from ..physics.layout import N_THESIS_PARAMS
+from .terms import replaced
 
 BEGIN = "# <effect-slots>"
 END = "# </effect-slots>"
@@ -26,7 +27,4 @@ def slots_text(effects):
 
 def with_slots(layout_text, effects):
     """``layout_text`` with its region replaced by ``slots_text(effects)``."""
-    head, rest = layout_text.split(BEGIN, 1)
-    mark_line, _, rest = rest.partition("\n")
-    _, tail = rest.split(END, 1)
-    return f"{head}{BEGIN}{mark_line}\n{slots_text(effects)}{END}{tail}"
+    return replaced(layout_text, BEGIN, END, slots_text(effects))

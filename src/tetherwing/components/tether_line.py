@@ -64,6 +64,7 @@ class TetherLine:
 class TetherLineEffect(Effect):
     name = "tether"
     order = 10
+    terms = (("drag_coefficient", "tether_drag.lumped_drag_term"), ("line", "tether_drag.line_drag_term"))
     slots = (
         ("P_SLACK", "1: the tether cannot push; it goes slack and snaps taut again"),
         ("P_TETHER_DIAMETER", "d [m]"),

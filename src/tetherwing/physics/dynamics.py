@@ -18,7 +18,7 @@ from .laws import bridle_command
 from .layout import P_BOOM_LENGTH, P_DENSITY, P_AREA, P_ASPECT_RATIO, P_EFFECTS, P_GENERATOR_CONSTANT, P_INERTIA, \
     P_LIFT_FACTOR, P_SPAN_EFFICIENCY, P_WIND_SPEED, P_WING_MASS, SYSTEM_BOOM, Y_LENGTH, Y_THETA, Y_THETA_DOT
 from .loads import general_kinematics
-from .shear import wind_at_wing
+from .terms import wind_at_wing
 from .tether import drum_power, tether_angular_acceleration, tether_tension
 from .reel import reel_command
 from .wind import free_stream

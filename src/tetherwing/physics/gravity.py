@@ -13,13 +13,16 @@ Gravity is g along -z. docs/realistic.md ("Gravity in a vertical plane") derives
 - the rigid boom (a uniform rod of mass m_b): the moment -m_b g (l_b / 2) cos theta.
 
 The potential energy is m g z + mu g l (h + l sin theta / 2) (+ m_b g (h + l_b sin theta / 2)).
+The effect's terms (``terms``, each 0 where g is): ``wing_weight_term``, ``line_weight_term``,
+``boom_weight_term``, and the ground as a mode event that ends the run (``ground_residual``, watched
+where ``watches_ground``).
 """
 
 import math
 
 from .jit import inlined
-from .layout import (P_BOOM_LENGTH, P_BOOM_MASS_MOMENT, P_GRAVITY, P_STATION_HEIGHT, P_VERTICAL, S_RADIUS, S_SLACK,
-                     SYSTEM_BOOM, Y_LENGTH, Y_THETA)
+from .layout import (P_BOOM_LENGTH, P_BOOM_MASS_MOMENT, P_GRAVITY, P_STATION_HEIGHT, P_TETHER_LINE_DENSITY,
+                     P_VERTICAL, P_WING_MASS, S_RADIUS, S_SLACK, SYSTEM_BOOM, Y_LENGTH, Y_THETA)
 
 
 @inlined
@@ -77,3 +80,46 @@ def ground_residual(y, model):
     if model.params[P_VERTICAL] == 0.0:
         return 1.0
     return wing_height(y, model)
+
+
+@inlined
+def watches_ground(model):
+    """Whether the model has a ground: a vertical plane."""
+    return model.params[P_VERTICAL] > 0.0
+
+
+@inlined
+def wing_weight_term(t, y, model, phase, direction, fx, fy):
+    """The term of ``terms.wing_force_terms``: (``fx``, ``fy``) [N] with the wing's weight in the wind's frame
+    (``weight_in_wind_frame``; ``direction``: phi [rad])."""
+    p = model.params
+    g = p[P_GRAVITY]
+    if g != 0.0:
+        wx, wy = weight_in_wind_frame(p[P_WING_MASS], g, direction)
+        fx += wx
+        fy += wy
+    return fx, fy
+
+
+@inlined
+def line_weight_term(t, y, model, phase, sin_theta_wind, wind, theta_dot, length, f_extra, w_line):
+    """The term of ``terms.line_terms``: the taut line's weight, its moment over l [N] added to ``f_extra`` and its
+    component along the line [N] to ``w_line`` (``line_weight_moment``, ``line_weight_along``)."""
+    p = model.params
+    g = p[P_GRAVITY]
+    mu = p[P_TETHER_LINE_DENSITY]
+    if g != 0.0 and mu != 0.0:
+        f_extra += line_weight_moment(mu, g, length, y[Y_THETA]) / length
+        w_line += line_weight_along(mu, g, length, y[Y_THETA])
+    return f_extra, w_line
+
+
+@inlined
+def boom_weight_term(t, y, model, phase, torque):
+    """The term of ``terms.boom_terms``: ``torque`` [N m] with the boom's weight moment (``boom_weight_moment``)."""
+    p = model.params
+    if p[P_GRAVITY] != 0.0:
+        weight = boom_weight_moment(y[Y_THETA], p)
+        if weight != 0.0:
+            torque += weight
+    return torque

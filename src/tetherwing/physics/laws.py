@@ -14,7 +14,7 @@ from .jit import inlined, kernel
 from .kinematics import wing_motion
 from .layout import LAW_ALPHA, LAW_FIXED, LAW_TABLE, LAW_THETA_LINEAR, Y_THETA, Y_THETA_DOT
 from .polar import fold_angle
-from .shear import wind_at_wing
+from .terms import wind_at_wing
 
 
 @inlined

@@ -26,7 +26,7 @@ P_MIN_LENGTH = 10         # tether floor [m] (tethered wing)
 # --- beyond the thesis (the general right-hand sides of tethered_wing and rigid_boom); each neutral by default
 P_EFFECTS = 11            # 1 when any effect below is on: the right-hand side takes the general path
 N_THESIS_PARAMS = 12      # the slots above; the effects' follow, written from their declarations:
-# <effect-slots> written by scripts/write_effect_slots.py from each effect's ``slots`` (components); do not edit
+# <effect-slots> written by scripts/write_effects.py from each effect's ``slots`` (components); do not edit
 # tether (components/tether_line.py)
 P_SLACK = 12  # 1: the tether cannot push; it goes slack and snaps taut again
 P_TETHER_DIAMETER = 13  # d [m]
@@ -144,8 +144,7 @@ N_AUX = len(AUX_NAMES)
 # --- mode events of the model (physics.modes): where the dynamics change form, with a reset
 M_SLACKEN = 0     # the taut tension falls to 0: the tether goes slack
 M_SNAP = 1        # the wing reaches the tether length: the tether snaps taut
-M_GROUND = 2      # the wing reaches the ground, z = h + r sin theta = 0 (a vertical plane): the run ends (ground)
-N_MODE_EVENTS = 3
+N_RESET_EVENTS = 2  # the tether's; the effects' mode events that end the run follow (effect-events, below)
 
 # --- bridle laws (the compiled dispatch is physics.laws.bridle_command)
 LAW_FIXED = 0
@@ -193,7 +192,14 @@ OUTCOME_SOLVER_FAILED = 6
 OUTCOME_UNREACHABLE = 7
 OUTCOME_STEP_BUDGET = 8
 OUTCOME_UNKNOWN_LAW = 9  # a phase's bridle law code has no compiled function (physics.laws.known_law)
-OUTCOME_GROUND = 10      # the wing reached the ground (physics.modes, M_GROUND)
+N_BUILT_IN_OUTCOMES = 10
+# <effect-events> written by scripts/write_effects.py from each effect's ``endings`` (components); do not edit
+# environment (components/environment.py)
+M_GROUND = 2  # the wing reaches the ground, z = h + r sin theta = 0 (a vertical plane): the run ends
+OUTCOME_GROUND = 10
+N_MODE_EVENTS = 3
+ENDINGS = {OUTCOME_GROUND: 'ground'}
+# </effect-events>
 OUTCOMES = {
     OUTCOME_NOT_RUN: ("not_run", None, None),
     OUTCOME_COMPLETED: ("completed", None, None),
@@ -206,5 +212,5 @@ OUTCOMES = {
     OUTCOME_UNREACHABLE: ("unreachable", "unreachable", None),
     OUTCOME_STEP_BUDGET: ("step_budget", "step_budget", None),
     OUTCOME_UNKNOWN_LAW: ("unknown_law", "unknown_law", None),
-    OUTCOME_GROUND: ("ground", "ground", None),
+    **{code: (name, name, None) for code, name in ENDINGS.items()},  # the effects' endings: their own reasons
 }

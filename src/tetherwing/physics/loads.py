@@ -2,10 +2,11 @@
 
 ``wing_loads`` is the common first part of the right-hand sides with effects (``tethered_wing``,
 ``rigid_boom``): the bridle angle through its actuator, the wing's position and speed (slack or
-taut), the free stream at the wing's height (``shear.wind_at_wing``), the flow and the polar, the
-aerodynamic force with the lumped tether drag where that model is chosen, the wing's weight in a
-vertical plane (``gravity``), their polar components, and the added-mass force beyond the added
-inertia (``added_mass.fluid_force``; the added mass has no weight).
+taut), the stream at the wing (``terms.wind_at_wing``: the free stream at the wing's height), the
+flow and the polar, the aerodynamic force with what effects lump into the drag coefficient
+(``terms.drag_coefficient``: a lumped tether, a pod) and add to the force (``terms.wing_force_terms``:
+the wing's weight in a vertical plane), their polar components, and the added-mass force beyond the
+added inertia (``added_mass.fluid_force``; the added mass has no weight).
 """
 
 import math
@@ -13,15 +14,13 @@ import math
 from .actuator import actuated_rate
 from .added_mass import chord_normal, fluid_force
 from .aerodynamics import aerodynamic_force, flow
-from .gravity import weight_in_wind_frame
 from .jit import inlined
 from .kinematics import wing_motion
 from .laws import bridle_command
-from .layout import (P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_GRAVITY, P_LIFT_FACTOR, P_POD_DRAG,
-                     P_SPAN_EFFICIENCY, P_WING_MASS, S_BETA, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+from .layout import (P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_LIFT_FACTOR, P_SPAN_EFFICIENCY, S_BETA,
+                     Y_THETA, Y_THETA_DOT)
 from .polar import piece_coefficients
-from .shear import wind_at_wing
-from .tether_drag import tether_drag_coefficient
+from .terms import drag_coefficient, wind_at_wing, wing_force_terms
 from .wind import free_stream_rate
 
 
@@ -58,15 +57,9 @@ def wing_loads(t, y, model, phase, piece):
     vax, vay, alpha = flow(theta, theta_dot, r, r_dot, beta, wind)
     c_l, c_d = piece_coefficients(alpha, piece, model.nodes, model.cl, model.cd, p[P_ASPECT_RATIO],
                                   p[P_SPAN_EFFICIENCY], p[P_LIFT_FACTOR])
-    if not slack:
-        c_d += tether_drag_coefficient(y[Y_LENGTH], p)
-    c_d += p[P_POD_DRAG]  # (C_D A) / S: the pod meets the wing's apparent wind (components/pod.py)
+    c_d = drag_coefficient(y, model, slack, c_d)
     fx, fy, q = aerodynamic_force(vax, vay, c_l, c_d, p[P_DENSITY], p[P_AREA])
-    g = p[P_GRAVITY]
-    if g != 0.0:
-        wx, wy = weight_in_wind_frame(p[P_WING_MASS], g, direction)
-        fx += wx
-        fy += wy
+    fx, fy = wing_force_terms(t, y, model, phase, direction, fx, fy)
     c = math.cos(theta)
     s = math.sin(theta)
     f_r = c * fx + s * fy

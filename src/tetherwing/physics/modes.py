@@ -26,48 +26,48 @@ Carnot's, 1/2 (v+ - v-)^T (m I + m_a n n^T)(v+ - v-) + 1/2 (M + mu l)(x - l'-)^2
 The engines locate both events on the dense output, like the polar's nodes, and apply ``switch_mode``
 there.
 
-In a vertical plane the wing reaching the ground (its height z = h + r sin theta falling to 0,
-``gravity.ground_residual``) is a mode event too, located the same way; it has no reset: it ends the
-run with the outcome ``mode_outcome`` names (``ground``), through the event policy (``engines.policy``).
+The effects' mode events that end the run (``Effect.endings``: in a vertical plane the wing reaching the
+ground, its height z = h + r sin theta falling to 0, ``gravity.ground_residual``) follow the tether's two
+(``terms.ending_residual``), located the same way; they have no reset: each ends the run with its outcome
+(``mode_outcome``, ``ground``), through the event policy (``engines.policy``).
 """
 
 import numpy as np
 
 from .added_mass import chord_normal
-from .gravity import ground_residual
 from .jit import kernel
-from .layout import (A_DRAG, A_LIFT, A_TAUT_TENSION, M_GROUND, M_SLACKEN, M_SNAP, OUTCOME_GROUND, OUTCOME_NOT_RUN,
-                     P_ADDED_MASS, P_DRUM_MASS, P_TETHER_LINE_DENSITY, P_VERTICAL, P_WING_MASS,
+from .layout import (A_DRAG, A_LIFT, A_TAUT_TENSION, M_SLACKEN, M_SNAP, N_RESET_EVENTS, OUTCOME_NOT_RUN,
+                     P_ADDED_MASS, P_DRUM_MASS, P_TETHER_LINE_DENSITY, P_WING_MASS,
                      S_ELECTRICAL, S_LINE_LOSS, S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, S_SNAP_LOSS, S_SNAPS,
                      S_WINCH_LOSS, Y_ENERGY, Y_LENGTH, Y_THETA_DOT)
 from .loads import general_kinematics
+from .terms import ending_outcome, ending_residual, watches_endings
 from .winch import electrical_power
 
 
 @kernel
 def has_modes(model):
-    """Whether the model has mode events (a tether that can go slack; a ground in a vertical plane)."""
-    return model.slots[S_SLACK] >= 0 or model.params[P_VERTICAL] > 0.0
+    """Whether the model has mode events (a tether that can go slack; an effect's ending, the ground in a vertical
+    plane)."""
+    return model.slots[S_SLACK] >= 0 or watches_endings(model)
 
 
 @kernel
 def mode_outcome(k):
-    """The outcome mode event k ends the run with (the ground), or ``OUTCOME_NOT_RUN`` for an event after which the
-    run goes on (the reset of ``switch_mode``)."""
-    if k == M_GROUND:
-        return OUTCOME_GROUND
-    return OUTCOME_NOT_RUN
+    """The outcome mode event k ends the run with (an effect's ending: the ground), or ``OUTCOME_NOT_RUN`` for an
+    event after which the run goes on (the reset of ``switch_mode``)."""
+    return ending_outcome(k)
 
 
 @kernel
 def mode_residual(k, y, model, aux):
     """Residual of mode event k at state y (``aux``: the right-hand side's outputs there); it fires at 0.
 
-    Slackening: the taut tension, while taut. Snapping: l - r, while slack. The ground: the wing's height. 1 where
-    the event cannot occur.
+    Slackening: the taut tension, while taut. Snapping: l - r, while slack. An effect's ending (the ground: the
+    wing's height) after them. 1 where the event cannot occur.
     """
-    if k == M_GROUND:
-        return ground_residual(y, model)
+    if k >= N_RESET_EVENTS:
+        return ending_residual(k, y, model)
     slots = model.slots
     if slots[S_SLACK] < 0:
         return 1.0

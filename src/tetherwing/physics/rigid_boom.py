@@ -2,8 +2,8 @@
 
 ``thesis_rhs``: the wing on a boom of length l_b pivoting at a generator, (I_boom + I_kite) theta'' =
 tau_kite - k_gen theta' (Eq. 2.20), exactly the thesis's operations. ``general_rhs``: with a bridle
-actuator, the added mass of the wing (``loads.wing_loads``) and gravity in a vertical plane (the wing's weight in
-F, the boom's own as the moment M_b = -m_b g (l_b / 2) cos theta, ``gravity``):
+actuator, the added mass of the wing (``loads.wing_loads``) and the moments effects add (``terms.boom_terms``: in
+a vertical plane the boom's weight, M_b = -m_b g (l_b / 2) cos theta, ``gravity``; the wing's is in F):
 (I + m_a l_b^2 n_theta^2) theta'' = l_b F_theta - k_gen theta' + m_a l_b^2 n_theta n_r theta'^2 + M_b.
 """
 
@@ -12,14 +12,14 @@ import math
 from .actuator import lead_rate
 from .aerodynamics import wing_force
 from .boom import boom_angular_acceleration, generator_power, torque_of_force
-from .gravity import boom_weight_moment
 from .jit import inlined
 from .laws import bridle_command
 from .layout import (P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH, P_DENSITY, P_GENERATOR_CONSTANT,
-                     P_GRAVITY, P_INERTIA, P_LIFT_FACTOR, P_SLACK, P_SPAN_EFFICIENCY, P_WING_MASS, S_BETA, S_LEAD,
+                     P_INERTIA, P_LIFT_FACTOR, P_SLACK, P_SPAN_EFFICIENCY, P_WING_MASS, S_BETA, S_LEAD,
                      S_WIND_SEEN, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .loads import wing_loads
 from .outputs import write_outputs
+from .terms import boom_terms
 from .tether import tether_tension
 from .wind import free_stream
 
@@ -51,16 +51,17 @@ def thesis_rhs(t, y, model, phase, piece, dydt, aux):
 
 
 @inlined
-def boom_motion(theta_dot, f_theta, arm, m_a, n_r, n_theta, beta_rate, p, slots, dydt, boom_weight):
+def boom_motion(t, y, model, phase, theta_dot, f_theta, arm, m_a, n_r, n_theta, beta_rate, dydt):
     """The rigid boom with added mass and a bridle actuator:
     (I + m_a l_b^2 n_theta^2) theta'' = l_b F_theta - k_gen theta' + m_a l_b^2 n_theta n_r theta'^2 + M_b, F_theta with
-    the added-mass force beyond the added inertia (and the wing's weight), ``boom_weight`` the boom's weight moment
-    M_b [N m]."""
+    the added-mass force beyond the added inertia (and the wing's weight), M_b [N m] the moments the effects add
+    (``terms.boom_terms``)."""
+    p = model.params
+    slots = model.slots
     k_gen = p[P_GENERATOR_CONSTANT]
     inertia = p[P_INERTIA] + m_a * arm * arm * n_theta * n_theta
     torque = arm * f_theta - k_gen * theta_dot + m_a * arm * arm * n_theta * n_r * theta_dot * theta_dot
-    if boom_weight != 0.0:
-        torque += boom_weight
+    torque = boom_terms(t, y, model, phase, torque)
     dydt[Y_THETA] = theta_dot
     dydt[Y_THETA_DOT] = torque / inertia
     dydt[Y_LENGTH] = 0.0
@@ -79,8 +80,7 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
      n_theta, wind, direction) = wing_loads(t, y, model, phase, piece)
     m = p[P_WING_MASS]
     m_a = p[P_ADDED_MASS]
-    boom_weight = boom_weight_moment(y[Y_THETA], p) if p[P_GRAVITY] != 0.0 else 0.0
-    boom_motion(theta_dot, f_theta, r, m_a, n_r, n_theta, beta_rate, p, slots, dydt, boom_weight)
+    boom_motion(t, y, model, phase, theta_dot, f_theta, r, m_a, n_r, n_theta, beta_rate, dydt)
     if slots[S_LEAD] >= 0:
         dydt[slots[S_LEAD]] = lead_rate(beta_command, y, slots, p)
     if slots[S_WIND_SEEN] >= 0:

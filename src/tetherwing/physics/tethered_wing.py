@@ -32,8 +32,7 @@ from .actuator import lead_rate
 from .aerodynamics import wing_force
 from .jit import inlined
 from .laws import bridle_command
-from .gravity import line_weight_along, line_weight_moment
-from .layout import (CONTROL_SPEED, P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_DRUM_MASS, P_GRAVITY,
+from .layout import (CONTROL_SPEED, P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENSITY, P_DRUM_MASS,
                      P_LIFT_FACTOR, P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_LINE_DENSITY,
                      P_WINCH_SPEED_LIMIT, P_WING_MASS, S_BETA, S_ELECTRICAL, S_LEAD, S_LIMIT_TIME, S_LINE_LOSS,
                      S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_WINCH_LOSS,
@@ -41,7 +40,7 @@ from .layout import (CONTROL_SPEED, P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENS
 from .loads import wing_loads
 from .outputs import write_outputs
 from .tether import drum_power, tether_angular_acceleration, tether_tension
-from .shear import line_drag_moment
+from .terms import line_terms
 from .reel import reel_acceleration, reel_command
 from .wind import free_stream
 from .winch import (electrical_power, force_limit, friction_force, speed_control_acceleration,
@@ -206,14 +205,9 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         tension = -line * l_ddot
         least = 0.0
     else:
-        # the line's distributed cross-flow drag (at each element's wind) and, in a vertical plane, its weight:
-        # moments about the ground station, carried as f_extra / l; its weight along it lightens the drum end
-        f_extra = line_drag_moment(t, model, phase, s, wind, y[Y_THETA], theta_dot, length) / length
-        w_line = 0.0
-        g = p[P_GRAVITY]
-        if g != 0.0 and mu != 0.0:
-            f_extra += line_weight_moment(mu, g, length, y[Y_THETA]) / length
-            w_line = line_weight_along(mu, g, length, y[Y_THETA])
+        # the line's own loads (its distributed drag, its weight): their moment about the ground station, carried
+        # as f_extra = M / l, and their component along it, which lightens the drum end
+        f_extra, w_line = line_terms(t, y, model, phase, s, wind, theta_dot, length)
         if dynamic:
             if control == CONTROL_SPEED:
                 l_ddot = speed_control_acceleration(command, l_dot, p)

@@ -1,0 +1,187 @@
+"""Where the effects act in the right-hand sides: the hooks, and ``physics/terms.py`` written from the declarations.
+
+A system's right-hand side calls a hook at each place an effect can act (the stream the wing meets,
+its drag coefficient, the force on it, the taut line's loads, the boom's torque). What a hook does
+is the chain of the registered effects' terms that name it (``Effect.terms``: ``(hook, "module.function")``
+in ``physics``), in the registry's order: each term takes the hook's arguments and what it carries,
+and returns what it carries. The mode events that end a run (``Effect.endings``: the ground) are
+numbered into ``physics/layout.py`` and dispatched the same way. ``scripts/write_effects.py`` writes
+``physics/terms.py`` (``terms_text``) and the layout's ``effect-events`` region (``with_events``);
+``tests/test_effect_slots.py`` checks both. This module imports nothing of tetherwing's, so that the script can
+write a ``physics/terms.py`` without terms before it imports the package (whose physics imports that file). Because the file is written, a new effect's term needs
+no edit of a right-hand side: its declaration and its physics are the whole of it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Hook:
+    """A place in the right-hand sides where effects add terms."""
+
+    name: str        # what an effect's ``terms`` names
+    function: str    # the compiled function of physics/terms.py the right-hand sides call
+    args: tuple      # its arguments
+    carried: tuple   # what each term changes and returns, in order (among ``args`` where ``start`` is empty)
+    start: tuple     # their values before the first term, where the hook starts them ("" each: taken from ``args``)
+    first: str       # the line before the first term, or ""
+    returns: str     # the numpydoc of what it returns
+    doc: str
+
+
+# -0.0 starts a sum: -0.0 + x is x for every x, the sign of a zero included, so a first term is passed on unchanged;
+# w_line starts at 0.0, its value where no term adds to it
+HOOKS = (
+    Hook("stream", "wind_at_wing", ("t", "theta", "r", "model", "phase"), ("wind", "direction"), ("", ""),
+         "wind, direction = free_stream(t, model, phase)",
+         "(V [m s⁻¹], phi [rad]) of the free stream at the wing",
+         "The stream the wing meets, at r [m] along the tether (boom) at the elevation theta [rad] (the ground frame's):\n"
+         "    the free stream (``wind.free_stream``) as the terms change it (a profile over height). Its forces, the angle\n"
+         "    of attack the engines split the polar on and the laws that measure the flow all read it."),
+    Hook("drag_coefficient", "drag_coefficient", ("y", "model", "slack", "c_d"), ("c_d",), ("",), "",
+         "C_D [-]",
+         "The wing's drag coefficient with the drag the terms lump into it (a lumped tether while taut, a pod), from\n"
+         "    the polar's ``c_d`` [-]; ``slack``: whether the tether is slack."),
+    Hook("wing_force", "wing_force_terms", ("t", "y", "model", "phase", "direction", "fx", "fy"), ("fx", "fy"),
+         ("", ""), "",
+         "(F_x, F_y) [N]",
+         "The force on the wing in the wind's frame, (``fx``, ``fy``) [N] the aerodynamic one, with what the terms add\n"
+         "    (a weight); ``direction``: the wind's phi [rad] from the ground's x axis."),
+    Hook("line", "line_terms", ("t", "y", "model", "phase", "sin_theta_wind", "wind", "theta_dot", "length"),
+         ("f_extra", "w_line"), ("-0.0", "0.0"), "",
+         "(f_extra [N], w_line [N])",
+         "The taut line's own loads, beyond the wing's pull (its distributed drag, its weight): their moment about the\n"
+         "    ground station over l (``f_extra``, added to F_theta in the angular-momentum equation) and their component\n"
+         "    along the line towards the station (``w_line``, which the drum end carries less). ``sin_theta_wind``:\n"
+         "    sin(theta - phi); ``wind``: V at the wing [m s⁻¹]; ``length``: l [m]."),
+    Hook("boom", "boom_terms", ("t", "y", "model", "phase", "torque"), ("torque",), ("",), "",
+         "torque [N m]",
+         "The torque on the rigid boom about its pivot [N m] with the moments the terms add (its weight)."),
+)
+
+
+@dataclass(frozen=True)
+class Ending:
+    """A mode event of an effect that ends the run where its residual falls through 0 (``Effect.endings``)."""
+
+    name: str       # the outcome's name and the failure's reason (``Failure.reason``)
+    residual: str   # "module.function" of physics: f(y, model) -> its residual, 0 where the run ends
+    watches: str    # "module.function" of physics: f(model) -> whether the model watches it at all
+    what: str       # what it is, for physics/layout.py's comment
+    message: str    # the failure's message after its phase's name, with ``{goal}`` (the phase's end) in it
+
+
+def _hook(name):
+    for h in HOOKS:
+        if h.name == name:
+            return h
+    raise RuntimeError(f"no hook {name!r} (components.terms.HOOKS: {', '.join(h.name for h in HOOKS)})")
+
+
+def _local(path):
+    """(module, function, the name it is imported as) of a term's "module.function"."""
+    module, _, function = path.partition(".")
+    if not module or not function or "." in function:
+        raise RuntimeError(f"a term is 'module.function' of physics, not {path!r}")
+    return module, function, f"{module}__{function}"
+
+
+def _imports(paths):
+    lines = []
+    for module, function, alias in sorted({_local(p) for p in paths}):
+        lines.append(f"from .{module} import {function} as {alias}")
+    return lines
+
+
+def _hook_text(hook, effects):
+    args = ", ".join(hook.args)
+    carried = ", ".join(hook.carried)
+    lines = ["", "", "@inlined", f"def {hook.function}({args}):",
+             f'    """{hook.doc}', "", "    Returns", "    -------", "    tuple" if len(hook.carried) > 1 else "    float",
+             f"        {hook.returns}; the terms: "
+             + (", ".join(f"``{e.name}``" for e in effects for h, _ in e.terms if h == hook.name) or "none") + ".",
+             '    """']
+    if hook.first:
+        lines.append(f"    {hook.first}")
+    for name, value in zip(hook.carried, hook.start):
+        if value:
+            lines.append(f"    {name} = {value}")
+    call_args = f"{args}, {carried}" if set(hook.carried) - set(hook.args) else args
+    for e in effects:
+        for h, path in e.terms:
+            if h == hook.name:
+                line = f"    {carried} = {_local(path)[2]}({call_args})"
+                lines.append(line if len(line) <= 120 else f"    {carried} = {_local(path)[2]}(\n        {call_args})")
+    lines.append(f"    return {carried}")
+    return lines
+
+
+def terms_text(effects):
+    """The text of ``physics/terms.py`` for ``effects`` (the registry, in order)."""
+    for e in effects:
+        for h, path in e.terms:
+            _hook(h)
+            _local(path)
+    endings = [(e, end) for e in effects for end in e.endings]
+    paths = [p for e in effects for _, p in e.terms] + [p for _, end in endings for p in (end.residual, end.watches)]
+    names = ", ".join(sorted({f"M_{end.name.upper()}" for _, end in endings}
+                             | {f"OUTCOME_{end.name.upper()}" for _, end in endings} | {"OUTCOME_NOT_RUN"}))
+    lines = ['"""Where the effects act: the hooks the right-hand sides call, each the chain of the effects\' terms.',
+             "",
+             "Written by scripts/write_effects.py from each effect's ``terms`` and ``endings`` (components.terms); do not",
+             'edit. docs/architecture.md, "Add a physical effect"."""',
+             "",
+             *sorted(["from .jit import inlined", f"from .layout import {names}", "from .wind import free_stream",
+                      *_imports(paths)])]
+    for hook in HOOKS:
+        lines += _hook_text(hook, effects)
+    lines += ["", "", "@inlined", "def watches_endings(model):",
+              '    """Whether the model watches a mode event that ends the run (the effects\' ``endings``)."""',
+              "    return " + (" or ".join(f"{_local(end.watches)[2]}(model)" for _, end in endings) or "False")]
+    lines += ["", "", "@inlined", "def ending_residual(k, y, model):",
+              '    """The residual of the ending mode event k at state y (it ends the run where it falls through 0)."""']
+    for _, end in endings:
+        lines += [f"    if k == M_{end.name.upper()}:", f"        return {_local(end.residual)[2]}(y, model)"]
+    lines += ["    return 1.0", "", "", "@inlined", "def ending_outcome(k):",
+              '    """The outcome mode event k ends the run with, or ``OUTCOME_NOT_RUN`` for one after which it goes on."""']
+    for _, end in endings:
+        lines += [f"    if k == M_{end.name.upper()}:", f"        return OUTCOME_{end.name.upper()}"]
+    lines += ["    return OUTCOME_NOT_RUN"]
+    return "\n".join(lines) + "\n"
+
+
+BEGIN = "# <effect-events>"
+END = "# </effect-events>"
+
+
+def events_text(effects, first_event, first_outcome):
+    """The layout's ``effect-events`` lines: each ending's ``M_*`` (from ``first_event``, after the tether's mode
+    events) and ``OUTCOME_*`` (from ``first_outcome``), ``N_MODE_EVENTS`` and ``ENDINGS`` (code -> name)."""
+    lines, k, code, names = [], first_event, first_outcome, []
+    for e in effects:
+        if e.endings:
+            lines.append(f"# {e.name} (components/{type(e).__module__.rsplit('.', 1)[-1]}.py)")
+        for end in e.endings:
+            lines.append(f"M_{end.name.upper()} = {k}  # {end.what}")
+            lines.append(f"OUTCOME_{end.name.upper()} = {code}")
+            names.append(f"OUTCOME_{end.name.upper()}: {end.name!r}")
+            k += 1
+            code += 1
+    lines.append(f"N_MODE_EVENTS = {k}")
+    lines.append("ENDINGS = {" + ", ".join(names) + "}")
+    return "\n".join(lines) + "\n"
+
+
+def replaced(text, begin, end, body):
+    """``text`` with the lines between the mark lines ``begin`` and ``end`` replaced by ``body`` (the marks kept)."""
+    head, rest = text.split(begin, 1)
+    mark_line, _, rest = rest.partition("\n")
+    _, tail = rest.split(end, 1)
+    return f"{head}{begin}{mark_line}\n{body}{end}{tail}"
+
+
+def with_events(layout_text, effects, first_event, first_outcome):
+    """``layout_text`` with its ``effect-events`` region replaced by ``events_text``."""
+    return replaced(layout_text, BEGIN, END, events_text(effects, first_event, first_outcome))
