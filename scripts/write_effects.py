@@ -17,23 +17,43 @@ def _write(path, text):
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(text, encoding="utf-8")
     tmp.replace(path)
-    print(f"wrote {path}")
+
+
+def _import_effects():
+    for name in [m for m in sys.modules if m == "tetherwing" or m.startswith("tetherwing.")]:
+        del sys.modules[name]  # what a failed import left half-made
+    from tetherwing.components import EFFECTS
+
+    return EFFECTS
 
 
 if __name__ == "__main__":
-    # First a terms file without terms, from components/terms.py loaded alone: the package's physics imports
-    # physics/terms.py, and a stale one (naming a term or an ending that is gone) must not stop the import below
-    spec = importlib.util.spec_from_file_location("_effect_terms", SRC / "components" / "terms.py")
-    alone = sys.modules[spec.name] = importlib.util.module_from_spec(spec)  # dataclasses look their module up
-    spec.loader.exec_module(alone)
     text = LAYOUT.read_text(encoding="utf-8")
     numbers = {k: int(v) for k, v in re.findall(r"^(N_RESET_EVENTS|N_BUILT_IN_OUTCOMES) = (\d+)", text, re.M)}
-    _write(TERMS, alone.terms_text(()))
-
-    from tetherwing.components import EFFECTS
+    original = TERMS.read_text(encoding="utf-8") if TERMS.exists() else None
+    try:
+        effects = _import_effects()
+    except Exception:
+        # a stale physics/terms.py (naming a term or an ending that is gone) stops the package's import: import it
+        # again over a terms file without terms (from components/terms.py loaded alone), and put the original back
+        # if the import fails for another reason, so that a failed run leaves no file without its terms
+        spec = importlib.util.spec_from_file_location("_effect_terms", SRC / "components" / "terms.py")
+        alone = sys.modules[spec.name] = importlib.util.module_from_spec(spec)  # dataclasses look their module up
+        spec.loader.exec_module(alone)
+        _write(TERMS, alone.terms_text(()))
+        try:
+            effects = _import_effects()
+        except Exception:
+            if original is None:
+                TERMS.unlink()
+            else:
+                _write(TERMS, original)
+            raise
     from tetherwing.components.slots import with_slots
     from tetherwing.components.terms import terms_text, with_events
 
-    _write(LAYOUT, with_events(with_slots(text, EFFECTS), EFFECTS, numbers["N_RESET_EVENTS"],
-                               numbers["N_BUILT_IN_OUTCOMES"]))
-    _write(TERMS, terms_text(EFFECTS))
+    layout = with_events(with_slots(text, effects), effects, numbers["N_RESET_EVENTS"], numbers["N_BUILT_IN_OUTCOMES"])
+    terms = terms_text(effects)  # both texts made before either file is written
+    _write(LAYOUT, layout)
+    _write(TERMS, terms)
+    print(f"wrote {LAYOUT} and {TERMS}")

@@ -73,14 +73,17 @@ def test_a_declared_term_and_ending_are_written_into_the_hooks_after_the_registr
     text = terms_text(EFFECTS + (_Toy(),))
     line = text.split("def line_terms(", 1)[1].split("\n\n\n", 1)[0]
     calls = re.findall(r"= (\w+)\(", line)
-    assert calls == ["tether_drag__line_drag_term", "gravity__line_weight_term", "toy__line_term"]
+    registry = [f"{p.split('.')[0]}__{p.split('.')[1]}" for e in EFFECTS for h, p in e.terms if h == "line"]
+    assert registry[:2] == ["tether_drag__line_drag_term", "gravity__line_weight_term"]
+    assert calls == registry + ["toy__line_term"]
     assert "from .toy import gust as toy__gust" in text
-    assert "return gravity__watches_ground(model) or toy__wet(model)" in text
+    assert "or toy__wet(model)" in text and "return gravity__watches_ground(model)" in text
     assert "if k == M_SPLASH:\n        return toy__depth(y, model)" in text
     events = events_text(EFFECTS + (_Toy(),), layout.N_RESET_EVENTS, layout.N_BUILT_IN_OUTCOMES)
     assert f"M_SPLASH = {layout.N_MODE_EVENTS}  # the wing reaches the water" in events
+    assert f"OUTCOME_SPLASH = {max(layout.OUTCOMES) + 1}" in events
     assert f"N_MODE_EVENTS = {layout.N_MODE_EVENTS + 1}" in events
-    assert "ENDINGS = {OUTCOME_GROUND: 'ground', OUTCOME_SPLASH: 'splash'}" in events
+    assert "OUTCOME_GROUND: 'ground'" in events and events.rstrip().endswith("OUTCOME_SPLASH: 'splash'}")
 
 
 def test_without_effects_every_hook_passes_on_what_it_carries():
@@ -132,7 +135,9 @@ def test_a_declaration_with_values_that_miss_a_slot_is_a_model_error():
 
 
 def test_the_registry_is_every_effect_the_package_declares_in_its_order():
-    assert [e.name for e in EFFECTS] == ["tether", "winch", "actuator", "added_mass", "environment", "shear", "pod"]
+    names = [e.name for e in EFFECTS]
+    built = ["tether", "winch", "actuator", "added_mass", "environment", "shear", "pod"]  # a new one may join
+    assert [n for n in names if n in built] == built
     assert [e.order for e in EFFECTS] == sorted(e.order for e in EFFECTS)
     assert [type(e) for e in declared(components)] == [type(e) for e in EFFECTS]
 
@@ -165,3 +170,32 @@ def test_two_effects_at_one_order_are_a_model_error(tmp_path, monkeypatch):
     package = _package(tmp_path, monkeypatch, {"drag": 70, "pod": 70}, "toy_clash")
     with pytest.raises(RuntimeError, match="two effects declare one order"):
         declared(package)
+
+
+def _effect(**attrs):
+    return type("Declared", (Effect,), {"name": "declared", "order": 97, **attrs})()
+
+
+@pytest.mark.parametrize("slots, match", [((("P_AREA", "a thesis slot's name [m2]"),), "P_AREA"),
+                                          ((("P_TWICE", "-"), ("P_TWICE", "-")), "P_TWICE")])
+def test_a_slot_named_as_another_value_or_twice_is_a_model_error(slots, match):
+    text = LAYOUT.read_text(encoding="utf-8")
+    with pytest.raises(RuntimeError, match=f"slots named twice.*{match}"):
+        with_slots(text, EFFECTS + (_effect(slots=slots),))
+
+
+@pytest.mark.parametrize("name, match", [("time_limit", "already names OUTCOME_TIME_LIMIT"),
+                                         ("snap", "already names M_SNAP"),
+                                         ("ground", "two endings declare one name")])
+def test_an_ending_named_as_a_built_in_event_or_outcome_or_twice_is_a_model_error(name, match):
+    text = LAYOUT.read_text(encoding="utf-8")
+    end = Ending(name, "toy.depth", "toy.wet", "a toy", "before {goal}")
+    with pytest.raises(RuntimeError, match=match):
+        with_events(text, EFFECTS + (_effect(endings=(end,)),), layout.N_RESET_EVENTS, layout.N_BUILT_IN_OUTCOMES)
+
+
+def test_a_hook_that_carries_values_only_partly_among_its_arguments_is_a_model_error():
+    from tetherwing.components.terms import Hook
+
+    with pytest.raises(RuntimeError, match="only some are among its arguments"):
+        Hook("mixed", "mixed_terms", ("t", "a"), ("a", "b"), ("", ""), "", "(a, b)", "a toy")

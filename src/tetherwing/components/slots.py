@@ -6,7 +6,7 @@ from every registered effect's ``slots`` (``Effect.slots``), numbered after the 
 from __future__ import annotations
 
 from ..physics.layout import N_THESIS_PARAMS
-from .terms import replaced
+from .terms import assigned_outside, replaced
 
 BEGIN = "# <effect-slots>"
 END = "# </effect-slots>"
@@ -26,5 +26,11 @@ def slots_text(effects):
 
 
 def with_slots(layout_text, effects):
-    """``layout_text`` with its region replaced by ``slots_text(effects)``."""
+    """``layout_text`` with its region replaced by ``slots_text(effects)``; a slot whose name the layout already
+    gives to another value (a thesis slot's, ``P_AREA``) or that two effects declare is a model error."""
+    taken = assigned_outside(layout_text, BEGIN, END)
+    names = [name for e in effects for name, _ in e.slots]
+    clash = sorted((set(names) & taken) | {n for n in names if names.count(n) > 1})
+    if clash:
+        raise RuntimeError(f"effect slots named twice (in physics/layout.py or by two effects): {', '.join(clash)}")
     return replaced(layout_text, BEGIN, END, slots_text(effects))

@@ -14,12 +14,15 @@ no edit of a right-hand side: its declaration and its physics are the whole of i
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
 class Hook:
-    """A place in the right-hand sides where effects add terms."""
+    """A place in the right-hand sides where effects add terms. What it carries is either all among its arguments
+    (each term then takes the arguments alone) or none of it (each term takes the arguments, then the carried
+    values)."""
 
     name: str        # what an effect's ``terms`` names
     function: str    # the compiled function of physics/terms.py the right-hand sides call
@@ -29,6 +32,16 @@ class Hook:
     first: str       # the line before the first term, or ""
     returns: str     # the numpydoc of what it returns
     doc: str
+
+    def __post_init__(self):
+        among = [c in self.args for c in self.carried]
+        if any(among) and not all(among):  # a model error: a term's call would name some values twice
+            raise RuntimeError(f"hook {self.name}: carries {self.carried}, of which only some are among its "
+                               f"arguments {self.args}")
+
+    @property
+    def carried_in_args(self):
+        return all(c in self.args for c in self.carried)
 
 
 # -0.0 starts a sum: -0.0 + x is x for every x, the sign of a zero included, so a first term is passed on unchanged;
@@ -108,7 +121,7 @@ def _hook_text(hook, effects):
     for name, value in zip(hook.carried, hook.start):
         if value:
             lines.append(f"    {name} = {value}")
-    call_args = f"{args}, {carried}" if set(hook.carried) - set(hook.args) else args
+    call_args = args if hook.carried_in_args else f"{args}, {carried}"
     for e in effects:
         for h, path in e.terms:
             if h == hook.name:
@@ -118,13 +131,22 @@ def _hook_text(hook, effects):
     return lines
 
 
+def _endings(effects):
+    """(effect, ending) of every declared ending, in the registry's order; two of one name are a model error."""
+    endings = [(e, end) for e in effects for end in e.endings]
+    names = [end.name for _, end in endings]
+    if len(set(names)) != len(names):
+        raise RuntimeError(f"two endings declare one name: {sorted(names)}")
+    return endings
+
+
 def terms_text(effects):
     """The text of ``physics/terms.py`` for ``effects`` (the registry, in order)."""
     for e in effects:
         for h, path in e.terms:
             _hook(h)
             _local(path)
-    endings = [(e, end) for e in effects for end in e.endings]
+    endings = _endings(effects)
     paths = [p for e in effects for _, p in e.terms] + [p for _, end in endings for p in (end.residual, end.watches)]
     names = ", ".join(sorted({f"M_{end.name.upper()}" for _, end in endings}
                              | {f"OUTCOME_{end.name.upper()}" for _, end in endings} | {"OUTCOME_NOT_RUN"}))
@@ -160,6 +182,7 @@ def events_text(effects, first_event, first_outcome):
     """The layout's ``effect-events`` lines: each ending's ``M_*`` (from ``first_event``, after the tether's mode
     events) and ``OUTCOME_*`` (from ``first_outcome``), ``N_MODE_EVENTS`` and ``ENDINGS`` (code -> name)."""
     lines, k, code, names = [], first_event, first_outcome, []
+    _endings(effects)
     for e in effects:
         if e.endings:
             lines.append(f"# {e.name} (components/{type(e).__module__.rsplit('.', 1)[-1]}.py)")
@@ -182,6 +205,20 @@ def replaced(text, begin, end, body):
     return f"{head}{begin}{mark_line}\n{body}{end}{tail}"
 
 
+def assigned_outside(text, begin, end):
+    """The names ``text`` assigns at the start of a line outside its region between the marks ``begin`` and
+    ``end``."""
+    head, rest = text.split(begin, 1)
+    tail = rest.split(end, 1)[1]
+    return set(re.findall(r"^([A-Za-z_]\w*) =", head + tail, re.M))
+
+
 def with_events(layout_text, effects, first_event, first_outcome):
-    """``layout_text`` with its ``effect-events`` region replaced by ``events_text``."""
+    """``layout_text`` with its ``effect-events`` region replaced by ``events_text``; an ending whose ``M_*`` or
+    ``OUTCOME_*`` the layout already names elsewhere (a built-in outcome's) is a model error."""
+    taken = assigned_outside(layout_text, BEGIN, END)
+    for _, end in _endings(effects):
+        clash = {f"M_{end.name.upper()}", f"OUTCOME_{end.name.upper()}"} & taken
+        if clash:
+            raise RuntimeError(f"ending {end.name!r}: physics/layout.py already names {', '.join(sorted(clash))}")
     return replaced(layout_text, BEGIN, END, events_text(effects, first_event, first_outcome))
