@@ -1,7 +1,9 @@
-"""Write what the effects' declarations give into the compiled model: their parameter slots and their mode events
-that end the run into src/tetherwing/physics/layout.py (between its ``effect-slots`` and ``effect-events`` marks),
+"""Write what the effects' declarations give into the compiled model: their parameter slots, their mode events
+that end the run and their own states into src/tetherwing/physics/layout.py (between its ``effect-slots``,
+``effect-events`` and ``effect-states`` marks),
 and the hooks' chains of terms into src/tetherwing/physics/terms.py (components.terms). Run it after adding or
-changing an effect's ``slots``, ``terms`` or ``endings``; ``tests/test_effect_slots.py`` fails until it is run."""
+changing an effect's ``slots``, ``terms``, ``endings`` or ``own_states``; ``tests/test_effect_slots.py`` fails
+until it is run."""
 
 import importlib.util
 import re
@@ -29,7 +31,8 @@ def _import_effects():
 
 if __name__ == "__main__":
     text = LAYOUT.read_text(encoding="utf-8")
-    numbers = {k: int(v) for k, v in re.findall(r"^(N_RESET_EVENTS|N_BUILT_IN_OUTCOMES) = (\d+)", text, re.M)}
+    firsts = r"^(N_RESET_EVENTS|N_BUILT_IN_OUTCOMES|N_BUILT_IN_STATES) = (\d+)"
+    numbers = {k: int(v) for k, v in re.findall(firsts, text, re.M)}
     original = TERMS.read_text(encoding="utf-8") if TERMS.exists() else None
     try:
         effects = _import_effects()
@@ -50,9 +53,10 @@ if __name__ == "__main__":
                 _write(TERMS, original)
             raise
     from tetherwing.components.slots import with_slots
-    from tetherwing.components.terms import terms_text, with_events
+    from tetherwing.components.terms import terms_text, with_events, with_states
 
     layout = with_events(with_slots(text, effects), effects, numbers["N_RESET_EVENTS"], numbers["N_BUILT_IN_OUTCOMES"])
+    layout = with_states(layout, effects, numbers["N_BUILT_IN_STATES"])
     terms = terms_text(effects)  # both texts made before either file is written
     _write(LAYOUT, layout)
     _write(TERMS, terms)

@@ -50,6 +50,40 @@ def test_each_ending_is_a_mode_event_after_the_tethers_and_an_outcome_with_its_o
         assert "{goal}" in end.message
 
 
+PROOF_EFFECTS = ("environment", "shear", "pod")  # built on the hooks: their names live in their own modules only
+
+
+@pytest.mark.parametrize("name", PROOF_EFFECTS)
+def test_a_proof_effects_slots_states_and_endings_are_named_only_in_its_own_modules(name):
+    e = next(e for e in EFFECTS if e.name == name)
+    names = ({slot for slot, _ in e.slots} | {st.slot for st in e.own_states}
+             | {f"{kind}_{end.name.upper()}" for end in e.endings for kind in ("M", "OUTCOME")})
+    own = {p.split(".")[0] + ".py" for _, p in e.terms} | {p.split(".")[0] + ".py" for end in e.endings
+                                                           for p in (end.residual, end.watches)}
+    allowed = {PHYSICS / f for f in own} | {LAYOUT, TERMS, Path(importlib.import_module(type(e).__module__).__file__)}
+    src = PHYSICS.parent
+    users = sorted(str(path.relative_to(src)) for path in src.rglob("*.py") if path not in allowed
+                   and any(re.search(rf"\b{n}\b", path.read_text(encoding="utf-8")) for n in names))
+    assert names and not users, f"{name}'s {sorted(names)} named in {users}"
+
+
+def test_the_terms_file_of_no_effects_imports(tmp_path):
+    import importlib.util
+    import sys
+
+    path = tmp_path / "neutral_terms.py"
+    path.write_text(terms_text(()), encoding="utf-8")
+    spec = importlib.util.spec_from_file_location("tetherwing.physics._neutral_terms", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module
+    try:
+        spec.loader.exec_module(module)  # its relative imports resolve in tetherwing.physics
+    finally:
+        del sys.modules[spec.name]
+    assert all(callable(getattr(module, h.function)) for h in HOOKS)
+    assert callable(module.ending_residual) and callable(module.watches_endings)
+
+
 def test_every_hook_is_called_by_a_right_hand_side_and_no_right_hand_side_names_an_effects_term():
     sources = {p.name: p.read_text(encoding="utf-8") for p in PHYSICS.glob("*.py") if p.name != "terms.py"}
     for hook in HOOKS:
@@ -65,8 +99,9 @@ def test_every_hook_is_called_by_a_right_hand_side_and_no_right_hand_side_names_
 
 class _Toy(Effect):
     name, order = "toy", 99
-    terms = (("line", "toy.line_term"), ("stream", "toy.gust"))
-    endings = (Ending("splash", "toy.depth", "toy.wet", "the wing reaches the water", "it splashed before {goal}"),)
+    # a module of physics, functions it need not hold: the text is checked here, not compiled
+    terms = (("line", "pod.line_term"), ("stream", "pod.gust"))
+    endings = (Ending("splash", "pod.depth", "pod.wet", "the wing reaches the water", "it splashed before {goal}"),)
 
 
 def test_a_declared_term_and_ending_are_written_into_the_hooks_after_the_registrys():
@@ -75,10 +110,10 @@ def test_a_declared_term_and_ending_are_written_into_the_hooks_after_the_registr
     calls = re.findall(r"= (\w+)\(", line)
     registry = [f"{p.split('.')[0]}__{p.split('.')[1]}" for e in EFFECTS for h, p in e.terms if h == "line"]
     assert registry[:2] == ["tether_drag__line_drag_term", "gravity__line_weight_term"]
-    assert calls == registry + ["toy__line_term"]
-    assert "from .toy import gust as toy__gust" in text
-    assert "or toy__wet(model)" in text and "return gravity__watches_ground(model)" in text
-    assert "if k == M_SPLASH:\n        return toy__depth(y, model)" in text
+    assert calls == registry + ["pod__line_term"]
+    assert "from .pod import gust as pod__gust" in text
+    assert "or pod__wet(model)" in text and "return gravity__watches_ground(model)" in text
+    assert "if k == M_SPLASH:\n        return pod__depth(y, model) if pod__wet(model) else 1.0" in text
     events = events_text(EFFECTS + (_Toy(),), layout.N_RESET_EVENTS, layout.N_BUILT_IN_OUTCOMES)
     assert f"M_SPLASH = {layout.N_MODE_EVENTS}  # the wing reaches the water" in events
     assert f"OUTCOME_SPLASH = {max(layout.OUTCOMES) + 1}" in events
@@ -93,12 +128,28 @@ def test_without_effects_every_hook_passes_on_what_it_carries():
     assert "return False" in text and "return OUTCOME_NOT_RUN" in text
 
 
-@pytest.mark.parametrize("terms_of, match", [((("nowhere", "gravity.wing_weight_term"),), "no hook 'nowhere'"),
-                                             ((("line", "wing_weight_term"),), "'module.function' of physics")])
-def test_a_term_of_an_unknown_hook_or_not_a_module_function_is_a_model_error(terms_of, match):
+@pytest.mark.parametrize("terms_of, match", [
+    ((("nowhere", "gravity.wing_weight_term"),), "no hook 'nowhere'"),
+    ((("line", "wing_weight_term"),), "'module.function' of a module of physics"),
+    ((("line", "nonexistent.f"),), "'module.function' of a module of physics"),
+    ((("line", "terms.line_terms"),), "'module.function' of a module of physics"),
+    ((("line", "x.y__z"), ("boom", "x__y.z")), None),
+])
+def test_a_term_of_an_unknown_hook_or_not_a_module_function_is_a_model_error(terms_of, match, monkeypatch,
+                                                                               tmp_path_factory):
     class Bad(Effect):
         name, order, terms = "bad", 98, terms_of
 
+    if match is None:  # two paths that would import under one name, in a physics folder that has both modules
+        from tetherwing.components import terms as generator
+
+        folder = tmp_path_factory.mktemp("physics")
+        for module in ("x", "x__y"):
+            (folder / f"{module}.py").write_text("")
+        monkeypatch.setattr(generator, "PHYSICS", folder)
+        with pytest.raises(RuntimeError, match="two terms import as x__y__z"):
+            terms_text(EFFECTS[:0] + (Bad(),))
+        return
     with pytest.raises(RuntimeError, match=match):
         terms_text(EFFECTS + (Bad(),))
 
@@ -186,6 +237,7 @@ def test_a_slot_named_as_another_value_or_twice_is_a_model_error(slots, match):
 
 @pytest.mark.parametrize("name, match", [("time_limit", "already names OUTCOME_TIME_LIMIT"),
                                          ("snap", "already names M_SNAP"),
+                                         ("stalled", "already names stalled"),
                                          ("ground", "two endings declare one name")])
 def test_an_ending_named_as_a_built_in_event_or_outcome_or_twice_is_a_model_error(name, match):
     text = LAYOUT.read_text(encoding="utf-8")
@@ -199,3 +251,25 @@ def test_a_hook_that_carries_values_only_partly_among_its_arguments_is_a_model_e
 
     with pytest.raises(RuntimeError, match="only some are among its arguments"):
         Hook("mixed", "mixed_terms", ("t", "a"), ("a", "b"), ("", ""), "", "(a, b)", "a toy")
+
+
+@pytest.mark.parametrize("name", ["hit ground", "Ground", "", "2nd"])
+def test_an_endings_name_that_cannot_name_an_event_is_a_model_error(name):
+    with pytest.raises(RuntimeError, match="an ending's name is lower-case"):
+        Ending(name, "gravity.ground_residual", "gravity.watches_ground", "a toy", "before {goal}")
+
+
+def test_an_effects_own_states_are_numbered_after_the_built_in_ones_and_refused_twice():
+    from tetherwing.components.terms import State, states_text, with_states
+
+    extra = _effect(own_states=(State("S_TOY", "toy_m", "a toy [m]", quadrature=False),))
+    text = states_text(EFFECTS + (extra,), layout.N_BUILT_IN_STATES)
+    assert f"S_TOY = {layout.N_OPTIONAL}  # a toy [m]" in text and "'toy_m')\n" in text
+    assert layout.OPTIONAL_STATES[layout.S_WIND_SEEN] == "wind_seen_m" and layout.S_WIND_SEEN in layout.QUADRATURES
+    layout_text = LAYOUT.read_text(encoding="utf-8")
+    assert with_states(layout_text, EFFECTS, layout.N_BUILT_IN_STATES) == layout_text
+    for clash in (State("S_LEAD", "x", "-", False), State("S_NEW", "beta_lead_rad", "-", False)):
+        with pytest.raises(RuntimeError, match="effect states named twice"):
+            with_states(layout_text, EFFECTS + (_effect(own_states=(clash,)),), layout.N_BUILT_IN_STATES)
+    with pytest.raises(RuntimeError, match="a state's slot is named S_"):
+        State("wind", "w", "-", True)

@@ -433,10 +433,11 @@ def _failure(i, ph, code, out, plan):
                         f"{out.message.partition('scipy engine: ')[2]}"
                         if "wall-time budget" in (out.message or "") else
                         f"{where}: {plan.run.max_steps} integration steps did not reach {goal} (solver.max_steps)"),
-        # the effects' mode events that end the run (the ground), each with its declaration's message
-        **{end.name: f"{where}: {end.message.format(goal=goal)}" for e in EFFECTS for end in e.endings},
     }
-    return Failure(phase_index=i, phase_name=ph.name, reason=reason, message=messages[reason], t_s=t,
+    # the effects' mode events that end the run (the ground): each failure's message from its declaration
+    ending = next((end for e in EFFECTS for end in e.endings if end.name == reason), None)
+    message = f"{where}: {ending.message.format(goal=goal)}" if ending else messages[reason]
+    return Failure(phase_index=i, phase_name=ph.name, reason=reason, message=message, t_s=t,
                    theta_deg=math.degrees(y[Y_THETA]), theta_dot_rad_s=float(y[Y_THETA_DOT]),
                    length_m=float(y[Y_LENGTH]), stall=stall, cycle=ph.cycle, set=ph.set)
 

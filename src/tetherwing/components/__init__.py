@@ -6,7 +6,8 @@ are neutral by looping over it, the plan asks each for its optional states, ``Re
 reports each, and the scenario checks run each's rules. A new effect is a module here with its
 declaration (registered by being in this package, at its ``order``) and its equations in ``physics``;
 ``scripts/write_effects.py`` numbers its parameter slots and endings into ``physics/layout.py`` and
-chains its terms into the right-hand sides' hooks in ``physics/terms.py`` (docs/architecture.md). The names imported below are the ones other modules import from here.
+chains its terms into the right-hand sides' hooks in ``physics/terms.py`` (docs/architecture.md). The
+names imported below are the ones other modules import from here.
 """
 
 import importlib

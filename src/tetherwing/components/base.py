@@ -32,6 +32,8 @@ class Effect:
                           # into physics/layout.py by scripts/write_effects.py
     terms = ()            # where its equations act: (hook, "module.function" of physics), components.terms.HOOKS
     endings = ()          # its mode events that end the run (components.terms.Ending), numbered into the layout
+    own_states = ()       # the optional states it brings (components.terms.State), numbered into the layout after
+                          # the built-in ones; their rates are its terms on the ``rates`` hook
     section = ""          # the scenario section its keys live in
     fields = ()           # its keys there (fields.Field), in order
     systems = ("rigid-boom", "tethered-wing")  # the systems (labels) it applies to

@@ -1,8 +1,8 @@
 """Where the wing flies: the plane of motion (horizontal, the thesis's, or vertical with gravity) and the ground.
 
 Equations: ``physics.gravity`` (the weights of the wing, the tether's line and the boom, the
-wing's height), used by ``physics.loads``, the systems' right-hand sides and ``physics.modes``
-(the ground, a mode event that ends the run). docs/realistic.md, "Gravity in a vertical plane".
+wing's height), as the effect's terms on the ``wing_force``, ``line`` and ``boom`` hooks, and the
+ground as its ending (a mode event that ends the run). docs/realistic.md, "Gravity in a vertical plane".
 """
 
 from __future__ import annotations

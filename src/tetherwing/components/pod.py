@@ -4,7 +4,8 @@
 In a point-mass wing the pod moves with the wing, so it meets the wing's apparent wind v_a and its drag
 1/2 rho |v_a|^2 (C_D A)_p acts along v_a, as the wing's own drag does: the wing's drag coefficient grows by
 (C_D A)_p / S, which its slot holds (computed once a run, not in the right-hand side). Its term:
-``physics.loads.wing_loads``; Loyd's upper bound takes the same share (``lumped_drag``). docs/realistic.md, "Pod drag".
+``physics.pod.pod_drag_term`` on the ``drag_coefficient`` hook; Loyd's upper bound takes the same share
+(``lumped_drag``). docs/realistic.md, "Pod drag".
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
 """Wind shear in a vertical plane: the wind's speed grows with height (the ``wind.shear`` keys).
 
-Equations: ``physics.shear`` (the power and log profiles, the wind at the wing's height, the tether's drag
-at each element's height), used by ``physics.loads``, the laws that measure the flow and the tethered
-wing's right-hand side. docs/realistic.md, "Wind shear".
+Equations: ``physics.shear`` (the power and log profiles, and the effect's terms: the stream at the
+wing's height, on the ``stream`` hook that the forces, the angle of attack and the laws that measure the
+flow read, and the rate of the wind the wing meets); the tether's drag at each element's height reads
+the profile (``physics.tether_drag``). docs/realistic.md, "Wind shear".
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from ..errors import InputError
 from ..fields import Field, _f
 from ..physics.layout import S_WIND_SEEN, SHEAR_LOG, SHEAR_NONE, SHEAR_POWER
 from .base import Effect
+from .terms import State
 
 PROFILES = {"none": SHEAR_NONE, "power": SHEAR_POWER, "log": SHEAR_LOG}
 PROFILE_KEY = {"power": "shear_exponent", "log": "roughness_length_m"}  # each profile's own key
@@ -72,7 +74,9 @@ def shear_conflict(profile, exponent, roughness, reference_height):
 class ShearEffect(Effect):
     name = "shear"
     order = 60
-    terms = (("stream", "shear.stream_term"),)
+    terms = (("stream", "shear.stream_term"), ("rates", "shear.wind_seen_rate"))
+    own_states = (State("S_WIND_SEEN", "wind_seen_m", "the integral of the wind speed at the wing, V(z(t), t) [m] "
+                        "(its mean is Loyd's wind)", quadrature=True),)
     slots = (
         ("P_SHEAR", "SHEAR_NONE, SHEAR_POWER or SHEAR_LOG (physics.shear)"),
         ("P_SHEAR_EXPONENT", "power law: V(z) = V_ref (z / z_ref)^this [-]"),

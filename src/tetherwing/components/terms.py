@@ -6,16 +6,19 @@ is the chain of the registered effects' terms that name it (``Effect.terms``: ``
 in ``physics``), in the registry's order: each term takes the hook's arguments and what it carries,
 and returns what it carries. The mode events that end a run (``Effect.endings``: the ground) are
 numbered into ``physics/layout.py`` and dispatched the same way. ``scripts/write_effects.py`` writes
-``physics/terms.py`` (``terms_text``) and the layout's ``effect-events`` region (``with_events``);
-``tests/test_effect_slots.py`` checks both. This module imports nothing of tetherwing's, so that the script can
-write a ``physics/terms.py`` without terms before it imports the package (whose physics imports that file). Because the file is written, a new effect's term needs
-no edit of a right-hand side: its declaration and its physics are the whole of it.
+``physics/terms.py`` (``terms_text``) and the layout's ``effect-events`` and ``effect-states`` regions
+(``with_events``, ``with_states``: the effects' own states, ``Effect.own_states``, whose rates are terms on
+the ``rates`` hook); ``tests/test_effect_slots.py`` checks them. This module imports nothing of
+tetherwing's, so that the script can write a ``physics/terms.py`` without terms where a stale one stops
+the package's import (its physics imports that file). Because the file is written, a new effect's term
+needs no edit of a right-hand side: its declaration and its physics are the whole of it.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 
 @dataclass(frozen=True)
@@ -72,6 +75,9 @@ HOOKS = (
     Hook("boom", "boom_terms", ("t", "y", "model", "phase", "torque"), ("torque",), ("",), "",
          "torque [N m]",
          "The torque on the rigid boom about its pivot [N m] with the moments the terms add (its weight)."),
+    Hook("rates", "state_rates", ("t", "y", "model", "phase", "wind", "dydt"), (), (), "", "",
+         "Write the rates of the effects' own states (``Effect.own_states``) into ``dydt`` at (t, y), each where\n"
+         "    its slot is present (``model.slots``); ``wind``: V at the wing [m s⁻¹]."),
 )
 
 
@@ -85,6 +91,25 @@ class Ending:
     what: str       # what it is, for physics/layout.py's comment
     message: str    # the failure's message after its phase's name, with ``{goal}`` (the phase's end) in it
 
+    def __post_init__(self):
+        if not re.fullmatch(r"[a-z][a-z0-9_]*", self.name):
+            raise RuntimeError(f"an ending's name is lower-case letters, digits and _ (it names M_*, OUTCOME_* and "
+                               f"a failure's reason), not {self.name!r}")
+
+
+@dataclass(frozen=True)
+class State:
+    """An optional state an effect brings (``Effect.own_states``), numbered after the built-in ones."""
+
+    slot: str         # its ``S_*`` name in physics/layout.py
+    column: str       # its name in the time series and the state's names (with its unit)
+    what: str         # what it is, with its unit, for the layout's comment
+    quadrature: bool  # bookkeeping left out of the error estimate (layout.QUADRATURES)
+
+    def __post_init__(self):
+        if not re.fullmatch(r"S_[A-Z][A-Z0-9_]*", self.slot):
+            raise RuntimeError(f"a state's slot is named S_ and upper-case letters, digits and _, not {self.slot!r}")
+
 
 def _hook(name):
     for h in HOOKS:
@@ -93,29 +118,44 @@ def _hook(name):
     raise RuntimeError(f"no hook {name!r} (components.terms.HOOKS: {', '.join(h.name for h in HOOKS)})")
 
 
+PHYSICS = Path(__file__).resolve().parents[1] / "physics"
+NOT_TERMS = ("terms", "layout", "jit", "__init__")  # physics modules a term cannot live in
+
+
 def _local(path):
-    """(module, function, the name it is imported as) of a term's "module.function"."""
+    """(module, function, the name it is imported as) of a term's or an ending's "module.function"."""
     module, _, function = path.partition(".")
-    if not module or not function or "." in function:
-        raise RuntimeError(f"a term is 'module.function' of physics, not {path!r}")
+    if (not re.fullmatch(r"[a-z][a-z0-9_]*", module) or not re.fullmatch(r"[a-z][a-z0-9_]*", function)
+            or module in NOT_TERMS or not (PHYSICS / f"{module}.py").is_file()):
+        raise RuntimeError(f"a term or an ending's function is 'module.function' of a module of physics (not "
+                           f"{', '.join(NOT_TERMS)}), not {path!r}")
     return module, function, f"{module}__{function}"
 
 
+def _aliases(paths):
+    """The imports of ``paths``; two paths under one name (a._b and a_.b) are a model error."""
+    seen = {}
+    for p in paths:
+        module, function, alias = _local(p)
+        if seen.setdefault(alias, (module, function)) != (module, function):
+            raise RuntimeError(f"two terms import as {alias}: {'.'.join(seen[alias])} and {p}")
+    return seen
+
+
 def _imports(paths):
-    lines = []
-    for module, function, alias in sorted({_local(p) for p in paths}):
-        lines.append(f"from .{module} import {function} as {alias}")
-    return lines
+    return [f"from .{module} import {function} as {alias}" for alias, (module, function) in _aliases(paths).items()]
 
 
 def _hook_text(hook, effects):
     args = ", ".join(hook.args)
     carried = ", ".join(hook.carried)
-    lines = ["", "", "@inlined", f"def {hook.function}({args}):",
-             f'    """{hook.doc}', "", "    Returns", "    -------", "    tuple" if len(hook.carried) > 1 else "    float",
-             f"        {hook.returns}; the terms: "
-             + (", ".join(f"``{e.name}``" for e in effects for h, _ in e.terms if h == hook.name) or "none") + ".",
-             '    """']
+    who = ", ".join(f"``{e.name}``" for e in effects for h, _ in e.terms if h == hook.name) or "none"
+    lines = ["", "", "@inlined", f"def {hook.function}({args}):", f'    """{hook.doc}', ""]
+    if hook.carried:
+        lines += ["    Returns", "    -------", "    tuple" if len(hook.carried) > 1 else "    float",
+                  f"        {hook.returns}; the terms: {who}.", '    """']
+    else:
+        lines += [f"    The terms: {who}.", '    """']
     if hook.first:
         lines.append(f"    {hook.first}")
     for name, value in zip(hook.carried, hook.start):
@@ -125,9 +165,10 @@ def _hook_text(hook, effects):
     for e in effects:
         for h, path in e.terms:
             if h == hook.name:
-                line = f"    {carried} = {_local(path)[2]}({call_args})"
-                lines.append(line if len(line) <= 120 else f"    {carried} = {_local(path)[2]}(\n        {call_args})")
-    lines.append(f"    return {carried}")
+                lhs = f"{carried} = " if carried else ""
+                line = f"    {lhs}{_local(path)[2]}({call_args})"
+                lines.append(line if len(line) <= 120 else f"    {lhs}{_local(path)[2]}(\n        {call_args})")
+    lines.append(f"    return {carried}" if carried else "    return")
     return lines
 
 
@@ -164,8 +205,9 @@ def terms_text(effects):
               "    return " + (" or ".join(f"{_local(end.watches)[2]}(model)" for _, end in endings) or "False")]
     lines += ["", "", "@inlined", "def ending_residual(k, y, model):",
               '    """The residual of the ending mode event k at state y (it ends the run where it falls through 0)."""']
-    for _, end in endings:
-        lines += [f"    if k == M_{end.name.upper()}:", f"        return {_local(end.residual)[2]}(y, model)"]
+    for _, end in endings:  # 1 (never fires) where the model does not watch it
+        lines += [f"    if k == M_{end.name.upper()}:",
+                  f"        return {_local(end.residual)[2]}(y, model) if {_local(end.watches)[2]}(model) else 1.0"]
     lines += ["    return 1.0", "", "", "@inlined", "def ending_outcome(k):",
               '    """The outcome mode event k ends the run with, or ``OUTCOME_NOT_RUN`` for one after which it goes on."""']
     for _, end in endings:
@@ -213,12 +255,63 @@ def assigned_outside(text, begin, end):
     return set(re.findall(r"^([A-Za-z_]\w*) =", head + tail, re.M))
 
 
+def _reasons(layout_text):
+    """The names and reasons of the layout's built-in outcomes (the strings of its ``OUTCOMES`` table)."""
+    table = layout_text.split("\nOUTCOMES = {", 1)[1].split("\n}", 1)[0]
+    return {part for name in re.findall(r'"([a-z_:]+)"', table) for part in name.split(":")}
+
+
 def with_events(layout_text, effects, first_event, first_outcome):
     """``layout_text`` with its ``effect-events`` region replaced by ``events_text``; an ending whose ``M_*`` or
-    ``OUTCOME_*`` the layout already names elsewhere (a built-in outcome's) is a model error."""
+    ``OUTCOME_*`` the layout already names elsewhere, or whose name is a built-in outcome's or reason's, is a model
+    error."""
     taken = assigned_outside(layout_text, BEGIN, END)
+    reasons = _reasons(layout_text)
     for _, end in _endings(effects):
-        clash = {f"M_{end.name.upper()}", f"OUTCOME_{end.name.upper()}"} & taken
+        clash = ({f"M_{end.name.upper()}", f"OUTCOME_{end.name.upper()}"} & taken) | ({end.name} & reasons)
         if clash:
             raise RuntimeError(f"ending {end.name!r}: physics/layout.py already names {', '.join(sorted(clash))}")
     return replaced(layout_text, BEGIN, END, events_text(effects, first_event, first_outcome))
+
+
+STATES_BEGIN = "# <effect-states>"
+STATES_END = "# </effect-states>"
+
+
+def states_text(effects, first_state):
+    """The layout's ``effect-states`` lines: each effect's own states' ``S_*`` (from ``first_state``, after the
+    built-in ones), ``EFFECT_STATES`` (their columns) and ``EFFECT_QUADRATURES``."""
+    lines, k, columns, quadratures = [], first_state, [], []
+    for e in effects:
+        if e.own_states:
+            lines.append(f"# {e.name} (components/{type(e).__module__.rsplit('.', 1)[-1]}.py)")
+        for st in e.own_states:
+            lines.append(f"{st.slot} = {k}  # {st.what}")
+            columns.append(repr(st.column))
+            if st.quadrature:
+                quadratures.append(st.slot)
+            k += 1
+    lines.append(f"EFFECT_STATES = {_tuple(columns)}")
+    lines.append(f"EFFECT_QUADRATURES = {_tuple(quadratures)}")
+    return "\n".join(lines) + "\n"
+
+
+def _tuple(items):
+    """Python's text of a tuple of these (already written) items."""
+    return "(" + ", ".join(items) + ("," if len(items) == 1 else "") + ")"
+
+
+def with_states(layout_text, effects, first_state):
+    """``layout_text`` with its ``effect-states`` region replaced by ``states_text``; a state whose ``S_*`` or
+    column the layout already names, or that two effects declare, is a model error."""
+    taken = assigned_outside(layout_text, STATES_BEGIN, STATES_END)
+    slots = [st.slot for e in effects for st in e.own_states]
+    columns = [st.column for e in effects for st in e.own_states]
+    head, rest = layout_text.split(STATES_BEGIN, 1)
+    built_in = set(re.findall(r'"(\w+)"', (head + rest.split(STATES_END, 1)[1]).split("OPTIONAL_STATES = ", 1)[1]
+                              .split(")", 1)[0]))
+    clash = sorted((set(slots) & taken) | (set(columns) & built_in)
+                   | {n for n in slots + columns if (slots + columns).count(n) > 1})
+    if clash:
+        raise RuntimeError(f"effect states named twice (in physics/layout.py or by two effects): {', '.join(clash)}")
+    return replaced(layout_text, STATES_BEGIN, STATES_END, states_text(effects, first_state))

@@ -104,18 +104,24 @@ S_SLACK_TIME = 8      # time slack [s]
 S_SNAPS = 9           # times the tether snapped taut
 S_SNAP_LOSS = 10      # kinetic energy the snaps destroyed [J]
 S_LINE_LOSS = 11      # kinetic energy of the tether's line lost where it went slack [J] (a slack tether with mass)
-S_WIND_SEEN = 12      # the integral of the wind speed at the wing, V(z(t), t) [m] (with shear: its mean is Loyd's)
-S_LEAD = 13           # the lead compensator's state x [rad]: the law's command filtered by tau_c (physics.actuator)
+S_LEAD = 12           # the lead compensator's state x [rad]: the law's command filtered by tau_c (physics.actuator)
+N_BUILT_IN_STATES = 13
+# <effect-states> written by scripts/write_effects.py from each effect's ``own_states`` (components); do not edit
+# shear (components/shear.py)
+S_WIND_SEEN = 13  # the integral of the wind speed at the wing, V(z(t), t) [m] (its mean is Loyd's wind)
+EFFECT_STATES = ('wind_seen_m',)
+EFFECT_QUADRATURES = (S_WIND_SEEN,)
+# </effect-states>
 OPTIONAL_STATES = ("reel_speed_m_s", "electrical_energy_J", "winch_loss_J", "winch_limit_time_s",
                    "beta_actuator_rad", "radius_m", "radius_rate_m_s", "slack", "slack_time_s", "snaps",
-                   "snap_loss_J", "line_loss_J", "wind_seen_m", "beta_lead_rad")
+                   "snap_loss_J", "line_loss_J", "beta_lead_rad") + EFFECT_STATES
 N_OPTIONAL = len(OPTIONAL_STATES)
 # bookkeeping states: times and counts (integrals of indicators) and flags changed only at events. They follow
 # the states the step control sees, stand after them in y, and are left out of the error estimate (as CVODES's
 # quadrature variables can be): an indicator's jump would only make the control reject steps. The energies
 # (electrical, losses) are not among them: they are results, and their integrands have kinks (eta_g P
 # generating, P / eta_m motoring) that the error estimate must see to keep them to the tolerance
-QUADRATURES = (S_LIMIT_TIME, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_LINE_LOSS, S_WIND_SEEN)
+QUADRATURES = (S_LIMIT_TIME, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_LINE_LOSS) + EFFECT_QUADRATURES
 
 # --- auxiliary outputs of the right-hand side (quantities at a state, not integrated)
 A_TENSION = 0     # tether tension T [N] (rigid boom: radial pull of the wing on the boom tip)

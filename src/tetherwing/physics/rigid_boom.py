@@ -16,10 +16,10 @@ from .jit import inlined
 from .laws import bridle_command
 from .layout import (P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_BOOM_LENGTH, P_DENSITY, P_GENERATOR_CONSTANT,
                      P_INERTIA, P_LIFT_FACTOR, P_SLACK, P_SPAN_EFFICIENCY, P_WING_MASS, S_BETA, S_LEAD,
-                     S_WIND_SEEN, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+                     Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .loads import wing_loads
 from .outputs import write_outputs
-from .terms import boom_terms
+from .terms import boom_terms, state_rates
 from .tether import tether_tension
 from .wind import free_stream
 
@@ -83,8 +83,7 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
     boom_motion(t, y, model, phase, theta_dot, f_theta, r, m_a, n_r, n_theta, beta_rate, dydt)
     if slots[S_LEAD] >= 0:
         dydt[slots[S_LEAD]] = lead_rate(beta_command, y, slots, p)
-    if slots[S_WIND_SEEN] >= 0:
-        dydt[slots[S_WIND_SEEN]] = wind
+    state_rates(t, y, model, phase, wind, dydt)
     # the wing's radial pull on the boom tip: its radial balance with a = (-r theta'^2, r theta'')
     a_r = -r * theta_dot * theta_dot
     pull = f_r - m * a_r - m_a * n_r * (n_r * a_r + n_theta * r * dydt[Y_THETA_DOT])

@@ -17,7 +17,8 @@ import math
 
 from .gravity import height
 from .jit import inlined
-from .layout import P_SHEAR, P_SHEAR_EXPONENT, P_SHEAR_HEIGHT, P_SHEAR_ROUGHNESS, SHEAR_LOG, SHEAR_NONE, SHEAR_POWER
+from .layout import (P_SHEAR, P_SHEAR_EXPONENT, P_SHEAR_HEIGHT, P_SHEAR_ROUGHNESS, S_WIND_SEEN, SHEAR_LOG, SHEAR_NONE,
+                     SHEAR_POWER)
 
 
 @inlined
@@ -50,3 +51,11 @@ def stream_term(t, theta, r, model, phase, wind, direction):
     if p[P_SHEAR] != SHEAR_NONE:
         wind = wind * shear_factor(height(theta, r, p), p)
     return wind, direction
+
+
+@inlined
+def wind_seen_rate(t, y, model, phase, wind, dydt):
+    """The term of ``terms.state_rates``: d/dt of ``S_WIND_SEEN``, the wind speed at the wing ``wind`` [m s⁻¹]."""
+    k = model.slots[S_WIND_SEEN]
+    if k >= 0:
+        dydt[k] = wind

@@ -12,6 +12,7 @@ from .jit import inlined
 from .layout import M_GROUND, OUTCOME_GROUND, OUTCOME_NOT_RUN
 from .pod import pod_drag_term as pod__pod_drag_term
 from .shear import stream_term as shear__stream_term
+from .shear import wind_seen_rate as shear__wind_seen_rate
 from .tether_drag import line_drag_term as tether_drag__line_drag_term
 from .tether_drag import lumped_drag_term as tether_drag__lumped_drag_term
 from .wind import free_stream
@@ -97,6 +98,17 @@ def boom_terms(t, y, model, phase, torque):
 
 
 @inlined
+def state_rates(t, y, model, phase, wind, dydt):
+    """Write the rates of the effects' own states (``Effect.own_states``) into ``dydt`` at (t, y), each where
+    its slot is present (``model.slots``); ``wind``: V at the wing [m s⁻¹].
+
+    The terms: ``shear``.
+    """
+    shear__wind_seen_rate(t, y, model, phase, wind, dydt)
+    return
+
+
+@inlined
 def watches_endings(model):
     """Whether the model watches a mode event that ends the run (the effects' ``endings``)."""
     return gravity__watches_ground(model)
@@ -106,7 +118,7 @@ def watches_endings(model):
 def ending_residual(k, y, model):
     """The residual of the ending mode event k at state y (it ends the run where it falls through 0)."""
     if k == M_GROUND:
-        return gravity__ground_residual(y, model)
+        return gravity__ground_residual(y, model) if gravity__watches_ground(model) else 1.0
     return 1.0
 
 

@@ -36,11 +36,11 @@ from .layout import (CONTROL_SPEED, P_ADDED_MASS, P_AREA, P_ASPECT_RATIO, P_DENS
                      P_LIFT_FACTOR, P_REEL_OUT_CONTROL, P_SLACK, P_SPAN_EFFICIENCY, P_TETHER_LINE_DENSITY,
                      P_WINCH_SPEED_LIMIT, P_WING_MASS, S_BETA, S_ELECTRICAL, S_LEAD, S_LIMIT_TIME, S_LINE_LOSS,
                      S_RADIUS, S_RADIUS_RATE, S_REEL_SPEED, S_SLACK, S_SLACK_TIME, S_SNAPS, S_SNAP_LOSS, S_WINCH_LOSS,
-                     S_WIND_SEEN, Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
+                     Y_ENERGY, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from .loads import wing_loads
 from .outputs import write_outputs
 from .tether import drum_power, tether_angular_acceleration, tether_tension
-from .terms import line_terms
+from .terms import line_terms, state_rates
 from .reel import reel_acceleration, reel_command
 from .wind import free_stream
 from .winch import (electrical_power, force_limit, friction_force, speed_control_acceleration,
@@ -273,8 +273,7 @@ def general_rhs(t, y, model, phase, piece, dydt, aux):
         dydt[slots[S_SNAP_LOSS]] = 0.0
         if slots[S_LINE_LOSS] >= 0:
             dydt[slots[S_LINE_LOSS]] = 0.0
-    if slots[S_WIND_SEEN] >= 0:
-        dydt[slots[S_WIND_SEEN]] = wind
+    state_rates(t, y, model, phase, wind, dydt)
     write_outputs(aux, max(tension, 0.0) if p[P_SLACK] > 0.0 else tension, alpha, math.sqrt(vax * vax + vay * vay),
                   beta, mechanical, c_l, c_d, q * c_l, q * c_d, electrical, machine, l_dot, beta_command, least, demand,
                   wind, direction)
