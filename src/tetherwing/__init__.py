@@ -73,7 +73,7 @@ __all__ = [
     "PhaseRecord", "Polar", "Result", "RigidBoom", "Scenario", "Schedule", "SegmentRecord", "SolverOptions",
     "StrokePhase", "TetheredWing", "ThetaDotReaches", "ThetaReaches", "TorqueMaxBridle", "Wind", "Wing",
     "boom_cycles", "builtin_polar", "half_cycle", "load", "load_preset", "load_scenario", "preset_names",
-    "analyze", "optimize", "power_curve", "read_polar_csv", "robustness", "reeling_sets", "run", "run_many", "run_scenario",
-    "simulate", "sweep",
+    "analyze", "optimize", "power_curve", "read_polar_csv", "robustness", "reeling_sets", "run", "run_many",
+    "run_scenario", "simulate", "sweep",
     "__version__",
 ]

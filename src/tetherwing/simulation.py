@@ -168,7 +168,8 @@ def run_many(scenarios, *, engine=None, metric="accurate", record=False, sample_
                 groups.setdefault(builts[k].engine, []).append(k)
         done = {}
         for name, part in groups.items():
-            runs = [(b.system, b.schedule, b.initial, b.solver, scenarios[k].name) for k in part for b in (builts[k],)]
+            runs = [(builts[k].system, builts[k].schedule, builts[k].initial, builts[k].solver, scenarios[k].name)
+                    for k in part]
             done.update(zip(part, _simulate_many(runs, engine=given if name is None else name, metric=metric,
                                                  record=record, sample_dt=sample_dt)))
         return [done[k] for k in indices]
@@ -177,12 +178,13 @@ def run_many(scenarios, *, engine=None, metric="accurate", record=False, sample_
     results = run(indices)
     # a turbulent series, periodic by construction, is repeated end to end as often as the run needs: the run is
     # made again on the longer series (the same up to the first one's end), doubling, until it suffices or the cap
-    repeats = dict.fromkeys(indices, 1)
-    todo = [k for k in indices if turbulence_period(scenarios[k]) is not None]
+    periods = {k: period for k in indices if (period := turbulence_period(scenarios[k])) is not None}
+    repeats = dict.fromkeys(periods, 1)
+    todo = list(periods)
     while todo:
         again = []
         for k in todo:
-            duration, samples = turbulence_period(scenarios[k])
+            duration, samples = periods[k]
             cap = max(1, MAX_TILED_SAMPLES // max(samples, 1))
             t_end = results[k].phases.column("t_end_s")[-1] if results[k].phases else 0.0
             need = math.ceil(t_end / duration * (1 - 1e-12))

@@ -6,7 +6,7 @@ from every registered effect's ``slots`` (``Effect.slots``), numbered after the 
 from __future__ import annotations
 
 from ..physics.layout import N_THESIS_PARAMS
-from .terms import assigned_outside, replaced
+from .terms import assigned_outside, named_twice, owner_line, replaced
 
 BEGIN = "# <effect-slots>"
 END = "# </effect-slots>"
@@ -17,7 +17,7 @@ def slots_text(effects):
     lines = []
     k = N_THESIS_PARAMS
     for e in effects:
-        lines.append(f"# {e.name} (components/{type(e).__module__.rsplit('.', 1)[-1]}.py)")
+        lines.append(owner_line(e))
         for name, what in e.slots:
             lines.append(f"{name} = {k}  # {what}")
             k += 1
@@ -30,7 +30,7 @@ def with_slots(layout_text, effects):
     gives to another value (a thesis slot's, ``P_AREA``) or that two effects declare is a model error."""
     taken = assigned_outside(layout_text, BEGIN, END)
     names = [name for e in effects for name, _ in e.slots]
-    clash = sorted((set(names) & taken) | {n for n in names if names.count(n) > 1})
+    clash = sorted((set(names) & taken) | named_twice(names))
     if clash:
         raise RuntimeError(f"effect slots named twice (in physics/layout.py or by two effects): {', '.join(clash)}")
     return replaced(layout_text, BEGIN, END, slots_text(effects))

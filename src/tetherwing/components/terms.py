@@ -53,8 +53,10 @@ HOOKS = (
     Hook("stream", "wind_at_wing", ("t", "theta", "r", "model", "phase"), ("wind", "direction"), ("", ""),
          "wind, direction = free_stream(t, model, phase)",
          "(V [m s⁻¹], phi [rad]) of the free stream at the wing",
-         "The stream the wing meets, at r [m] along the tether (boom) at the elevation theta [rad] (the ground frame's):\n"
-         "    the free stream (``wind.free_stream``) as the terms change it (a profile over height). Its forces, the angle\n"
+         "The stream the wing meets, at r [m] along the tether (boom) at the elevation theta [rad] "
+         "(the ground frame's):\n"
+         "    the free stream (``wind.free_stream``) as the terms change it (a profile over height). Its forces, "
+         "the angle\n"
          "    of attack the engines split the polar on and the laws that measure the flow all read it."),
     Hook("drag_coefficient", "drag_coefficient", ("y", "model", "slack", "c_d"), ("c_d",), ("",), "",
          "C_D [-]",
@@ -63,13 +65,16 @@ HOOKS = (
     Hook("wing_force", "wing_force_terms", ("t", "y", "model", "phase", "direction", "fx", "fy"), ("fx", "fy"),
          ("", ""), "",
          "(F_x, F_y) [N]",
-         "The force on the wing in the wind's frame, (``fx``, ``fy``) [N] the aerodynamic one, with what the terms add\n"
+         "The force on the wing in the wind's frame, (``fx``, ``fy``) [N] the aerodynamic one, with what the "
+         "terms add\n"
          "    (a weight); ``direction``: the wind's phi [rad] from the ground's x axis."),
     Hook("line", "line_terms", ("t", "y", "model", "phase", "sin_theta_wind", "wind", "theta_dot", "length"),
          ("f_extra", "w_line"), ("-0.0", "0.0"), "",
          "(f_extra [N], w_line [N])",
-         "The taut line's own loads, beyond the wing's pull (its distributed drag, its weight): their moment about the\n"
-         "    ground station over l (``f_extra``, added to F_theta in the angular-momentum equation) and their component\n"
+         "The taut line's own loads, beyond the wing's pull (its distributed drag, its weight): their moment "
+         "about the\n"
+         "    ground station over l (``f_extra``, added to F_theta in the angular-momentum equation) and their "
+         "component\n"
          "    along the line towards the station (``w_line``, which the drum end carries less). ``sin_theta_wind``:\n"
          "    sin(theta - phi); ``wind``: V at the wing [m s⁻¹]; ``length``: l [m]."),
     Hook("boom", "boom_terms", ("t", "y", "model", "phase", "torque"), ("torque",), ("",), "",
@@ -193,7 +198,8 @@ def terms_text(effects):
                              | {f"OUTCOME_{end.name.upper()}" for _, end in endings} | {"OUTCOME_NOT_RUN"}))
     lines = ['"""Where the effects act: the hooks the right-hand sides call, each the chain of the effects\' terms.',
              "",
-             "Written by scripts/write_effects.py from each effect's ``terms`` and ``endings`` (components.terms); do not",
+             "Written by scripts/write_effects.py from each effect's ``terms`` and ``endings`` (components.terms); "
+             "do not",
              'edit. docs/architecture.md, "Add a physical effect"."""',
              "",
              *sorted(["from .jit import inlined", f"from .layout import {names}", "from .wind import free_stream",
@@ -204,12 +210,14 @@ def terms_text(effects):
               '    """Whether the model watches a mode event that ends the run (the effects\' ``endings``)."""',
               "    return " + (" or ".join(f"{_local(end.watches)[2]}(model)" for _, end in endings) or "False")]
     lines += ["", "", "@inlined", "def ending_residual(k, y, model):",
-              '    """The residual of the ending mode event k at state y (it ends the run where it falls through 0)."""']
+              '    """The residual of the ending mode event k at state y (it ends the run where it falls through '
+              '0)."""']
     for _, end in endings:  # 1 (never fires) where the model does not watch it
         lines += [f"    if k == M_{end.name.upper()}:",
                   f"        return {_local(end.residual)[2]}(y, model) if {_local(end.watches)[2]}(model) else 1.0"]
     lines += ["    return 1.0", "", "", "@inlined", "def ending_outcome(k):",
-              '    """The outcome mode event k ends the run with, or ``OUTCOME_NOT_RUN`` for one after which it goes on."""']
+              '    """The outcome mode event k ends the run with, or ``OUTCOME_NOT_RUN`` for one after which it '
+              'goes on."""']
     for _, end in endings:
         lines += [f"    if k == M_{end.name.upper()}:", f"        return OUTCOME_{end.name.upper()}"]
     lines += ["    return OUTCOME_NOT_RUN"]
@@ -227,7 +235,7 @@ def events_text(effects, first_event, first_outcome):
     _endings(effects)
     for e in effects:
         if e.endings:
-            lines.append(f"# {e.name} (components/{type(e).__module__.rsplit('.', 1)[-1]}.py)")
+            lines.append(owner_line(e))
         for end in e.endings:
             lines.append(f"M_{end.name.upper()} = {k}  # {end.what}")
             lines.append(f"OUTCOME_{end.name.upper()} = {code}")
@@ -247,12 +255,26 @@ def replaced(text, begin, end, body):
     return f"{head}{begin}{mark_line}\n{body}{end}{tail}"
 
 
+def owner_line(effect):
+    """The comment line that heads an effect's lines in a written region: its name and its module."""
+    return f"# {effect.name} (components/{type(effect).__module__.rsplit('.', 1)[-1]}.py)"
+
+
+def outside(text, begin, end):
+    """``text`` without its region between the marks ``begin`` and ``end`` (the marks' lines included)."""
+    head, rest = text.split(begin, 1)
+    return head + rest.split(end, 1)[1]
+
+
 def assigned_outside(text, begin, end):
     """The names ``text`` assigns at the start of a line outside its region between the marks ``begin`` and
     ``end``."""
-    head, rest = text.split(begin, 1)
-    tail = rest.split(end, 1)[1]
-    return set(re.findall(r"^([A-Za-z_]\w*) =", head + tail, re.M))
+    return set(re.findall(r"^([A-Za-z_]\w*) =", outside(text, begin, end), re.M))
+
+
+def named_twice(names):
+    """The names that stand more than once in ``names``."""
+    return {n for n in names if names.count(n) > 1}
 
 
 def _reasons(layout_text):
@@ -284,7 +306,7 @@ def states_text(effects, first_state):
     lines, k, columns, quadratures = [], first_state, [], []
     for e in effects:
         if e.own_states:
-            lines.append(f"# {e.name} (components/{type(e).__module__.rsplit('.', 1)[-1]}.py)")
+            lines.append(owner_line(e))
         for st in e.own_states:
             lines.append(f"{st.slot} = {k}  # {st.what}")
             columns.append(repr(st.column))
@@ -307,11 +329,9 @@ def with_states(layout_text, effects, first_state):
     taken = assigned_outside(layout_text, STATES_BEGIN, STATES_END)
     slots = [st.slot for e in effects for st in e.own_states]
     columns = [st.column for e in effects for st in e.own_states]
-    head, rest = layout_text.split(STATES_BEGIN, 1)
-    built_in = set(re.findall(r'"(\w+)"', (head + rest.split(STATES_END, 1)[1]).split("OPTIONAL_STATES = ", 1)[1]
-                              .split(")", 1)[0]))
-    clash = sorted((set(slots) & taken) | (set(columns) & built_in)
-                   | {n for n in slots + columns if (slots + columns).count(n) > 1})
+    built_in = outside(layout_text, STATES_BEGIN, STATES_END).split("OPTIONAL_STATES = ", 1)[1].split(")", 1)[0]
+    clash = sorted((set(slots) & taken) | (set(columns) & set(re.findall(r'"(\w+)"', built_in)))
+                   | named_twice(slots + columns))
     if clash:
         raise RuntimeError(f"effect states named twice (in physics/layout.py or by two effects): {', '.join(clash)}")
     return replaced(layout_text, STATES_BEGIN, STATES_END, states_text(effects, first_state))

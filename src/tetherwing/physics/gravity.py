@@ -76,9 +76,8 @@ def wing_height(y, model):
 
 @inlined
 def ground_residual(y, model):
-    """The wing's height z [m] in a vertical plane (the run ends where it falls to 0), 1 in a horizontal one."""
-    if model.params[P_VERTICAL] == 0.0:
-        return 1.0
+    """The wing's height z [m] (the run ends where it falls to 0); read only where ``watches_ground`` holds (the
+    ending's predicate, ``terms.ending_residual``)."""
     return wing_height(y, model)
 
 
