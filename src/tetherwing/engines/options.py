@@ -13,7 +13,8 @@ class SolverOptions:
     Parameters
     ----------
     method : str
-        Runge-Kutta pair, by solve_ivp's name: ``DOP853`` (8th order) or ``RK45`` (5th).
+        Runge-Kutta pair, by solve_ivp's name (``engines.methods``): ``DOP853`` (8th order) or ``RK45`` (5th);
+        both engines have both.
     rtol, atol : float
         Relative and absolute error tolerances of the integrator.
     rest_theta_dot_rad_s, rest_theta_ddot_rad_s2 : float

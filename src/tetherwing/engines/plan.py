@@ -14,12 +14,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..components import effect
+from ..errors import InputError, shown
 from ..physics import Model, PhaseSpec, model_record
 from ..physics.layout import (AUX_NAMES, N_LAW_PARAMS, N_REEL_PARAMS, N_OPTIONAL, OPTIONAL_STATES, P_MIN_LENGTH, S_RADIUS,
                               STATE_NAMES, SYSTEM_BOOM, QUADRATURES,
                               SYSTEM_TETHER, Y_LENGTH, Y_THETA, Y_THETA_DOT)
 from ..physics.jit import inlined
 from ..physics.wind import wind_row
+from .methods import METHODS
 from .options import SolverOptions
 
 assert N_LAW_PARAMS == 2 and N_REEL_PARAMS == 5, "phase_spec reads 2 law parameters and 5 reel parameters"
@@ -58,6 +60,7 @@ RunOptions = namedtuple("RunOptions", (
     "max_steps",                            # step attempts per phase before step_budget
     "n_controlled",                         # the first n states enter the error estimate (layout.QUADRATURES) ...
     "n_controlled_taut",                    # ... and while the tether is taut, r and r' (= l, l') do not
+    "method",                               # the Runge-Kutta pair's code (engines.methods)
 ))
 
 
@@ -147,6 +150,9 @@ def optional_states(system):
 
 def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     """Flatten ``system``, ``schedule`` and ``initial`` state into a Plan."""
+    method = METHODS.get(options.method) if isinstance(options.method, str) else None
+    if method is None:
+        raise InputError(f"solver.method: expected one of {', '.join(METHODS)}, got {shown(options.method, METHODS)}")
     phases = schedule.phases
     tables = TableSet()
     law_params = np.zeros((len(phases), N_LAW_PARAMS))
@@ -188,9 +194,9 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     run = RunOptions(float(options.rtol), float(options.atol), float(options.rest_theta_dot_rad_s),
                      float(options.rest_theta_ddot_rad_s2), float(options.thesis_t_final_s), int(n_thesis),
                      int(options.dense_points), int(options.tension_points), bool(options.split_kinks),
-                     int(options.max_steps), int(n_controlled), int(n_taut))
+                     int(options.max_steps), int(n_controlled), int(n_taut), int(method.code))
     names = STATE_NAMES + tuple(OPTIONAL_STATES[k] for k in extra)
-    return Plan(model=model, phases=table, y0=y0, run=run, method=str(options.method), state_names=names)
+    return Plan(model=model, phases=table, y0=y0, run=run, method=method.name, state_names=names)
 
 
 def _wind_row(model, t):

@@ -234,7 +234,7 @@ class ScipyEngine(Engine):
         from scipy.integrate import DOP853, RK45  # here: it costs 0.4 s at start-up, which the compiled engine saves
         from scipy.optimize import brentq, minimize_scalar
 
-        bases = {"DOP853": DOP853, "RK45": RK45}
+        bases = {"DOP853": DOP853, "RK45": RK45}  # engines.methods: the same names (tests/test_rk45.py)
         model = _Model(plan, i, t0)
         phases, run = plan.phases, plan.run
         kind, target = int(phases.end_kind[i]), float(phases.end_value[i])

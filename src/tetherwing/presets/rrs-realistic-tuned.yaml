@@ -110,7 +110,7 @@ schedule:
 
 solver:
   engine: "compiled"                # Integration engine.
-  method: "DOP853"                  # Runge-Kutta pair, by solve_ivp's name: DOP853 (8th order, 7th-order dense output; both engines) or RK45 (Dormand-Prince 5(4); scipy engine only).
+  method: "DOP853"                  # Runge-Kutta pair, by solve_ivp's name (both engines): DOP853 (8th order, 7th-order dense output) or RK45 (Dormand-Prince 5(4), 4th-order dense output; fewer evaluations than DOP853 at loose tolerances, more at tight ones: tetherwing bench).
   rtol: 1.0e-10                     # Relative tolerance (below 1e-13 the error estimate approaches rounding noise; scipy refuses less than 2.2e-14).
   atol: 1.0e-10                     # Absolute tolerance (on theta [rad], theta' [rad s⁻¹], l [m], energy [J]).
   max_phase_duration_s: 2000.0      # [s] A phase that has not ended after this long fails with time_limit (2000 s is the ode45 horizon of Appendix A).

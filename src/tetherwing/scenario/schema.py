@@ -14,6 +14,7 @@ from ..components import EFFECTS
 from ..control.bridle import FALLBACK_LAW, laws_for
 from ..control.replay import RESYNC
 from ..engines import DEFAULT_ENGINE, ENGINES
+from ..engines.methods import METHODS
 from ..errors import SEED_MAX, InputError
 from ..wind import (REFERENCE_INTENSITY, edc_amplitude, eog_amplitude, extreme_speeds, kaimal_length_scales,
                     ntm_sigma, turbulence_scale_parameter, von_karman_length_scale)
@@ -157,9 +158,9 @@ POLAR = (
 
 SOLVER = (
     Field("engine", "choice", "-", "Integration engine.", DEFAULT_ENGINE, choices=tuple(ENGINES)),
-    Field("method", "choice", "-", "Runge-Kutta pair, by solve_ivp's name: DOP853 (8th order, 7th-order dense "
-          "output; both engines) or RK45 (Dormand-Prince 5(4); scipy engine only).", "DOP853",
-          choices=("DOP853", "RK45")),
+    Field("method", "choice", "-", "Runge-Kutta pair, by solve_ivp's name (both engines): DOP853 (8th order, "
+          "7th-order dense output) or RK45 (Dormand-Prince 5(4), 4th-order dense output; fewer evaluations "
+          "than DOP853 at loose tolerances, more at tight ones: tetherwing bench).", "DOP853", choices=tuple(METHODS)),
     _f("rtol", "-", "Relative tolerance (below 1e-13 the error estimate approaches rounding noise; scipy refuses "
        "less than 2.2e-14).", 1e-10, 1e-13, 1e-2),
     _f("atol", "-", "Absolute tolerance (on theta [rad], theta' [rad s⁻¹], l [m], energy [J]).", 1e-10,

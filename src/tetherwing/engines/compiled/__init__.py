@@ -16,10 +16,10 @@ import numpy as np
 from ...errors import InputError
 from ...physics.layout import OUTCOME_COMPLETED, OUTCOME_SOLVER_FAILED, P_EFFECTS
 from ..base import Engine
+from ..methods import METHODS
 from ..output import EngineOutput
 from .phase import run_plan
 
-METHODS = ("DOP853",)  # by solve_ivp's name
 
 
 def is_compiled(plan=None, record=True):

@@ -11,7 +11,8 @@ from ...physics.jit import kernel
 from ...physics.layout import A_ALPHA, A_TENSION, Y_THETA_DOT
 from ..rules import (EDGE_TOL, edges_of, end_residual_at, floor_residual, hidden_dip, reversal_residual,
                      rest_residual_at, segment_edges)
-from .dop853 import dense_eval, dense_setup
+from .dop853 import dense_eval
+from .stepper import dense_output
 from ..policy import (EV_DIP, EV_NONE, EV_ON_NODE, N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REST, R_REV,
                       R_TENSION, classify)
 
@@ -230,12 +231,12 @@ def _hidden_crossing(k, t, t1, h, y, d0, d1, model, phase, piece, watch, work):
 
 
 @kernel
-def first_event(t, t1, h, y, model, phase, piece, watch, split, modes, rate0, rate1, work):
+def first_event(method, t, t1, h, y, model, phase, piece, watch, split, modes, rate0, rate1, work):
     """The earliest watched residual that fired in the step [t, t1] (residuals in work.r0, work.r1).
 
     A piece edge also fires where alpha passed its node and came back inside the step
     (``_hidden_crossing``; ``rate0``, ``rate1``: d alpha/dt at the step's ends). Sets up the dense
-    output the first time it is needed. Returns (slot or -1, its time or t1, whether the dense
+    output of ``method`` (the plan's Runge-Kutta pair, ``engines.methods``) the first time it is needed. Returns (slot or -1, its time or t1, whether the dense
     output is set up, evaluations).
     """
     have_dense = False
@@ -253,8 +254,7 @@ def first_event(t, t1, h, y, model, phase, piece, watch, split, modes, rate0, ra
             work.r1[k] = 0.0
             continue
         if not have_dense:
-            dense_setup(t, h, y, model, phase, piece, work)
-            n += 3
+            n += dense_output(method, t, h, y, model, phase, piece, work)
             have_dense = True
         if kind == EV_DIP:
             # alpha passed the node and came back inside the step: the lower edge's residual grows with alpha,

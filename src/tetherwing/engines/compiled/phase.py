@@ -15,16 +15,17 @@ from ...physics.jit import allocating, kernel, released
 from ...physics.wind import next_knot, wind_row
 from ...physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
                                OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET, SYSTEM_TETHER, Y_ENERGY)
-from ..dop853_tableau import ERROR_EXPONENT, MAX_FACTOR, MIN_FACTOR, SAFETY
+from ..dop853_tableau import MAX_FACTOR, MIN_FACTOR, SAFETY
 from ..output import (F_ALPHA_MAX, F_ENERGY, F_ENERGY_THESIS, F_NEGATIVE_S, F_T_END, F_T_START, F_TENSION_MAX,
                       F_TENSION_MIN, I_OUTCOME, I_RHS, I_STEPS, PHASE_FLOATS, PHASE_INTS)
 from ..policy import (N_RES, R_EDGE, R_END, R_FLOOR, R_MODE, R_REV, R_TENSION, after_edge, apply_mode, begin_phase,
                       cross_knot, hit_outcome, is_bounce, phase_rules, rule_outcome, unsplit_end)
 from ..rules import current_segment, limit_outcome, rule_before_edge, time_limit
-from .dop853 import dense_eval, dense_setup, finite, initial_step, step
+from .dop853 import dense_eval, finite
 from .events import EPS, alpha_rate, alpha_rate_from, first_event, locate, residuals
 from .measures import ONE_WAY_RTOL, tension_range, thesis_samples
 from .record import new_buffer, push, trimmed
+from .stepper import dense_output, first_step, step_exponent, take_step
 from .work import allocate
 from ..plan import phase_spec
 
@@ -142,7 +143,8 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
     negative = 0.0
     n_ctrl = controlled_states(y, model, opts.n_controlled, opts.n_controlled_taut)
     t_knot = next_knot(phase.wind, model.wind_knots)  # the wind's formula changes there: steps end on it
-    h = initial_step(t, y, f, model, phase, pc, opts.rtol, opts.atol, min(t_limit, t_knot) - t, 7, n_ctrl, work)
+    h = first_step(opts.method, t, y, f, model, phase, pc, opts.rtol, opts.atol, min(t_limit, t_knot) - t, n_ctrl, work)
+    exponent = step_exponent(opts.method)
     n_rhs += 1
     h_last = h
     rate0 = alpha_rate(t, y, f, h, model, phase, work) if split else 0.0  # d alpha/dt at the step start
@@ -188,15 +190,15 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         if t + h >= t_stop:
             h = t_stop - t
         attempts += 1
-        err = step(t, y, f, h, model, phase, pc, opts.rtol, opts.atol, n_ctrl, work)
-        n_rhs += 12
+        err, ns = take_step(opts.method, t, y, f, h, model, phase, pc, opts.rtol, opts.atol, n_ctrl, work)
+        n_rhs += ns
         if not (finite(work.y1) and finite(work.f1) and math.isfinite(err)):
             non_finite = True
             h *= MIN_FACTOR
             rejected = True
             continue
         if err >= 1.0:
-            h *= max(MIN_FACTOR, SAFETY * err ** ERROR_EXPONENT)
+            h *= max(MIN_FACTOR, SAFETY * err ** exponent)
             rejected = True
             continue
         n_steps += 1
@@ -204,7 +206,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         if t_stop - t1 <= 4.0 * EPS * max(abs(t1), 1.0):
             t1 = t_stop
         h_used = h
-        factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err ** ERROR_EXPONENT)
+        factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err ** exponent)
         if rejected:
             factor = min(1.0, factor)
         h_next = h * factor
@@ -218,8 +220,8 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             rate1 = alpha_rate_from(work.aux1[A_ALPHA], t1, work.y1, work.f1, h_used, model, phase, work)
         else:
             rate1 = alpha_rate(t1, work.y1, work.f1, h_used, model, phase, work)
-        hit, t_cut, have_dense, ne = first_event(t, t1, h_used, y, model, phase, pc, watch, split, modes, rate0,
-                                                 rate1, work)
+        hit, t_cut, have_dense, ne = first_event(opts.method, t, t1, h_used, y, model, phase, pc, watch, split, modes,
+                                                 rate0, rate1, work)
         n_rhs += ne
         t_cut, nc, cut_exact = _cut(hit, t, t1, t_cut, h_used, y, model, phase, pc, work)
         n_rhs += nc
@@ -235,8 +237,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         need_dense = ((grid_k < th_n and grid_k * grid_h + t_start <= t_cut) or (record and opts.dense_points > 0)
                       or opts.tension_points > 0)
         if need_dense and not have_dense:
-            dense_setup(t, h_used, y, model, phase, pc, work)
-            n_rhs += 3
+            n_rhs += dense_output(opts.method, t, h_used, y, model, phase, pc, work)
             have_dense = True
         if grid_k < th_n and t_start + grid_k * grid_h <= t_cut:
             area, grid_k, th_prev_t, th_prev_p, ng = thesis_samples(
@@ -252,8 +253,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             t_max = max(t_max, hi)
         if watch_tension:
             if not have_dense and (tension < 0.0) != (tension_cut < 0.0) and tension != 0.0 and tension_cut != 0.0:
-                dense_setup(t, h_used, y, model, phase, pc, work)
-                n_rhs += 3
+                n_rhs += dense_output(opts.method, t, h_used, y, model, phase, pc, work)
                 have_dense = True
             dt_negative, nz = _negative_tension(t, t_cut, h_used, y, tension, tension_cut, model, phase, pc, watch,
                                                 work)
