@@ -7,6 +7,7 @@ evaluations of each compiled case at its stored tolerance are deterministic, and
 import pytest
 
 from tetherwing.bench import CASES, LADDER, _measure
+from tetherwing.engines.methods import METHODS
 from tetherwing.reproduce.pages import artifact
 from tetherwing.scenario import load_preset
 
@@ -15,15 +16,19 @@ COMPILED = [t for t in BENCH["timings"] if t["engine"] == "compiled"]
 
 
 def test_every_case_has_both_engines_at_a_ladder_tolerance():
-    assert [(t["case"], t["engine"]) for t in BENCH["timings"]] == [(c, e) for c, _ in CASES for e in ("compiled", "scipy")]
+    # the compiled engine with each pair, the scipy reference with DOP853 (a case whose pair meets the accuracy at no
+    # tolerance of the ladder has no row for it)
+    expected = [(c, e, m) for c, _ in CASES for e, m in [("compiled", m) for m in METHODS] + [("scipy", "DOP853")]]
+    got = [(t["case"], t["engine"], t.get("method", "DOP853")) for t in BENCH["timings"]]
+    assert got == [k for k in expected if k in got] and all((c, "compiled", "DOP853") in got for c, _ in CASES)
     assert all(t["rtol"] in LADDER and t["error"] <= BENCH["accuracy"] for t in BENCH["timings"])
     assert all(t["wall_min_s"] <= t["wall_s"] <= t["wall_max_s"] for t in BENCH["timings"])
 
 
-@pytest.mark.parametrize("t", COMPILED, ids=[t["case"] for t in COMPILED])
+@pytest.mark.parametrize("t", COMPILED, ids=[f"{t['case']}-{t.get('method', 'DOP853')}" for t in COMPILED])
 def test_a_compiled_case_takes_the_stored_steps(t):
     built = load_preset(t["case"]).with_updates(dict(CASES)[t["case"]]).build()
-    out, _, _ = _measure(built, "compiled", t["rtol"], 1, 0.0)
+    out, _, _ = _measure(built, "compiled", t["rtol"], 1, 0.0, t.get("method", "DOP853"))
     assert (int(out.n_steps.sum()), int(out.n_rhs.sum())) == (t["steps"], t["rhs_evaluations"])
 
 

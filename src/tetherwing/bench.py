@@ -26,6 +26,7 @@ from multiprocessing import get_context
 import numpy as np
 
 from .engines import SolverOptions, build_plan, get_engine
+from .engines.methods import METHODS
 from .scenario import load_preset
 
 # rrs-realistic-tuned: the RRS with every effect beyond the thesis and its control re-optimised (the realistic
@@ -48,15 +49,17 @@ class Timing:
     wall_min_s: float = float("nan")
     wall_max_s: float = float("nan")
     repeats: int = 1
+    method: str = "DOP853"
 
     @property
     def sim_per_wall(self):
         return self.simulated_s / self.wall_s
 
 
-def _measure(built, engine, tol, repeats, min_time=0.2):
-    """Wall times of ``engine.run`` on the plan at ``tol`` (at least ``repeats`` runs): (output, median, times)."""
-    opts = SolverOptions(rtol=tol, atol=tol, split_kinks=built.solver.split_kinks)
+def _measure(built, engine, tol, repeats, min_time=0.2, method="DOP853"):
+    """Wall times of ``engine.run`` on the plan at ``tol`` with the Runge-Kutta pair ``method`` (at least
+    ``repeats`` runs): (output, median, times)."""
+    opts = SolverOptions(method=method, rtol=tol, atol=tol, split_kinks=built.solver.split_kinks)
     plan = build_plan(built.system, built.schedule, built.initial, opts)
     eng = get_engine(engine)
     out = eng.run(plan, record=False)
@@ -67,6 +70,11 @@ def _measure(built, engine, tol, repeats, min_time=0.2):
         eng.run(plan, record=False)
         times.append(time.perf_counter() - t0)
     return out, float(np.median(times)), times
+
+
+def _fastest(timings):
+    """The Timing of least wall time (None where there is none)."""
+    return min(timings, key=lambda t: t.wall_s, default=None)
 
 
 def _score(out):
@@ -96,36 +104,39 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
         ref_out, _, _ = _measure(built, "scipy", 1e-12, 1, 0.0)
         ref = _metric(built, ref_out)
         picked = {}
-        for engine in ("compiled", "scipy"):
+        # the compiled engine with each Runge-Kutta pair, the scipy reference with DOP853 (the targets' scipy)
+        for engine, method in [("compiled", m) for m in METHODS] + [("scipy", "DOP853")]:
             for tol in ladder:
                 out, wall, times = _measure(built, engine, tol, 1 if engine == "scipy" else repeats,
-                                            0.0 if engine == "scipy" else 0.2)
+                                            0.0 if engine == "scipy" else 0.2, method)
                 same = np.array_equal(out.outcome, ref_out.outcome)
                 err = abs(_metric(built, out) / ref - 1.0)
                 if same and err <= accuracy:
                     if engine == "scipy" and repeats > 1:
-                        out, wall, times = _measure(built, engine, tol, min(repeats, 3), 0.0)
-                    picked[engine] = Timing(name, engine, tol, err, wall, int(out.n_rhs.sum()),
-                                            int(out.n_steps.sum()), _score(out)[1], float(min(times)),
-                                            float(max(times)), len(times))
+                        out, wall, times = _measure(built, engine, tol, min(repeats, 3), 0.0, method)
+                    picked[engine, method] = Timing(name, engine, tol, err, wall, int(out.n_rhs.sum()),
+                                                    int(out.n_steps.sum()), _score(out)[1], float(min(times)),
+                                                    float(max(times)), len(times), method)
                     break
         loose_out, loose_wall, _ = _measure(built, "scipy", 1e-6, 1, 0.0)
         for t in picked.values():
             rows.append(t)
-        if "compiled" in picked and "scipy" in picked:
-            ratios[name] = {"matched": picked["scipy"].wall_s / picked["compiled"].wall_s,
-                            "vs_scipy_rtol_1e-6": loose_wall / picked["compiled"].wall_s,
-                            "scipy_rtol_1e-6_wall_s": loose_wall}
-    log(f"{'case':<19} {'engine':<9} {'rtol':>7} {'|dP/P|':>9} {'wall/sim (median)':>18} {'min-max over repeats':>29} "
-        f"{'RHS evals':>10} {'steps':>7} {'sim s/wall s':>13}")
+        fastest = _fastest(t for t in picked.values() if t.engine == "compiled")
+        if fastest is not None and ("scipy", "DOP853") in picked:
+            ratios[name] = {"matched": picked["scipy", "DOP853"].wall_s / fastest.wall_s,
+                            "vs_scipy_rtol_1e-6": loose_wall / fastest.wall_s,
+                            "scipy_rtol_1e-6_wall_s": loose_wall, "method": fastest.method}
+    log(f"{'case':<19} {'engine':<9} {'method':<7} {'rtol':>7} {'|dP/P|':>9} {'wall/sim (median)':>18} "
+        f"{'min-max over repeats':>29} {'RHS evals':>10} {'steps':>7} {'sim s/wall s':>13}")
     for t in rows:
         spread = f"{_fmt(t.wall_min_s)}-{_fmt(t.wall_max_s)} ({t.repeats}x)"
-        log(f"{t.case:<19} {t.engine:<9} {t.rtol:>7.0e} {t.error:>9.1e} {_fmt(t.wall_s):>18} {spread:>29} "
-            f"{t.rhs_evaluations:>10d} {t.steps:>7d} {t.sim_per_wall:>13.4g}")
+        log(f"{t.case:<19} {t.engine:<9} {t.method:<7} {t.rtol:>7.0e} {t.error:>9.1e} {_fmt(t.wall_s):>18} "
+            f"{spread:>29} {t.rhs_evaluations:>10d} {t.steps:>7d} {t.sim_per_wall:>13.4g}")
     for name, r in ratios.items():
-        log(f"{name}: scipy/compiled at matched accuracy {r['matched']:.0f}x; scipy DOP853 at rtol 1e-6 "
-            f"({_fmt(r['scipy_rtol_1e-6_wall_s'])}) / compiled {r['vs_scipy_rtol_1e-6']:.0f}x")
-    compiled = {t.case: t for t in rows if t.engine == "compiled"}
+        log(f"{name}: scipy DOP853/compiled {r['method']} (the faster pair) at matched accuracy {r['matched']:.0f}x; "
+            f"scipy DOP853 at rtol 1e-6 ({_fmt(r['scipy_rtol_1e-6_wall_s'])}) / compiled {r['vs_scipy_rtol_1e-6']:.0f}x")
+    compiled = {t.case: t for t in rows if t.engine == "compiled" and t is _fastest(
+        u for u in rows if u.engine == "compiled" and u.case == t.case)}
     if "rrs" in compiled and "rrs-realistic-tuned" in compiled:
         a, b = compiled["rrs-realistic-tuned"], compiled["rrs"]
         ratios["realistic_over_thesis"] = {"wall": a.wall_s / b.wall_s, "rhs_evaluations": a.rhs_evaluations / b.rhs_evaluations}

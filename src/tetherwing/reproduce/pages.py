@@ -310,15 +310,17 @@ def bench_tables():
              f"tolerance and checks its steps and evaluations): each engine at the loosest tolerance within "
              f"|ΔP/P| ≤ {_exp(b['accuracy'])} of scipy at rtol 1e-12; wall time per simulation as the median, with the "
              "range over its repeats.", "",
-             "| case | engine | rtol | wall per simulation | range (repeats) | RHS evaluations | steps |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
+             "| case | engine | pair | rtol | wall per simulation | range (repeats) | RHS evaluations | steps |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for t in rows:
-        lines.append(f"| {BENCH_LABELS.get(t['case'], t['case'])} | {t['engine']} | {_exp(t['rtol'])} | "
+        lines.append(f"| {BENCH_LABELS.get(t['case'], t['case'])} | {t['engine']} | {t.get('method', 'DOP853')} | "
+                     f"{_exp(t['rtol'])} | "
                      f"{_ms(t['wall_s'])} | {_ms(t['wall_min_s'])}-{_ms(t['wall_max_s'])} ({t['repeats']}) | "
                      f"{_int(t['rhs_evaluations'])} | {_int(t['steps'])} |")
     r = b["ratios"]
     cases = [c for c in BENCH_LABELS if c in r]
-    text = ("scipy/compiled at matched accuracy: " + ", ".join(f"{r[c]['matched']:.0f}x ({c})" for c in cases)
+    text = ("scipy DOP853/compiled (its faster pair) at matched accuracy: "
+            + ", ".join(f"{r[c]['matched']:.0f}x ({c}, {r[c].get('method', 'DOP853')})" for c in cases)
             + "; against scipy DOP853 at rtol 1e-6: " + ", ".join(f"{r[c]['vs_scipy_rtol_1e-6']:.0f}x" for c in cases)
             + ".")
     rt = r.get("realistic_over_thesis")
@@ -342,19 +344,21 @@ def bench_tables():
     text += ". Absolute times vary between runs on a shared virtual machine; ratios in one run are what compares."
     lines += ["", text, "", "Against the targets of issue 22, all in the run above (the reason of each miss is "
               "measured in it too):", "", "| target | measured | | why |", "| --- | --- | --- | --- |"]
-    compiled = {t["case"]: t for t in rows if t["engine"] == "compiled"}
+    compiled = {}  # each case's faster pair
+    for t in rows:
+        if t["engine"] == "compiled" and (t["case"] not in compiled or t["wall_s"] < compiled[t["case"]]["wall_s"]):
+            compiled[t["case"]] = t
 
     def row(target, measured, shown, goal, why, better_low=True):
         ok = measured <= goal if better_low else measured >= goal
         factor = measured / goal if better_low else goal / measured
-        digits = 2 if factor >= 1.1 else 3  # a near miss is not "missed 1x"
-        return f"| {target} | {shown} | {'met' if ok else f'missed {factor:.{digits}g}x'} | {'' if ok else why} |"
+        return f"| {target} | {shown} | {verdict(ok, factor)} | {'' if ok else why} |"
 
     checks = []
     c = compiled.get("rrs")
     if c:
         w = c["wall_s"]
-        checks.append(row("`rrs` (3 sets) ≤ 2 ms per simulation", w, _ms(w), 2e-3,
+        checks.append(row("`rrs` (3 sets) ≤ 2 ms per simulation", w, f"{_ms(w)} ({c.get('method', 'DOP853')})", 2e-3,
                           f"{_int(c['rhs_evaluations'])} right-hand-side evaluations at "
                           f"{w / c['rhs_evaluations'] * 1e9:.0f} ns each, step and event work included"))
     if "rrs" in r:
@@ -418,17 +422,24 @@ def bench_tables():
     return "\n".join(lines + checks)
 
 
+def verdict(ok, factor):
+    """A target's verdict: "met", or "missed" by the factor (three digits for a near miss, never "missed 1x")."""
+    if ok:
+        return "met"
+    return f"missed {factor:.{2 if factor >= 1.1 else 3}g}x"
+
+
 def power_curve_timing():
     """The line on issue 22's fixed power-curve command, timed before and after (``scripts/bench_power_curve.py``'s
     artifact): the speed-up, pair by pair, and where the time of the faster version goes."""
     p = artifact("power_curve_timing.json")
     s, m, ph = p["speedup"], p["median_s"], p["phases"]
     goal = 3.0
-    verdict = "met" if s["median"] >= goal else f"missed {goal / s['median']:.2g}x"
+    said = verdict(s["median"] >= goal, goal / s["median"])
     return (f"The fixed `power-curve` command (`{p['timed']}`, ≥ 3x faster than before issue 22), timed apart from "
             f"the run above with `{p['command']}` ({p['date']}, {p['cpus']} CPUs; {p['before']} against {p['after']}, "
             f"in turn, each run a new process from launch to exit): {m['before']:.2f} s against {m['after']:.2f} s, "
-            f"{s['median']:.2f}x (pair by pair {s['min']:.2f}-{s['max']:.2f}x), {verdict}. Of one more run of "
+            f"{s['median']:.2f}x (pair by pair {s['min']:.2f}-{s['max']:.2f}x), {said}. Of one more run of "
             f"{ph['total_s']:.2f} s in a process already started, the search at each speed (differential evolution on the workers) takes "
             f"{ph['search_s']:.2f} s, the Nelder-Mead polish, one evaluation at a time, {ph['polish_s']:.2f} s, the "
             f"table, the scenarios and the figure {ph['outputs_s']:.2f} s, and the rest (the command's set-up, the "
