@@ -154,8 +154,62 @@ def test_both_engines_rk45_meet_the_reference(preset, updates):
     for out in (fast, slow):
         assert abs(_power(built, out) / ref - 1) < dp
         assert np.max(np.abs(out.t_end / ref_out.t_end - 1)) < dt
-    # the stages the compiled engine counts: 6 a step, none for its dense output
-    assert fast.n_rhs.sum() >= 6 * fast.n_steps.sum()
+
+
+@pytest.mark.parametrize("preset", ["rrs", "boom-fixed", "rrs-realistic-tuned"])
+def test_one_step_and_the_first_step_size_are_scipys(preset):
+    """The compiled step, its error norm and its first step size against scipy's own functions, on the plan's
+    right-hand side at its start (a state of 4 slots for the thesis's models, every one controlled; with the effects
+    on more, some of them bookkeeping outside the norm)."""
+    from scipy.integrate._ivp.common import select_initial_step
+    from scipy.integrate._ivp.rk import RK45, rk_step
+
+    from tetherwing.engines.compiled.rk45 import rk45_step
+    from tetherwing.engines.compiled.stepper import first_step, step_exponent
+    from tetherwing.engines.compiled.work import allocate
+    from tetherwing.engines.methods import RK45 as CODE
+    from tetherwing.engines.scipy_engine import _first_step
+    from tetherwing.physics import controlled_states, rhs_at
+
+    built, plan = _plan(preset, "RK45", 1e-8)
+    model, phase, y0, run = plan.model, plan.phase(0), plan.y0.astype(float), plan.run
+    n = y0.size
+    work = allocate(n, plan.n_aux)
+
+    def fun(t, y):
+        f = np.empty(n)
+        rhs_at(t, np.ascontiguousarray(y, dtype=float), model, phase, np.int64(-1), f, np.empty(plan.n_aux))
+        return f
+
+    n_ctrl = int(controlled_states(y0, model, run.n_controlled, run.n_controlled_taut))
+    f0 = fun(0.0, y0)
+    h_compiled = first_step(CODE, 0.0, y0, f0, model, phase, np.int64(-1), run.rtol, run.atol, 1e3, n_ctrl, work)
+    # the scipy engine's, over the controlled states; scipy's own where every state is controlled
+    h_scipy = _first_step(fun, 0.0, y0, 1e3, RK45, run.rtol, run.atol, n_ctrl) or \
+        select_initial_step(fun, 0.0, y0, 1e3, np.inf, f0, 1.0, RK45.error_estimator_order, run.rtol, run.atol)
+    assert h_compiled == pytest.approx(h_scipy, rel=1e-12)
+    assert step_exponent(CODE) == -1.0 / (RK45.error_estimator_order + 1)
+    for h in (h_scipy, 10 * h_scipy):
+        err = rk45_step(0.0, y0, f0, h, model, phase, np.int64(-1), run.rtol, run.atol, n_ctrl, work)
+        K = np.empty((RK45.n_stages + 1, n))
+        y_new, f_new = rk_step(fun, 0.0, y0, f0, h, RK45.A, RK45.B, RK45.C, K)
+        scale = run.atol + np.maximum(np.abs(y0), np.abs(y_new)) * run.rtol
+        norm = np.linalg.norm((K.T @ RK45.E * h / scale)[:n_ctrl]) / np.sqrt(n_ctrl)
+        assert work.y1 == pytest.approx(y_new, rel=1e-14, abs=1e-14)
+        assert work.f1 == pytest.approx(f_new, rel=1e-12, abs=1e-12)
+        assert err == pytest.approx(norm, rel=1e-8)
+
+
+def test_every_registered_pair_is_scipys_and_compiled():
+    import scipy.integrate
+
+    from tetherwing.engines.compiled.stepper import COMPILED
+
+    for name, method in METHODS.items():
+        cls = getattr(scipy.integrate, name)
+        assert (cls.order, cls.error_estimator_order) == (method.order, method.estimator_order), name
+        assert method.code in COMPILED, name
+    assert len({m.code for m in METHODS.values()}) == len(METHODS)
 
 
 def test_rk45_takes_fewer_evaluations_than_dop853_at_a_loose_tolerance():
@@ -177,6 +231,12 @@ def test_every_method_runs_on_both_engines_with_a_recorded_series():
 
 
 def test_an_unknown_method_is_refused_naming_the_key():
+    import dataclasses
+
     built = tw.load_preset("half-cycle").build()
     with pytest.raises(InputError, match=r"^solver\.method: expected one of DOP853, RK45"):
         build_plan(built.system, built.schedule, built.initial, SolverOptions(method="RK23"))
+    plan = dataclasses.replace(build_plan(built.system, built.schedule, built.initial, SolverOptions()), method="RK23")
+    for engine in ("compiled", "scipy"):  # a plan made by hand
+        with pytest.raises(InputError, match=r"^solver\.method: .*DOP853, RK45"):
+            get_engine(engine).run(plan, record=False)

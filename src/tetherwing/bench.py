@@ -1,8 +1,9 @@
 """``tetherwing bench``: speed of the engines at matched accuracy, measured in one process.
 
-For each case the engines run a ladder of tolerances; each engine is timed at the loosest
-tolerance whose average power is within ``accuracy`` (relative) of a tight reference (scipy
-DOP853, rtol = atol = 1e-12). The figures printed: wall time per simulation (median of
+For each case the engines run a ladder of tolerances (the compiled engine with each Runge-Kutta pair of
+``engines.methods``, scipy with DOP853); each is timed at the loosest tolerance whose average power is within
+``accuracy`` (relative) of a tight reference (scipy DOP853, rtol = atol = 1e-12), and the ratios take each case's
+faster compiled pair. The figures printed: wall time per simulation (median of
 repeats, with the min and max of the repeats), the scipy/compiled ratio, right-hand-side
 evaluations, steps, simulated seconds per wall second; also the ratio against scipy DOP853 at
 rtol 1e-6, and the time to a first result in a fresh process (from its launch to its exit): with an

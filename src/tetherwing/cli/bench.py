@@ -14,8 +14,10 @@ from .exit_codes import epilog
 def add_parser(sub):
     p = sub.add_parser("bench", help=command_help("bench"),
                        epilog=epilog("bench"),
-                       description="Time rrs (3 sets), clrs and boom-fixed (4 cycles) with both engines, each at "
-                                   "the loosest tolerance within --accuracy of scipy DOP853 at rtol 1e-12; where the "
+                       description="Time rrs (3 sets), rrs-realistic-tuned, clrs and boom-fixed (4 cycles) with "
+                                   "both engines (the compiled one with each Runge-Kutta pair, scipy with DOP853), "
+                                   "each at the loosest tolerance within --accuracy of scipy DOP853 at rtol 1e-12; "
+                                   "where the "
                                    "ocp extra is installed, also one optimal-control solve of the ideal RRS.")
     p.add_argument("--repeats", type=int, default=7, help="timed repeats per compiled case (median)")
     p.add_argument("--accuracy", type=float, default=1e-6, help="|dP/P| each engine must reach")

@@ -21,7 +21,9 @@ from ..physics.wind import next_knot
 from ..physics.layout import (A_ALPHA, A_POWER, A_TENSION, OUTCOME_COMPLETED, OUTCOME_NON_FINITE, OUTCOME_NOT_RUN,
                               OUTCOME_SOLVER_FAILED, OUTCOME_STEP_BUDGET, SYSTEM_TETHER, Y_ENERGY,
                               Y_THETA_DOT)
+from ..errors import InputError, shown
 from .base import Engine
+from .methods import METHODS
 from .output import EngineOutput
 from .policy import (EV_DIP, EV_LOCATE, EV_NONE, EV_ON_NODE, N_RES, R_EDGE, R_MODE, after_edge, apply_mode,
                      begin_phase, classify, cross_knot, hit_outcome, is_bounce, phase_rules, unsplit_end)
@@ -211,6 +213,8 @@ class ScipyEngine(Engine):
     name = "scipy"
 
     def run(self, plan, record=True) -> EngineOutput:
+        if plan.method not in METHODS:  # every pair of the registry is scipy's of that name (tests/test_rk45.py)
+            raise InputError(f"solver.method: expected one of {', '.join(METHODS)}, got {shown(plan.method, METHODS)}")
         with np.errstate(all="ignore"):  # overflow and NaN end the phase by name (non_finite), not as warnings
             return self._run(plan, record)
 
@@ -231,10 +235,9 @@ class ScipyEngine(Engine):
 
     # -- one phase ---------------------------------------------------------
     def _phase(self, plan, i, t0, y0, out, samples):
-        from scipy.integrate import DOP853, RK45  # here: it costs 0.4 s at start-up, which the compiled engine saves
+        import scipy.integrate  # here: it costs 0.4 s at start-up, which the compiled engine saves
         from scipy.optimize import brentq, minimize_scalar
 
-        bases = {"DOP853": DOP853, "RK45": RK45}  # engines.methods: the same names (tests/test_rk45.py)
         model = _Model(plan, i, t0)
         phases, run = plan.phases, plan.run
         kind, target = int(phases.end_kind[i]), float(phases.end_value[i])
@@ -320,7 +323,7 @@ class ScipyEngine(Engine):
 
             t_piece = t
             n_ctrl = int(controlled_states(y, plan.model, run.n_controlled, run.n_controlled_taut))
-            cls = _solver_class(bases[plan.method], n_ctrl, plan.n_state, budget)
+            cls = _solver_class(getattr(scipy.integrate, plan.method), n_ctrl, plan.n_state, budget)
             first = _first_step(fun, t, y, t_stop, cls, run.rtol, run.atol, n_ctrl)
             solver = cls(fun, t, y, t_stop, rtol=run.rtol, atol=run.atol, first_step=first)
             f0, aux0 = model(t, y, pin)

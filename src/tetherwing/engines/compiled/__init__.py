@@ -1,8 +1,8 @@
 """Compiled engine: the whole schedule integrated inside numba-compiled code.
 
-The integrator is DOP853 (``dop853``) with scipy's error control; end conditions, stall
-detectors and the edges of the smooth pieces of the right-hand side are located by root
-finding on its 7th-order dense output (``events``), and energy is a state. It applies the same
+The integrator is the plan's Runge-Kutta pair (``engines.methods``: DOP853 in ``dop853``, RK45 in ``rk45``) with
+scipy's error control; end conditions, stall detectors and the edges of the smooth pieces of the right-hand side
+are located by root finding on its dense output (``events``), and energy is a state. It applies the same
 rules (``engines.rules``) as the scipy reference engine and returns the same ``EngineOutput``;
 no Python code runs per phase or per step (``phase``).
 """
@@ -13,12 +13,13 @@ import os
 
 import numpy as np
 
-from ...errors import InputError
+from ...errors import InputError, shown
 from ...physics.layout import OUTCOME_COMPLETED, OUTCOME_SOLVER_FAILED, P_EFFECTS
 from ..base import Engine
 from ..methods import METHODS
 from ..output import EngineOutput
 from .phase import run_plan
+from .stepper import COMPILED
 
 
 
@@ -56,8 +57,9 @@ class CompiledEngine(Engine):
     name = "compiled"
 
     def run(self, plan, record=True) -> EngineOutput:
-        if plan.method not in METHODS:
-            raise InputError(f"solver.method: the compiled engine has {', '.join(METHODS)}, got {plan.method!r}")
+        known = [name for name, m in METHODS.items() if m.code in COMPILED]
+        if plan.method not in known:
+            raise InputError(f"solver.method: the compiled engine has {', '.join(known)}, got {shown(plan.method, known)}")
         if ON_COMPILE is not None and not is_compiled(plan, record):
             ON_COMPILE("the engine for effects beyond the thesis" if plan.model.params[P_EFFECTS] > 0 else
                        "the engine")

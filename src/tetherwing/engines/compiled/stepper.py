@@ -2,7 +2,7 @@
 
 from ...physics.jit import kernel
 from ..dop853_tableau import ERROR_EXPONENT as DOP853_EXPONENT
-from ..methods import METHODS, RK45
+from ..methods import DOP853, METHODS, RK45
 from .dop853 import dense_setup, initial_step, step
 from .rk45 import rk45_dense, rk45_step
 
@@ -14,6 +14,8 @@ RK45_ORDER = _RK45.estimator_order
 DOP853_EVALUATIONS = _DOP853.step_evaluations
 DOP853_DENSE_EVALUATIONS = _DOP853.dense_evaluations
 DOP853_ORDER = _DOP853.estimator_order
+RK45_DENSE_EVALUATIONS = _RK45.dense_evaluations
+COMPILED = (DOP853, RK45)  # the codes each function below has a branch for (CompiledEngine.run checks a plan's)
 
 
 @kernel
@@ -29,7 +31,7 @@ def dense_output(method, t, h, y, model, phase, piece, work):
     """The dense output of the step just taken into work.F; returns the evaluations it needed."""
     if method == RK45:
         rk45_dense(h, y, work)
-        return 0
+        return RK45_DENSE_EVALUATIONS
     dense_setup(t, h, y, model, phase, piece, work)
     return DOP853_DENSE_EVALUATIONS
 
