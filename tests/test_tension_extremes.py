@@ -58,6 +58,9 @@ TETHERED = [n for n in tw.preset_names() if tw.load_preset(n).system == "tethere
 # beyond their phases' extremes
 LOOSE = [("rrs-vertical", {"solver.split_kinks": False, "solver.rtol": 1e-6, "solver.atol": 1e-6}),
          ("rrs", {"solver.split_kinks": False, "solver.rtol": 1e-4, "solver.atol": 1e-4})]
+# RK45's steps, of a lower order, at a tolerance the shortcut is taken at (the bench's for rrs)
+LOOSE += [(n, {"solver.method": "RK45", "solver.rtol": 1e-7, "solver.atol": 1e-7})
+          for n in ("rrs", "rrs-realistic-tuned", "clrs-tuned-realistic-tuned", "rrs-vertical")]
 
 
 @pytest.mark.parametrize("name, updates", [(n, {}) for n in TETHERED] + LOOSE,
