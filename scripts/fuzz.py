@@ -1,6 +1,6 @@
 """Fuzz the scenario schema and the command line: random scenarios and hostile command lines, counted by outcome.
 
-Usage: python scripts/fuzz.py [--n 3000] [--seed 0] [--workers 2] [--keys 4] [--scipy 0.05] [--hostile 300]
+Usage: python scripts/fuzz.py [--n 3000] [--seed 0] [--workers 2] [--keys 4] [--scipy 0.05] [--hostile 300] [--method RK45]
 
 Each scenario is a preset with 1 to ``--keys`` keys set to values drawn from the whole schema:
 the edges of each key's accepted range (open edges just inside), values inside it, null where a
@@ -37,7 +37,8 @@ from tetherwing.scenario.schema import sections_for
 
 REASONS = {reason for _, reason, _ in OUTCOMES.values() if reason}
 COUNTS = {"sets", "cycles_per_set", "cycles"}
-SKIP = {"name", "description", "source", "notes", "kind", "table", "lift_column", "drag_column", "engine", "method"}
+# the engine stays the default (the scipy cross-checks run the other); solver.method is drawn: both engines have both
+SKIP = {"name", "description", "source", "notes", "kind", "table", "lift_column", "drag_column", "engine"}
 SLOW_S = 60.0  # a run longer than this is a defect (bounded time)
 
 
@@ -129,9 +130,13 @@ def main(argv=None):
     parser.add_argument("--keys", type=int, default=4, help="most keys changed per scenario (default 4)")
     parser.add_argument("--scipy", type=float, default=0.05, help="fraction also run with the scipy engine")
     parser.add_argument("--hostile", type=int, default=300, help="hostile command lines (default 300)")
+    parser.add_argument("--method", default=None, help="solver.method of every scenario that does not draw one "
+                        "(default: the preset's)")
     args = parser.parse_args(argv)
     rng = np.random.default_rng(args.seed)
     cases = [draw_case(rng, args.keys) for _ in range(args.n)]
+    if args.method is not None:
+        cases = [(preset, {"solver.method": args.method, **updates}) for preset, updates in cases]
     scipy_too = list(rng.random(args.n) < args.scipy)
     t0 = time.perf_counter()
     with ProcessPoolExecutor(args.workers) as pool:

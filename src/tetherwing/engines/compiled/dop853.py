@@ -36,14 +36,10 @@ def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
             new_state(y, h, K, y_new)
             at, point, aux = t + h, y_new, work.aux1
         rhs(at, point, model, phase, piece, K[s], aux)
-    for i in range(n):
-        work.f1[i] = K[N_STAGES, i]
     # a non-finite stage fails the step, as the tableau's loops failed it through 0 * nan where a sum leaves the
     # stage out (dop853_sums drops zero coefficients; a right-hand side that clamps may turn nan back into a number)
-    for s in range(N_STAGES + 1):
-        for i in range(n):
-            if not np.isfinite(K[s, i]):
-                return np.inf
+    if not close_stages(K, N_STAGES, work):
+        return np.inf
     e5 = 0.0
     e3 = 0.0
     for i in range(n_controlled):
@@ -54,6 +50,19 @@ def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
     if e5 == 0.0 and e3 == 0.0:
         return 0.0
     return abs(h) * e5 / math.sqrt((e5 + 0.01 * e3) * n_controlled)
+
+
+@kernel
+def close_stages(K, last, work):
+    """work.f1 = K[last], the FSAL evaluation at the step's end; False where a stage K[0..last] is not finite."""
+    n = work.f1.shape[0]
+    for i in range(n):
+        work.f1[i] = K[last, i]
+    for s in range(last + 1):
+        for i in range(n):
+            if not np.isfinite(K[s, i]):
+                return False
+    return True
 
 
 @kernel

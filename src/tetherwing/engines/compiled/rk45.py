@@ -13,6 +13,7 @@ import numpy as np
 from ...physics import rhs_at
 from ...physics.jit import kernel
 from ..rk45_tableau import A, B, C, E, N_STAGES, P
+from .dop853 import close_stages
 
 
 @kernel
@@ -43,12 +44,8 @@ def rk45_step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
                     acc += B[j] * K[j, i]
                 point[i] = y[i] + h * acc
         rhs_at(at, point, model, phase, piece, K[s], aux)
-    for i in range(n):
-        work.f1[i] = K[N_STAGES, i]
-    for s in range(N_STAGES + 1):
-        for i in range(n):
-            if not np.isfinite(K[s, i]):
-                return np.inf
+    if not close_stages(K, N_STAGES, work):  # a non-finite stage fails the step
+        return np.inf
     e = 0.0
     for i in range(n_controlled):
         acc = 0.0
