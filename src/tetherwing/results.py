@@ -445,7 +445,8 @@ class Result:
         return {"tetherwing_version": __version__, "scenario_name": self.name,
                 "scenario_yaml": None if self.scenario is None else _self_contained_yaml(self.scenario),
                 "system": self.system,
-                "metric": self.metric, "engine": self.engine, "rtol": self.solver.get("rtol"),
+                "metric": self.metric, "engine": self.engine, "method": self.solver.get("method"),
+                "rtol": self.solver.get("rtol"),
                 "atol": self.solver.get("atol"), "sample_dt_s": self.sample_dt_s}
 
     def to_pandas(self):

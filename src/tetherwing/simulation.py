@@ -251,7 +251,7 @@ def assemble(system, schedule, plan, out, *, engine, metric, name="", record=Tru
             tmin, tmax = float(min(lows)), float(max(highs))
             neg = float(sum(col("negative_tension_s")))
             tension = TensionSummary(tmin, tmax, neg, tmin if tmin < 0 else None)
-    solver = {"engine": engine, "rtol": plan.run.rtol, "atol": plan.run.atol,
+    solver = {"engine": engine, "method": plan.method, "rtol": plan.run.rtol, "atol": plan.run.atol,
               "steps": int(out.n_steps.sum()), "rhs_evaluations": int(out.n_rhs.sum()),
               "thesis_samples": plan.run.thesis_samples, "thesis_t_final_s": plan.run.thesis_t_final}
     bound = _upper_bound(system, plan, out, len(phases), loyd_wind)

@@ -129,6 +129,6 @@ def summary(result, scenario=None, max_phase_rows=13):
         lines.append("effects beyond the thesis: " + ", ".join(on))
     s = result.solver
     lines.append("")
-    lines.append(f"engine {s['engine']}, rtol {s['rtol']:g}, atol {s['atol']:g}: {s['steps']} steps, "
+    lines.append(f"engine {s['engine']} ({s['method']}), rtol {s['rtol']:g}, atol {s['atol']:g}: {s['steps']} steps, "
                  f"{s['rhs_evaluations']} right-hand-side evaluations")
     return "\n".join(lines)
