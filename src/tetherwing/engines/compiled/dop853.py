@@ -38,7 +38,7 @@ def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
         rhs(at, point, model, phase, piece, K[s], aux)
     # a non-finite stage fails the step, as the tableau's loops failed it through 0 * nan where a sum leaves the
     # stage out (dop853_sums drops zero coefficients; a right-hand side that clamps may turn nan back into a number)
-    if not close_stages(K, N_STAGES, work):
+    if not close_stages(K, np.int64(N_STAGES), work):
         return np.inf
     e5 = 0.0
     e3 = 0.0

@@ -44,7 +44,7 @@ def rk45_step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
                     acc += B[j] * K[j, i]
                 point[i] = y[i] + h * acc
         rhs_at(at, point, model, phase, piece, K[s], aux)
-    if not close_stages(K, N_STAGES, work):  # a non-finite stage fails the step
+    if not close_stages(K, np.int64(N_STAGES), work):  # a non-finite stage fails the step (not a literal: one copy)
         return np.inf
     e = 0.0
     for i in range(n_controlled):
