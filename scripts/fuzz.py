@@ -1,6 +1,7 @@
 """Fuzz the scenario schema and the command line: random scenarios and hostile command lines, counted by outcome.
 
-Usage: python scripts/fuzz.py [--n 3000] [--seed 0] [--workers 2] [--keys 4] [--scipy 0.05] [--hostile 300] [--method RK45]
+Usage: python scripts/fuzz.py [--n 3000] [--seed 0] [--workers 2] [--keys 4] [--scipy 0.05] [--hostile 300]
+                              [--method RK45]
 
 Each scenario is a preset with 1 to ``--keys`` keys set to values drawn from the whole schema:
 the edges of each key's accepted range (open edges just inside), values inside it, null where a

@@ -210,6 +210,9 @@ def test_every_registered_pair_is_scipys_and_compiled():
         assert (cls.order, cls.error_estimator_order) == (method.order, method.estimator_order), name
         assert method.code in COMPILED, name
     assert len({m.code for m in METHODS.values()}) == len(METHODS)
+    # a recorded step's samples are nodes enough to give back each pair's dense output (tetherwing.sampling)
+    from tetherwing.sampling import DENSE_POINTS
+    assert DENSE_POINTS + 1 >= max(m.dense_degree for m in METHODS.values())
 
 
 def test_rk45_takes_fewer_evaluations_than_dop853_at_a_loose_tolerance():

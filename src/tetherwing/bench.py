@@ -135,7 +135,8 @@ def run_bench(repeats=5, accuracy=1e-6, quick=False, log=print):
             f"{spread:>29} {t.rhs_evaluations:>10d} {t.steps:>7d} {t.sim_per_wall:>13.4g}")
     for name, r in ratios.items():
         log(f"{name}: scipy DOP853/compiled {r['method']} (the faster pair) at matched accuracy {r['matched']:.0f}x; "
-            f"scipy DOP853 at rtol 1e-6 ({_fmt(r['scipy_rtol_1e-6_wall_s'])}) / compiled {r['vs_scipy_rtol_1e-6']:.0f}x")
+            f"scipy DOP853 at rtol 1e-6 ({_fmt(r['scipy_rtol_1e-6_wall_s'])}) / compiled "
+            f"{r['vs_scipy_rtol_1e-6']:.0f}x")
     compiled = {t.case: t for t in rows if t.engine == "compiled" and t is _fastest(
         u for u in rows if u.engine == "compiled" and u.case == t.case)}
     if "rrs" in compiled and "rrs-realistic-tuned" in compiled:

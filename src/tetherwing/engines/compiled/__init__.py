@@ -22,7 +22,6 @@ from .phase import run_plan
 from .stepper import COMPILED
 
 
-
 def is_compiled(plan=None, record=True):
     """True when this process or numba's on-disk cache already has the engine (no long first call): for ``plan``,
     its own specialisation (a thesis model and one with effects beyond it compile apart, ``physics.bundles``)."""
@@ -59,7 +58,8 @@ class CompiledEngine(Engine):
     def run(self, plan, record=True) -> EngineOutput:
         known = [name for name, m in METHODS.items() if m.code in COMPILED]
         if plan.method not in known:
-            raise InputError(f"solver.method: the compiled engine has {', '.join(known)}, got {shown(plan.method, known)}")
+            raise InputError(f"solver.method: the compiled engine has {', '.join(known)}, got "
+                             f"{shown(plan.method, known)}")
         if ON_COMPILE is not None and not is_compiled(plan, record):
             ON_COMPILE("the engine for effects beyond the thesis" if plan.model.params[P_EFFECTS] > 0 else
                        "the engine")

@@ -236,8 +236,8 @@ def first_event(method, t, t1, h, y, model, phase, piece, watch, split, modes, r
 
     A piece edge also fires where alpha passed its node and came back inside the step
     (``_hidden_crossing``; ``rate0``, ``rate1``: d alpha/dt at the step's ends). Sets up the dense
-    output of ``method`` (the plan's Runge-Kutta pair, ``engines.methods``) the first time it is needed. Returns (slot or -1, its time or t1, whether the dense
-    output is set up, evaluations).
+    output of ``method`` (the plan's Runge-Kutta pair, ``engines.methods``) the first time it is needed.
+    Returns (slot or -1, its time or t1, whether the dense output is set up, evaluations).
     """
     have_dense = False
     t_cut = t1
