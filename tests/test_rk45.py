@@ -115,7 +115,7 @@ def test_the_dense_output_is_scipys_on_random_stages():
         y = rng.normal(size=n)
         work.K[:7] = rng.normal(size=(7, n))
         work.y1[:] = y + h * (tab.B @ work.K[:6])
-        rk45_dense(h, y, work)
+        rk45_dense(None, t0, h, y, None, None, -1, work)
         scipy_dense = RkDenseOutput(t0, t0 + h, y, work.K[:7].T @ tab.P)
         out = np.empty(n)
         for x in (0.0, 1e-9, 0.25, 0.5, 0.9, 1.0):
@@ -167,7 +167,8 @@ def test_one_step_and_the_first_step_size_are_scipys(preset):
     from tetherwing.engines.compiled.rk45 import rk45_step
     from tetherwing.engines.compiled.stepper import first_step, step_exponent
     from tetherwing.engines.compiled.work import allocate
-    from tetherwing.engines.methods import RK45 as CODE
+    from numba import njit
+
     from tetherwing.engines.scipy_engine import _first_step
     from tetherwing.physics import controlled_states, rhs_at
 
@@ -183,14 +184,23 @@ def test_one_step_and_the_first_step_size_are_scipys(preset):
 
     n_ctrl = int(controlled_states(y0, model, run.n_controlled, run.n_controlled_taut))
     f0 = fun(0.0, y0)
-    h_compiled = first_step(CODE, 0.0, y0, f0, model, phase, np.int64(-1), run.rtol, run.atol, 1e3, n_ctrl, work)
+    @njit
+    def first(o, t, y, f, m, p, piece, span, n, w):  # the stepper's functions are compiled code only
+        return first_step(o, t, y, f, m, p, piece, span, n, w)
+
+    @njit
+    def exponent(o):
+        return step_exponent(o)
+
+    h_compiled = first(run, 0.0, y0, f0, model, phase, np.int64(-1), 1e3, n_ctrl, work)
     # the scipy engine's, over the controlled states; scipy's own where every state is controlled
     h_scipy = _first_step(fun, 0.0, y0, 1e3, RK45, run.rtol, run.atol, n_ctrl) or \
         select_initial_step(fun, 0.0, y0, 1e3, np.inf, f0, 1.0, RK45.error_estimator_order, run.rtol, run.atol)
     assert h_compiled == pytest.approx(h_scipy, rel=1e-12)
-    assert step_exponent(CODE) == -1.0 / (RK45.error_estimator_order + 1)
+    assert exponent(run) == -1.0 / (RK45.error_estimator_order + 1)
+    assert type(run).__name__ == "RunOptionsRK45"  # the record's class chooses the pair at compile time
     for h in (h_scipy, 10 * h_scipy):
-        err = rk45_step(0.0, y0, f0, h, model, phase, np.int64(-1), run.rtol, run.atol, n_ctrl, work)
+        err = rk45_step(run, 0.0, y0, f0, h, model, phase, np.int64(-1), run.rtol, run.atol, n_ctrl, work)
         K = np.empty((RK45.n_stages + 1, n))
         y_new, f_new = rk_step(fun, 0.0, y0, f0, h, RK45.A, RK45.B, RK45.C, K)
         scale = run.atol + np.maximum(np.abs(y0), np.abs(y_new)) * run.rtol

@@ -2,7 +2,8 @@
 
 Each is scipy's method of that name: the scipy engine runs scipy's own ``OdeSolver``, the compiled engine its
 copy (``engines.compiled``: ``dop853``, ``rk45``) with the same tableau, error norm, step-size controller and first
-step. ``code`` is the number the compiled engine reads in ``RunOptions.method``.
+step. ``code`` is the pair's number in ``RunOptions.method``; the compiled engine is specialised for the pair by
+the class of that record (``engines.compiled.stepper``).
 """
 
 from __future__ import annotations

@@ -62,6 +62,9 @@ RunOptions = namedtuple("RunOptions", (
     "n_controlled_taut",                    # ... and while the tether is taut, r and r' (= l, l') do not
     "method",                               # the Runge-Kutta pair's code (engines.methods)
 ))
+# the same record for RK45: its own class, so that the compiled engine is specialised for the pair at compile time
+# (engines.compiled.stepper) and the DOP853 engine holds no RK45 code
+RunOptionsRK45 = namedtuple("RunOptionsRK45", RunOptions._fields)
 
 
 class TableSet:
@@ -191,7 +194,8 @@ def build_plan(system, schedule, initial, options: SolverOptions) -> Plan:
     n_thesis = options.thesis_samples if options.thesis_samples is not None else THESIS_SAMPLES[system.kind]
     n_controlled = len(STATE_NAMES) + sum(s_id not in QUADRATURES for s_id in extra)
     n_taut = n_controlled - (2 if S_RADIUS in extra else 0)  # r, r' are the last controlled states (sorted)
-    run = RunOptions(float(options.rtol), float(options.atol), float(options.rest_theta_dot_rad_s),
+    record = RunOptionsRK45 if method.name == "RK45" else RunOptions
+    run = record(float(options.rtol), float(options.atol), float(options.rest_theta_dot_rad_s),
                      float(options.rest_theta_ddot_rad_s2), float(options.thesis_t_final_s), int(n_thesis),
                      int(options.dense_points), int(options.tension_points), bool(options.split_kinks),
                      int(options.max_steps), int(n_controlled), int(n_taut), int(method.code))

@@ -16,8 +16,9 @@ from .dop853_sums import dense_stage, dense_sums, error_sums, new_state, step_st
 
 
 @kernel
-def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
-    """One DOP853 step of size h from (t, y) with f = f(t, y); fills work.y1, work.f1, work.aux1 and K[0..12].
+def step(opts, t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
+    """One DOP853 step of size h from (t, y) with f = f(t, y); fills work.y1, work.f1, work.aux1 and K[0..12]
+    (``opts``, the run options, unread: ``stepper.take_step``'s signature, so that it is called with no call between).
 
     Returns the error norm, over the first ``n_controlled`` states (the others are bookkeeping).
     """
@@ -38,7 +39,7 @@ def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
         rhs(at, point, model, phase, piece, K[s], aux)
     # a non-finite stage fails the step, as the tableau's loops failed it through 0 * nan where a sum leaves the
     # stage out (dop853_sums drops zero coefficients; a right-hand side that clamps may turn nan back into a number)
-    if not close_stages(K, np.int64(N_STAGES), work):
+    if not close_stages(K, np.int64(N_STAGES), work.f1):
         return np.inf
     e5 = 0.0
     e3 = 0.0
@@ -53,11 +54,12 @@ def step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
 
 
 @kernel
-def close_stages(K, last, work):
-    """work.f1 = K[last], the FSAL evaluation at the step's end; False where a stage K[0..last] is not finite."""
-    n = work.f1.shape[0]
+def close_stages(K, last, f1):
+    """f1 = K[last], the FSAL evaluation at the step's end; False where a stage K[0..last] is not finite (arrays
+    only: the work record passed by value at every step cost the thesis path some 2 %)."""
+    n = f1.shape[0]
     for i in range(n):
-        work.f1[i] = K[last, i]
+        f1[i] = K[last, i]
     for s in range(last + 1):
         for i in range(n):
             if not np.isfinite(K[s, i]):
@@ -66,8 +68,9 @@ def close_stages(K, last, work):
 
 
 @kernel
-def dense_setup(t, h, y, model, phase, piece, work):
-    """Coefficients work.F (7 x n) of the 7th-order interpolant on the step [t, t + h] just taken."""
+def dense_setup(opts, t, h, y, model, phase, piece, work):
+    """Coefficients work.F (7 x n) of the 7th-order interpolant on the step [t, t + h] just taken; returns the
+    evaluations (``opts`` unread: ``stepper.dense_output``'s signature)."""
     K = work.K
     F = work.F
     for s in range(N_STAGES + 1, N_STAGES_EXTENDED):
@@ -82,6 +85,7 @@ def dense_setup(t, h, y, model, phase, piece, work):
         F[1, i] = h * f[i] - dy
         F[2, i] = 2.0 * dy - h * (f_new[i] + f[i])
         dense_sums(K, i, h, F)
+    return N_STAGES_EXTENDED - N_STAGES - 1
 
 
 @kernel

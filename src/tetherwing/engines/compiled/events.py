@@ -231,12 +231,12 @@ def _hidden_crossing(k, t, t1, h, y, d0, d1, model, phase, piece, watch, work):
 
 
 @kernel
-def first_event(method, t, t1, h, y, model, phase, piece, watch, split, modes, rate0, rate1, work):
+def first_event(opts, t, t1, h, y, model, phase, piece, watch, split, modes, rate0, rate1, work):
     """The earliest watched residual that fired in the step [t, t1] (residuals in work.r0, work.r1).
 
     A piece edge also fires where alpha passed its node and came back inside the step
     (``_hidden_crossing``; ``rate0``, ``rate1``: d alpha/dt at the step's ends). Sets up the dense
-    output of ``method`` (the plan's Runge-Kutta pair, ``engines.methods``) the first time it is needed.
+    output of the pair of ``opts`` (the run options, ``engines.compiled.stepper``) the first time it is needed.
     Returns (slot or -1, its time or t1, whether the dense output is set up, evaluations).
     """
     have_dense = False
@@ -254,7 +254,7 @@ def first_event(method, t, t1, h, y, model, phase, piece, watch, split, modes, r
             work.r1[k] = 0.0
             continue
         if not have_dense:
-            n += dense_output(method, t, h, y, model, phase, piece, work)
+            n += dense_output(opts, t, h, y, model, phase, piece, work)
             have_dense = True
         if kind == EV_DIP:
             # alpha passed the node and came back inside the step: the lower edge's residual grows with alpha,

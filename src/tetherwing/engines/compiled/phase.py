@@ -25,7 +25,7 @@ from .dop853 import dense_eval, finite
 from .events import EPS, alpha_rate, alpha_rate_from, first_event, locate, residuals
 from .measures import ONE_WAY_RTOL, tension_range, thesis_samples
 from .record import new_buffer, push, trimmed
-from .stepper import dense_output, first_step, step_exponent, take_step
+from .stepper import dense_output, first_step, step_evaluations, step_exponent, take_step
 from .work import allocate
 from ..plan import phase_spec
 
@@ -143,8 +143,9 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
     negative = 0.0
     n_ctrl = controlled_states(y, model, opts.n_controlled, opts.n_controlled_taut)
     t_knot = next_knot(phase.wind, model.wind_knots)  # the wind's formula changes there: steps end on it
-    h = first_step(opts.method, t, y, f, model, phase, pc, opts.rtol, opts.atol, min(t_limit, t_knot) - t, n_ctrl, work)
-    exponent = step_exponent(opts.method)
+    h = first_step(opts, t, y, f, model, phase, pc, min(t_limit, t_knot) - t, n_ctrl, work)
+    exponent = step_exponent(opts)
+    n_step = step_evaluations(opts)
     n_rhs += 1
     h_last = h
     rate0 = alpha_rate(t, y, f, h, model, phase, work) if split else 0.0  # d alpha/dt at the step start
@@ -190,8 +191,8 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         if t + h >= t_stop:
             h = t_stop - t
         attempts += 1
-        err, ns = take_step(opts.method, t, y, f, h, model, phase, pc, opts.rtol, opts.atol, n_ctrl, work)
-        n_rhs += ns
+        err = take_step(opts, t, y, f, h, model, phase, pc, opts.rtol, opts.atol, n_ctrl, work)
+        n_rhs += n_step
         if not (finite(work.y1) and finite(work.f1) and math.isfinite(err)):
             non_finite = True
             h *= MIN_FACTOR
@@ -220,7 +221,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             rate1 = alpha_rate_from(work.aux1[A_ALPHA], t1, work.y1, work.f1, h_used, model, phase, work)
         else:
             rate1 = alpha_rate(t1, work.y1, work.f1, h_used, model, phase, work)
-        hit, t_cut, have_dense, ne = first_event(opts.method, t, t1, h_used, y, model, phase, pc, watch, split, modes,
+        hit, t_cut, have_dense, ne = first_event(opts, t, t1, h_used, y, model, phase, pc, watch, split, modes,
                                                  rate0, rate1, work)
         n_rhs += ne
         t_cut, nc, cut_exact = _cut(hit, t, t1, t_cut, h_used, y, model, phase, pc, work)
@@ -237,7 +238,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
         need_dense = ((grid_k < th_n and grid_k * grid_h + t_start <= t_cut) or (record and opts.dense_points > 0)
                       or opts.tension_points > 0)
         if need_dense and not have_dense:
-            n_rhs += dense_output(opts.method, t, h_used, y, model, phase, pc, work)
+            n_rhs += dense_output(opts, t, h_used, y, model, phase, pc, work)
             have_dense = True
         if grid_k < th_n and t_start + grid_k * grid_h <= t_cut:
             area, grid_k, th_prev_t, th_prev_p, ng = thesis_samples(
@@ -253,7 +254,7 @@ def run_phase(i, t, y, model, phase, end_kind, end_value, max_duration, opts, re
             t_max = max(t_max, hi)
         if watch_tension:
             if not have_dense and (tension < 0.0) != (tension_cut < 0.0) and tension != 0.0 and tension_cut != 0.0:
-                n_rhs += dense_output(opts.method, t, h_used, y, model, phase, pc, work)
+                n_rhs += dense_output(opts, t, h_used, y, model, phase, pc, work)
                 have_dense = True
             dt_negative, nz = _negative_tension(t, t_cut, h_used, y, tension, tension_cut, model, phase, pc, watch,
                                                 work)

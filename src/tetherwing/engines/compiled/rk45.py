@@ -17,8 +17,9 @@ from .dop853 import close_stages
 
 
 @kernel
-def rk45_step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
-    """One RK45 step of size h from (t, y) with f = f(t, y); fills work.y1, work.f1, work.aux1 and K[0..6].
+def rk45_step(opts, t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
+    """One RK45 step of size h from (t, y) with f = f(t, y); fills work.y1, work.f1, work.aux1 and K[0..6]
+    (``opts`` unread, as in ``dop853.step``).
 
     Returns the error norm, over the first ``n_controlled`` states (the others are bookkeeping).
     """
@@ -44,7 +45,7 @@ def rk45_step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
                     acc += B[j] * K[j, i]
                 point[i] = y[i] + h * acc
         rhs_at(at, point, model, phase, piece, K[s], aux)
-    if not close_stages(K, np.int64(N_STAGES), work):  # a non-finite stage fails the step (not a literal: one copy)
+    if not close_stages(K, np.int64(N_STAGES), work.f1):  # a non-finite stage fails the step (not a literal: one copy)
         return np.inf
     e = 0.0
     for i in range(n_controlled):
@@ -57,8 +58,9 @@ def rk45_step(t, y, f, h, model, phase, piece, rtol, atol, n_controlled, work):
 
 
 @kernel
-def rk45_dense(h, y, work):
-    """Coefficients work.F of the step just taken (``rk45_step``): Shampine's quartic, no evaluation.
+def rk45_dense(opts, t, h, y, model, phase, piece, work):
+    """Coefficients work.F of the step just taken (``rk45_step``): Shampine's quartic, no evaluation (returns 0;
+    the arguments those of ``dop853.dense_setup``).
 
     scipy's form is y(x) = y + h (q1 x + q2 x^2 + q3 x^3 + q4 x^4) with q = K^T P. ``dop853.dense_eval`` reads
     y + x (F0 + (1 - x) (F1 + x (F2 + (1 - x) (F3 + ...)))): with F4 = F5 = F6 = 0 that is
@@ -85,3 +87,4 @@ def rk45_dense(h, y, work):
         F[4, i] = 0.0
         F[5, i] = 0.0
         F[6, i] = 0.0
+    return 0
