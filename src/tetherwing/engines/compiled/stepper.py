@@ -25,7 +25,8 @@ DOP853_EVALUATIONS = _DOP853.step_evaluations
 DOP853_DENSE_EVALUATIONS = _DOP853.dense_evaluations
 DOP853_ORDER = _DOP853.estimator_order
 COMPILED = (DOP853, RK45)  # the codes each function below has a branch for (CompiledEngine.run checks a plan's)
-_JIT = {"_nrt": False, "error_model": "numpy", "cache": True}
+# as physics.dynamics.general_part: no cache of their own (they compile inside their callers, which are cached)
+_JIT = {"_nrt": False, "error_model": "numpy"}
 
 
 def _rk45(opts):
@@ -84,6 +85,9 @@ def _step_exponent(opts):
 
 @overload(first_step, jit_options=_JIT)
 def _first_step(opts, t, y, f, model, phase, piece, t_span, n_controlled, work):
-    order = RK45_ORDER if _rk45(opts) else DOP853_ORDER
+    # one function per pair, no closure: an implementation is known by its source, not by the values it closes over
+    if _rk45(opts):
+        return lambda opts, t, y, f, model, phase, piece, t_span, n_controlled, work: initial_step(
+            t, y, f, model, phase, piece, opts.rtol, opts.atol, t_span, np.int64(RK45_ORDER), n_controlled, work)
     return lambda opts, t, y, f, model, phase, piece, t_span, n_controlled, work: initial_step(
-        t, y, f, model, phase, piece, opts.rtol, opts.atol, t_span, np.int64(order), n_controlled, work)
+        t, y, f, model, phase, piece, opts.rtol, opts.atol, t_span, np.int64(DOP853_ORDER), n_controlled, work)
