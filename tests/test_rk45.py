@@ -210,6 +210,14 @@ def test_one_step_and_the_first_step_size_are_scipys(preset):
         assert err == pytest.approx(norm, rel=1e-8)
 
 
+def test_the_readme_s_account_of_the_pairs_is_the_registry_s():
+    """README ("Engines, accuracy and speed"): an RK45 step costs half DOP853's evaluations, its dense output none
+    where DOP853's needs extra stages."""
+    rk, dop = METHODS["RK45"], METHODS["DOP853"]
+    assert 2 * rk.step_evaluations == dop.step_evaluations
+    assert rk.dense_evaluations == 0 < dop.dense_evaluations
+
+
 def test_every_registered_pair_is_scipys_and_compiled():
     import scipy.integrate
 

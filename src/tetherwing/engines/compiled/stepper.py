@@ -19,12 +19,10 @@ _RK45 = METHODS["RK45"]
 _DOP853 = METHODS["DOP853"]
 RK45_EXPONENT = _RK45.error_exponent
 RK45_EVALUATIONS = _RK45.step_evaluations
-RK45_DENSE_EVALUATIONS = _RK45.dense_evaluations
 RK45_ORDER = _RK45.estimator_order
 DOP853_EVALUATIONS = _DOP853.step_evaluations
-DOP853_DENSE_EVALUATIONS = _DOP853.dense_evaluations
 DOP853_ORDER = _DOP853.estimator_order
-COMPILED = (DOP853, RK45)  # the codes each function below has a branch for (CompiledEngine.run checks a plan's)
+COMPILED = (DOP853, RK45)  # the codes each overload below has a branch for (CompiledEngine.run checks a plan's)
 # as physics.dynamics.general_part: no cache of their own (they compile inside their callers, which are cached)
 _JIT = {"_nrt": False, "error_model": "numpy"}
 
